@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.22)
+project(polyform VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(POLYFORM_WERROR "Treat warnings in our own code as errors" ON)
+option(POLYFORM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(POLYFORM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(POLYFORM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+# Double-precision Bullet: the paper's arena spans ~250 m (see README, "Physics").
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+
+# Flags for our own targets only (third-party headers are included as SYSTEM).
+add_library(polyform_warnings INTERFACE)
+target_compile_options(polyform_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast)
+if(POLYFORM_WERROR)
+  target_compile_options(polyform_warnings INTERFACE -Werror)
+endif()
+if(POLYFORM_SANITIZE)
+  target_compile_options(polyform_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(polyform_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Where assets (robot models, fonts) are found when no path is given.
+set(POLYFORM_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+add_subdirectory(src)
+
+if(POLYFORM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(POLYFORM_BUILD_BENCH AND CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

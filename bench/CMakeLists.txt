@@ -1,0 +1,7 @@
+file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp")
+foreach(src ${bench_sources})
+  get_filename_component(stem ${src} NAME_WE)
+  add_executable(${stem} ${src})
+  target_link_libraries(${stem} PRIVATE polyform_sim benchmark::benchmark polyform_warnings)
+  set_target_properties(${stem} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+endforeach()

@@ -1,0 +1,128 @@
+#pragma once
+// What an experiment is: immutable, validated once by load_experiment(). Every field has a
+// default (the member initializer) and a unit in its comment; docs/experiment-format.md is
+// the user-facing reference and must be kept in step with this file.
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "polyform/formation/law_params.hpp"
+
+namespace polyform {
+
+/// A robot's pose on the ground plane.
+struct Pose2 {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m
+  double theta = 0.0;                                  ///< rad, heading from +x
+};
+
+/// How the initial robots are placed.
+struct Placement {
+  enum class Kind { Random, Explicit };
+  Kind kind = Kind::Random;
+  // Random: uniform in the axis-aligned box centre +- half_extent, at least min_spacing apart.
+  Eigen::Vector2d centre{-90.0, -90.0};    ///< m
+  Eigen::Vector2d half_extent{10.0, 10.0};  ///< m
+  double min_spacing = 3.0;                 ///< m, centre to centre
+  unsigned seed = 1;                        ///< random placement and random headings
+  enum class Heading { TowardGoal, Random, Fixed };
+  Heading heading = Heading::TowardGoal;
+  double heading_value = 0.0;  ///< rad, used when heading == Fixed
+  // Explicit: one pose per robot.
+  std::vector<Pose2> poses;
+};
+
+struct RobotsSpec {
+  int count = 6;
+  std::string model = "diff_drive";  ///< robot model file assets/robots/<model>.json (bullet model)
+  Placement placement;
+};
+
+/// The goal point q_g, p_g. A moving goal follows q_g(t) = position + velocity * t.
+struct GoalSpec {
+  Eigen::Vector2d position{80.0, 80.0};        ///< m
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s
+};
+
+/// Initial state of the centre point (q_c, p_c); the paper does not give it.
+struct CentreSpec {
+  enum class Init { Centroid, Goal, Explicit };
+  Init init = Init::Centroid;                          ///< centroid of the initial robots, at rest
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, when init == Explicit
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s, when init == Explicit
+};
+
+/// A static vertical cylinder standing on the ground.
+struct Obstacle {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< m
+  double radius = 5.0;                               ///< m
+  double height = 3.0;                               ///< m
+};
+
+struct Event {
+  enum class Kind { Fail, Join };
+  Kind kind = Kind::Fail;
+  double time = 0.0;  ///< s
+  int robot = 0;      ///< Fail: the robot that stops. Join: the id it gets (count + k for the k-th join).
+  Pose2 pose;         ///< Join: where it enters, at rest
+};
+
+/// Which model moves the robots.
+enum class ModelKind { PointMass, Bullet };
+
+struct SimSpec {
+  ModelKind model = ModelKind::Bullet;
+  double dt = 1.0 / 60.0;        ///< s, control step (and the point-mass integration step)
+  double duration = 150.0;       ///< s
+  double sample_period = 0.1;    ///< s, output rows
+};
+
+/// Physics options (used by the bullet model only).
+struct PhysicsSpec {
+  double rate_hz = 240.0;          ///< physics steps per second; must be a multiple of 1/dt
+  double gravity = 9.81;           ///< m/s^2
+  double ground_friction = 1.0;    ///< Coulomb coefficient of the ground
+  int solver_iterations = 10;
+  /// How the formation law is fed: "measured" (closed loop on the robots' states) or
+  /// "virtual" (ideal double-integrator agents that the robots track, Oriolo's DFL tracking).
+  enum class Feed { Measured, Virtual };
+  Feed feed = Feed::Virtual;
+  double k_p = 4.0;  ///< 1/s^2, DFL tracking position gain (virtual feed)
+  double k_d = 4.0;  ///< 1/s, DFL tracking velocity gain (virtual feed)
+};
+
+/// Rendering options (the render section).
+struct RenderSpec {
+  bool enabled = true;
+  int width = 1280;   ///< px
+  int height = 720;   ///< px
+  double fps = 30.0;  ///< frames per simulated second
+  enum class Camera { Follow, Fixed, TopDown };
+  Camera camera = Camera::Follow;
+  bool png_frames = true;   ///< write frames/frame_NNNNNN.png
+  bool video = true;        ///< write video.mp4
+  int png_compression = 1;  ///< zlib level 0..9
+  bool figures = true;      ///< trajectories.png and plots.png
+  double trail_seconds = 20.0;  ///< s of trail drawn behind each robot
+};
+
+struct Experiment {
+  std::string name = "hexagon";
+  std::string description;
+  RobotsSpec robots;
+  LawParams law;
+  GoalSpec goal;
+  CentreSpec centre;
+  std::vector<Obstacle> obstacles;
+  std::vector<Event> events;  ///< sorted by time
+  SimSpec sim;
+  PhysicsSpec physics;
+  RenderSpec render;
+
+  /// Robots that exist at some time: the initial ones plus one per Join event.
+  [[nodiscard]] int total_robots() const;
+};
+
+}  // namespace polyform

@@ -1,0 +1,77 @@
+#pragma once
+// Reads one JSON object field by field with defaults, types and ranges checked, and rejects
+// keys nobody asked for (a typo must not pass silently). Every error names the JSON path.
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <initializer_list>
+#include <limits>
+#include <set>
+#include <string>
+#include <string_view>
+
+#include "polyform/experiment/config_error.hpp"
+
+namespace polyform {
+
+/// An allowed interval; `lo_open`/`hi_open` exclude the ends.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+
+  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range open_unit() { return {0.0, 1.0, true, true}; }
+  [[nodiscard]] bool contains(double v) const;
+  [[nodiscard]] std::string describe() const;
+};
+
+class JsonObject {
+public:
+  /// Throws ConfigError unless `j` is an object (a null `j` reads as an empty object).
+  JsonObject(const nlohmann::json& j, std::string path, std::string file = {});
+
+  [[nodiscard]] bool has(std::string_view key) const;
+  double number(std::string_view key, double fallback, Range range = {}, std::string_view unit = {});
+  int integer(std::string_view key, int fallback, int lo, int hi);
+  bool boolean(std::string_view key, bool fallback);
+  std::string string(std::string_view key, std::string fallback);
+  /// A string that must be one of `options`.
+  std::string choice(std::string_view key, std::string fallback, std::initializer_list<std::string_view> options);
+  Eigen::Vector2d vec2(std::string_view key, Eigen::Vector2d fallback);
+  /// A nested object (an empty one when absent).
+  JsonObject object(std::string_view key);
+  /// A nested array, or nullptr when absent; throws if present and not an array.
+  const nlohmann::json* array(std::string_view key);
+  /// The raw value (marks the key as read), or nullptr when absent.
+  const nlohmann::json* raw(std::string_view key);
+
+  /// Throws on the first key that was never read.
+  void finish() const;
+
+  [[nodiscard]] std::string child_path(std::string_view key) const;
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] const std::string& file() const { return file_; }
+  [[nodiscard]] ConfigError error(std::string_view key, const std::string& message) const;
+
+private:
+  const nlohmann::json* find(std::string_view key);
+
+  const nlohmann::json* json_;
+  std::string path_;
+  std::string file_;
+  std::set<std::string, std::less<>> read_;
+};
+
+/// A JSON pointer path for element `index` of the array at `path`.
+std::string index_path(const std::string& path, std::size_t index);
+/// Human-readable JSON type name ("number", "string", ...).
+std::string json_type_name(const nlohmann::json& j);
+/// Parses `text` as JSON; malformed input becomes a ConfigError with line and column.
+nlohmann::json parse_json_text(const std::string& text, const std::string& file);
+/// Reads and parses a JSON file; a missing file is a ConfigError too.
+nlohmann::json read_json_file(const std::string& file);
+
+}  // namespace polyform

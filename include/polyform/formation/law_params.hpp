@@ -1,0 +1,45 @@
+#pragma once
+// Parameters of the formation law, named after the paper's symbols (section 3 and its
+// simulation settings), with every reading of an ambiguous passage as an explicit option.
+// Defaults are the paper's printed values.
+
+namespace polyform {
+
+struct LawParams {
+  double epsilon = 2.0;  ///< sigma-norm parameter (dimensionless, > 0)
+  double d = 20.0;       ///< desired inter-robot distance (m, or sigma-norm value; see distance_units)
+  double r = 25.0;       ///< sensing range (m, or sigma-norm value; see distance_units)
+  double h_alpha = 0.2;  ///< bump parameter of phi_alpha and a_ij, in (0,1) (Olfati-Saber's 0.2)
+  double h_beta = 0.9;   ///< bump parameter of phi_beta and b_ik, in (0,1) (Olfati-Saber's 0.9)
+  double k_f1 = 6.1317;  ///< gradient gain of u_alpha (1/s^2 per unit of phi)
+  double k_f2 = 0.5269;  ///< velocity-consensus gain of u_alpha (1/s)
+  double k_c1 = 0.2302;  ///< attraction to the centre point (1/s^2)
+  double k_c2 = 4.0155;  ///< velocity matching with the centre point (1/s)
+  double k_g1 = 0.229;   ///< centre point toward the goal (1/s^2)
+  double k_g2 = 3.966;   ///< centre point velocity damping toward the goal velocity (1/s)
+  double k_o1 = 5.0;     ///< obstacle repulsion gain (1/s^2 per unit of phi)
+  double k_o2 = 1.5;     ///< obstacle velocity-matching gain (1/s)
+  double d_beta = 20.0;  ///< obstacle influence distance (m, or sigma-norm value; see distance_units)
+
+  /// How d, r and d_beta are read. Metric: metres, converted with d_alpha = ||d||_sigma
+  /// (Olfati-Saber). Sigma: the numbers are already sigma-norm values.
+  enum class DistanceUnits { Metric, Sigma };
+  DistanceUnits distance_units = DistanceUnits::Metric;
+
+  /// n_ij in u_alpha. SigmaGradient: (q_j-q_i)/sqrt(1+eps||q_j-q_i||^2), which makes u_alpha
+  /// the negative gradient of V_alpha. Unit: (q_j-q_i)/||q_j-q_i||, the paper's words.
+  enum class PairDirection { SigmaGradient, Unit };
+  PairDirection n_ij = PairDirection::SigmaGradient;
+
+  /// a_ij in the velocity consensus. Binary: 1 within sensing range (the paper's (1)).
+  /// Bump: rho_h(||q_j-q_i||_sigma / r_alpha) (Olfati-Saber). Complete: 1 for every pair.
+  enum class Adjacency { Binary, Bump, Complete };
+  Adjacency adjacency = Adjacency::Binary;
+
+  /// What the others do about a failed robot. Obstacle: it becomes a circular obstacle
+  /// (beta-agent) of the robot's footprint radius. Ignore: it is left out of the law.
+  enum class FailedRobots { Obstacle, Ignore };
+  FailedRobots failed_robots = FailedRobots::Obstacle;
+};
+
+}  // namespace polyform

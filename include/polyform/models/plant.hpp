@@ -1,0 +1,82 @@
+#pragma once
+// The interface between the simulation loop and whatever moves the robots: ideal point
+// masses or Bullet bodies. The loop senses, computes the formation law, then advances the
+// plant with one command per robot; the plant never sees the law.
+#include <Eigen/Core>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "polyform/experiment/experiment.hpp"
+
+namespace polyform {
+
+/// A robot as sensed at the start of a control step.
+struct RobotState {
+  Eigen::Vector2d q = Eigen::Vector2d::Zero();  ///< m, the controlled point (axle midpoint)
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();  ///< m/s
+  double theta = 0.0;                           ///< rad
+  bool active = true;                           ///< false once the robot has failed
+};
+
+/// What a robot is asked to do over one control step.
+struct Command {
+  Eigen::Vector2d u = Eigen::Vector2d::Zero();  ///< m/s^2, acceleration of the controlled point
+  /// Virtual feed: the agent this robot tracks (position m, velocity m/s); u is then its
+  /// acceleration q_d''. Measured feed: has_reference is false and u is applied directly.
+  bool has_reference = false;
+  Eigen::Vector2d q_d = Eigen::Vector2d::Zero();
+  Eigen::Vector2d p_d = Eigen::Vector2d::Zero();
+};
+
+/// A physical contact that began at `time` (recorded from the physics engine's manifolds).
+struct Contact {
+  double time = 0.0;  ///< s
+  int robot = 0;
+  enum class With { Robot, Obstacle };
+  With with = With::Robot;
+  int other = 0;  ///< robot id or obstacle index
+};
+
+/// The robot's body as drawn (metres). The point-mass model uses a nominal small body.
+struct RobotGeometry {
+  double chassis_length = 1.0;
+  double chassis_width = 0.6;
+  double chassis_height = 0.3;
+  double chassis_offset = 0.0;  ///< chassis centre ahead of the axle midpoint
+  double wheel_radius = 0.25;
+  double wheel_width = 0.1;
+  double track_width = 0.8;  ///< between wheel centres
+};
+
+class Plant {
+public:
+  Plant() = default;
+  Plant(const Plant&) = delete;
+  Plant& operator=(const Plant&) = delete;
+  Plant(Plant&&) = delete;
+  Plant& operator=(Plant&&) = delete;
+  virtual ~Plant() = default;
+
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  /// Adds robot `id` (ids are added in order 0, 1, 2, ...) at `pose`, at rest.
+  virtual void add_robot(int id, const Pose2& pose) = 0;
+  /// The robot's motors stop for good; it stays where it comes to rest, a body the others avoid.
+  virtual void fail_robot(int id) = 0;
+  /// Sense: one entry per robot added so far, by id.
+  virtual void sense(std::vector<RobotState>& out) const = 0;
+  /// Actuate and step: hold `commands` (one per robot, by id) for `dt` seconds.
+  virtual void advance(const std::vector<Command>& commands, double dt) = 0;
+
+  /// Radius (m) of the disc that holds the robot's footprint about its controlled point.
+  [[nodiscard]] virtual double footprint_radius() const = 0;
+  [[nodiscard]] virtual RobotGeometry geometry() const { return {}; }
+  /// Extra per-robot columns this model adds to trajectory.csv, and their values.
+  [[nodiscard]] virtual std::vector<std::string> extra_columns() const { return {}; }
+  virtual void extra_values(int /*id*/, std::vector<double>& /*out*/) const {}
+  /// Contacts that began since the last call, oldest first.
+  virtual void drain_contacts(std::vector<Contact>& /*out*/) {}
+};
+
+}  // namespace polyform
