@@ -25,7 +25,6 @@ struct Placement {
   // Random: uniform in the axis-aligned box centre +- half_extent, at least min_spacing apart.
   Eigen::Vector2d centre{-90.0, -90.0};    ///< m
   Eigen::Vector2d half_extent{10.0, 10.0};  ///< m
-  double min_spacing = 3.0;                 ///< m, centre to centre
   unsigned seed = 1;                        ///< random placement and random headings
   enum class Heading { TowardGoal, Random, Fixed };
   Heading heading = Heading::TowardGoal;
@@ -36,8 +35,13 @@ struct Placement {
 
 struct RobotsSpec {
   int count = 6;
+  /// m, centre to centre: random placement keeps robots this far apart, and explicit or
+  /// joining robots closer than this to another are rejected as overlapping.
+  double min_spacing = 3.0;
   std::string model = "diff_drive";  ///< robot model file assets/robots/<model>.json (bullet model)
   Placement placement;
+  /// The initial poses, resolved from `placement` by load_experiment (derived, not read).
+  std::vector<Pose2> initial_poses;
 };
 
 /// The goal point q_g, p_g. A moving goal follows q_g(t) = position + velocity * t.
@@ -73,7 +77,7 @@ struct Event {
 enum class ModelKind { PointMass, Bullet };
 
 struct SimSpec {
-  ModelKind model = ModelKind::Bullet;
+  ModelKind model = ModelKind::PointMass;
   double dt = 1.0 / 60.0;        ///< s, control step (and the point-mass integration step)
   double duration = 150.0;       ///< s
   double sample_period = 0.1;    ///< s, output rows

@@ -36,6 +36,12 @@ struct LawParams {
   enum class Adjacency { Binary, Bump, Complete };
   Adjacency adjacency = Adjacency::Binary;
 
+  /// Inside an obstacle the literal beta-agent law (26) pushes toward the circle's centre.
+  /// PushOut: mirror n_ik there, so a robot that has entered is pushed back out (continuous at
+  /// the boundary, where both are zero). Literal: the formula as written.
+  enum class ObstacleInterior { PushOut, Literal };
+  ObstacleInterior obstacle_interior = ObstacleInterior::PushOut;
+
   /// What the others do about a failed robot. Obstacle: it becomes a circular obstacle
   /// (beta-agent) of the robot's footprint radius. Ignore: it is left out of the law.
   enum class FailedRobots { Obstacle, Ignore };

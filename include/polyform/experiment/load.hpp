@@ -1,0 +1,26 @@
+#pragma once
+// Reading an experiment: JSON -> validated Experiment (errors name the JSON path), and back.
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "polyform/experiment/experiment.hpp"
+
+namespace polyform {
+
+/// Parses and validates an experiment document. `file` only labels error messages.
+/// Throws ConfigError on any bad input, before anything is simulated.
+Experiment load_experiment(const nlohmann::json& doc, const std::string& file = {});
+/// Reads `path` and calls load_experiment.
+Experiment load_experiment_file(const std::string& path);
+
+/// The fully resolved experiment, every default filled in: loading it gives the same run.
+nlohmann::json to_json(const Experiment& experiment);
+
+/// Checks that robots of footprint radius `radius` (m) placed as the experiment says do not
+/// overlap each other or the obstacles (ConfigError otherwise).
+void check_footprint(const Experiment& experiment, double radius);
+
+const char* to_string(ModelKind model);
+
+}  // namespace polyform

@@ -1,0 +1,61 @@
+#pragma once
+// The paper's formation law u_i = u_alpha + u_beta + u_gamma (section 3) and its energy H.
+// Pure math on positions and velocities: no physics engine, no rendering, no files.
+#include <Eigen/Core>
+
+#include <span>
+#include <vector>
+
+#include "polyform/formation/agents.hpp"
+#include "polyform/formation/law_params.hpp"
+#include "polyform/formation/neighbours.hpp"
+#include "polyform/formation/potentials.hpp"
+
+namespace polyform {
+
+/// The three terms of u_i, one entry per agent.
+struct FormationTerms {
+  std::vector<Eigen::Vector2d> u_alpha;  ///< inter-agent gradient + velocity consensus (12)
+  std::vector<Eigen::Vector2d> u_beta;   ///< obstacle repulsion (26)
+  std::vector<Eigen::Vector2d> u_gamma;  ///< attraction to the centre point (14)
+};
+
+/// The parts of H(q, p)   (paper (28); (15) without obstacles)
+struct Energy {
+  double V_alpha = 0.0;  ///< sum over pairs of psi_alpha(||q_j - q_i||_sigma)
+  double V_beta = 0.0;   ///< sum over agents and obstacles of psi_beta(||q_hat - q_i||_sigma)
+  double V_gamma = 0.0;  ///< 1/2 sum ||q_i - q_c||^2
+  double kinetic = 0.0;  ///< 1/2 sum ||p_i||^2
+  double H = 0.0;        ///< k_f1 V_alpha + k_o1 V_beta + k_c1 V_gamma + kinetic
+};
+
+class FormationLaw {
+public:
+  explicit FormationLaw(const LawParams& params);
+
+  /// u_i for every agent   (paper (9)).
+  void compute(std::span<const Agent> agents, const CentreState& centre, std::span<const Circle> obstacles,
+               std::vector<Eigen::Vector2d>& u);
+  /// The same, term by term.
+  void compute_terms(std::span<const Agent> agents, const CentreState& centre, std::span<const Circle> obstacles,
+                     FormationTerms& terms);
+  [[nodiscard]] Energy energy(std::span<const Agent> agents, const CentreState& centre,
+                              std::span<const Circle> obstacles);
+
+  [[nodiscard]] const LawParams& params() const { return params_; }
+  [[nodiscard]] const Potentials& potentials() const { return potentials_; }
+  /// The neighbour lists of the last compute/energy call.
+  [[nodiscard]] const NeighbourLists& neighbours() const { return lists_; }
+
+private:
+  void update_neighbours(std::span<const Agent> agents);
+  [[nodiscard]] Eigen::Vector2d n_ij(const Eigen::Vector2d& q_ij) const;
+
+  LawParams params_;
+  Potentials potentials_;
+  NeighbourLists lists_;
+  std::vector<Eigen::Vector2d> positions_;
+  FormationTerms terms_;
+};
+
+}  // namespace polyform

@@ -1,0 +1,47 @@
+#pragma once
+// Writes the run's outputs (trajectory.csv, timeseries.csv, contacts.csv, metrics.json) and
+// keeps the summary figures. The file formats are a contract: docs/outputs.md.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "polyform/models/plant.hpp"
+#include "polyform/sim/sample.hpp"
+#include "polyform/sim/simulation.hpp"
+
+namespace polyform {
+
+/// Threshold of polygon_error under which the formation counts as formed.
+inline constexpr double kFormedPolygonError = 0.05;
+
+class Recorder {
+public:
+  Recorder(const std::filesystem::path& dir, const Plant& plant);
+
+  /// One output sample: a row per present robot in trajectory.csv, one row in timeseries.csv.
+  void record(const Simulation& sim, const Sample& sample);
+  /// Contacts reported by the plant since the last call.
+  void record_contacts(const std::vector<Contact>& contacts);
+  /// Summary figures (metrics.json content) of everything recorded.
+  [[nodiscard]] nlohmann::json metrics(const Simulation& sim, double wall_time_s) const;
+  void close();
+
+  [[nodiscard]] const std::vector<Sample>& samples() const { return samples_; }
+
+private:
+  std::ofstream trajectory_;
+  std::ofstream timeseries_;
+  std::ofstream contacts_;
+  std::vector<std::string> extra_columns_;
+  std::vector<Sample> samples_;
+  std::vector<Contact> contacts_seen_;
+  std::string line_;
+  std::vector<double> extra_;
+  double tracking_sum2_ = 0.0;
+  long tracking_count_ = 0;
+};
+
+}  // namespace polyform

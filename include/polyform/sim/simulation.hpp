@@ -1,0 +1,65 @@
+#pragma once
+// The simulation loop: events, sense, control (the formation law), actuate and step the
+// plant, advance the centre point. The only place where the law and the plant meet.
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "polyform/experiment/experiment.hpp"
+#include "polyform/formation/formation_law.hpp"
+#include "polyform/models/plant.hpp"
+#include "polyform/sim/sample.hpp"
+#include "polyform/sim/sim_state.hpp"
+
+namespace polyform {
+
+/// A failure while running (e.g. a non-finite state), naming the robot and the time.
+class RunError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+class Simulation {
+public:
+  /// `plant` moves the robots. With the virtual feed, an ideal point-mass swarm runs beside it
+  /// and the robots track it.
+  Simulation(const Experiment& experiment, std::unique_ptr<Plant> plant);
+
+  /// One control step of sim.dt seconds. Throws RunError on a non-finite state.
+  void step();
+  [[nodiscard]] bool done() const;
+  [[nodiscard]] long total_steps() const { return total_steps_; }
+
+  /// The output figures of the current state.
+  [[nodiscard]] Sample sample();
+
+  [[nodiscard]] const SimState& state() const { return state_; }
+  [[nodiscard]] const Experiment& experiment() const { return experiment_; }
+  [[nodiscard]] Plant& plant() { return *plant_; }
+  [[nodiscard]] const Plant& plant() const { return *plant_; }
+  [[nodiscard]] bool virtual_feed() const { return reference_ != nullptr; }
+
+private:
+  void apply_events();
+  void sense();
+  void collect_law_inputs();
+  void check_finite() const;
+
+  const Experiment& experiment_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<Plant> reference_;  // virtual agents (virtual feed only)
+  FormationLaw law_;
+  SimState state_;
+  long total_steps_ = 0;
+
+  // Scratch reused every step (no allocation in the loop once warm).
+  std::vector<Agent> law_agents_;
+  std::vector<int> law_ids_;
+  std::vector<Circle> circles_;
+  std::vector<Eigen::Vector2d> u_law_;
+  std::vector<Command> commands_;
+  std::vector<Command> reference_commands_;
+  std::vector<Eigen::Vector2d> points_;
+};
+
+}  // namespace polyform

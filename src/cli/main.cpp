@@ -1,0 +1,230 @@
+// polyform: run and validate formation-control experiments (see `polyform --help`).
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "polyform/experiment/config_error.hpp"
+#include "polyform/experiment/json_reader.hpp"
+#include "polyform/experiment/load.hpp"
+#include "polyform/sim/run.hpp"
+#include "polyform/sim/simulation.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using polyform::ConfigError;
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+constexpr const char* kHelp = R"(polyform - collision-free polygon formation of multi-robot systems
+
+Usage:
+  polyform run [CONFIG] [options]   run an experiment and write its outputs
+  polyform validate CONFIG          check an experiment file; print the resolved experiment
+  polyform --help | --version
+
+CONFIG is an experiment JSON file (see configs/ and docs/experiment-format.md).
+Without CONFIG, `run` uses the default experiment: the paper's hexagon
+(configs/hexagon.json).
+
+Options for run:
+  --out DIR         output folder (default: renders/<experiment name>)
+  --model NAME      point-mass | bullet (overrides sim.model)
+  --duration S      simulated seconds (overrides sim.duration)
+  --seed N          random-placement seed (overrides robots.placement.seed)
+  --no-render       no frames, video or figures (render.enabled = false)
+  --width PX, --height PX, --fps F
+                    frame size and frames per simulated second (render section)
+  --quiet           no progress and no summary on the terminal
+
+Outputs in DIR: trajectory.csv, timeseries.csv, contacts.csv, metrics.json,
+config.resolved.json (docs/outputs.md describes every column and field).
+
+Exit codes: 0 ok; 2 bad input (experiment, model file, options), nothing written;
+1 failure while running (e.g. a non-finite state, naming the robot and the time).
+)";
+
+struct Args {
+  std::string command;
+  std::optional<std::string> config;
+  std::optional<std::string> out;
+  std::optional<std::string> model;
+  std::optional<double> duration;
+  std::optional<long long> seed;
+  std::optional<long long> width;
+  std::optional<long long> height;
+  std::optional<double> fps;
+  bool no_render = false;
+  bool quiet = false;
+};
+
+class UsageError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+double parse_double(const std::string& flag, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(flag + " expects a number, got \"" + text + "\"");
+}
+
+long long parse_integer(const std::string& flag, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const long long v = std::stoll(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(flag + " expects an integer, got \"" + text + "\"");
+}
+
+Args parse_args(const std::vector<std::string>& argv) {
+  Args a;
+  if (argv.empty()) throw UsageError("missing command (run, validate); see polyform --help");
+  a.command = argv[0];
+  if (a.command != "run" && a.command != "validate") throw UsageError("unknown command \"" + a.command + "\"; see polyform --help");
+  for (std::size_t i = 1; i < argv.size(); ++i) {
+    const std::string& s = argv[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= argv.size()) throw UsageError(s + " expects a value");
+      return argv[++i];
+    };
+    const bool run = a.command == "run";
+    if (run && s == "--out") {
+      a.out = value();
+    } else if (run && s == "--model") {
+      a.model = value();
+      if (*a.model != "point-mass" && *a.model != "bullet") throw UsageError("--model expects point-mass or bullet, got \"" + *a.model + "\"");
+    } else if (run && s == "--duration") {
+      a.duration = parse_double(s, value());
+    } else if (run && s == "--seed") {
+      a.seed = parse_integer(s, value());
+    } else if (run && s == "--width") {
+      a.width = parse_integer(s, value());
+    } else if (run && s == "--height") {
+      a.height = parse_integer(s, value());
+    } else if (run && s == "--fps") {
+      a.fps = parse_double(s, value());
+    } else if (run && s == "--no-render") {
+      a.no_render = true;
+    } else if (run && s == "--quiet") {
+      a.quiet = true;
+    } else if (!s.empty() && s[0] == '-') {
+      throw UsageError("unknown option " + s + " for " + a.command + "; see polyform --help");
+    } else if (!a.config) {
+      a.config = s;
+    } else {
+      throw UsageError("more than one CONFIG given (" + *a.config + ", " + s + ")");
+    }
+  }
+  if (a.command == "validate" && !a.config) throw UsageError("validate expects a CONFIG file");
+  return a;
+}
+
+std::string default_config() {
+  const fs::path local = "configs/hexagon.json";
+  if (fs::exists(local)) return local.string();
+  return std::string(POLYFORM_SOURCE_DIR) + "/configs/hexagon.json";
+}
+
+// Command-line overrides go into the document, so they are validated like the file itself.
+void apply_overrides(nlohmann::json& doc, const Args& a) {
+  if (!doc.is_object()) return;  // load_experiment reports it
+  auto section = [&](const char* key) -> nlohmann::json& {
+    if (!doc.contains(key) || !doc[key].is_object()) doc[key] = nlohmann::json::object();
+    return doc[key];
+  };
+  if (a.model) section("sim")["model"] = *a.model;
+  if (a.duration) section("sim")["duration"] = *a.duration;
+  if (a.seed) {
+    auto& robots = section("robots");
+    if (!robots.contains("placement") || !robots["placement"].is_object()) robots["placement"] = nlohmann::json::object();
+    robots["placement"]["seed"] = *a.seed;
+  }
+  if (a.no_render) section("render")["enabled"] = false;
+  if (a.width) section("render")["width"] = *a.width;
+  if (a.height) section("render")["height"] = *a.height;
+  if (a.fps) section("render")["fps"] = *a.fps;
+}
+
+void print_summary(const nlohmann::json& m, const fs::path& out) {
+  auto num = [&](const char* key, const char* unit) {
+    const auto& v = m[key];
+    return v.is_null() ? std::string("none") : (std::to_string(v.get<double>()) + unit);
+  };
+  std::cout << "wrote " << out.string() << "\n"
+            << "  shape " << m["shape_final"].get<std::string>() << ", polygon error " << num("polygon_error_final", "")
+            << ", formed at " << num("formation_time_s", " s") << "\n"
+            << "  min robot distance " << num("min_robot_distance_m", " m") << ", min obstacle clearance "
+            << num("min_obstacle_clearance_m", " m") << ", goal error " << num("goal_error_m", " m") << "\n"
+            << "  " << m["steps"].get<long>() << " steps, " << num("sim_time_s", " s") << " simulated in "
+            << num("wall_time_s", " s") << "\n";
+}
+
+int run(const Args& a) {
+  const std::string config = a.config ? *a.config : default_config();
+  nlohmann::json doc = polyform::read_json_file(config);
+  apply_overrides(doc, a);
+  const polyform::Experiment experiment = polyform::load_experiment(doc, config);
+  if (a.command == "validate") {
+    (void)polyform::make_plant(experiment);  // the robot model file is input too
+    std::cout << polyform::to_json(experiment).dump(2) << '\n';
+    return kExitOk;
+  }
+  polyform::RunOptions options;
+  options.out_dir = a.out ? fs::path(*a.out) : fs::path("renders") / experiment.name;
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  if (!a.quiet && tty) {
+    options.progress = [](const polyform::Progress& p) {
+      std::fprintf(stderr, "\r%-10s t = %7.1f / %.1f s  (%.1fx real time)   ", p.stage.c_str(), p.sim_time, p.duration,
+                   p.wall_time > 0 ? p.sim_time / p.wall_time : 0.0);
+      std::fflush(stderr);
+    };
+  }
+  const nlohmann::json metrics = polyform::run_experiment(experiment, options);
+  if (!a.quiet && tty) std::fprintf(stderr, "\n");
+  if (!a.quiet) print_summary(metrics, options.out_dir);
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
+    std::cout << kHelp;
+    return kExitOk;
+  }
+  if (!args.empty() && args[0] == "--version") {
+    std::cout << "polyform " << POLYFORM_VERSION << '\n';
+    return kExitOk;
+  }
+  try {
+    return run(parse_args(args));
+  } catch (const UsageError& e) {
+    std::cerr << "polyform: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const ConfigError& e) {
+    std::cerr << "polyform: bad input: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const polyform::RunError& e) {
+    std::cerr << "\npolyform: run failed: " << e.what() << '\n';
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "\npolyform: error: " << e.what() << '\n';
+    return kExitFailure;
+  }
+}

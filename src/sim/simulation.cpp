@@ -1,0 +1,181 @@
+#include "polyform/sim/simulation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "polyform/metrics/polygon.hpp"
+#include "polyform/models/point_mass_plant.hpp"
+
+namespace polyform {
+
+Simulation::Simulation(const Experiment& experiment, std::unique_ptr<Plant> plant)
+    : experiment_(experiment), plant_(std::move(plant)), law_(experiment.law) {
+  const bool is_point_mass = plant_->name() == "point-mass";
+  if (experiment_.physics.feed == PhysicsSpec::Feed::Virtual && !is_point_mass) {
+    reference_ = std::make_unique<PointMassPlant>();
+  }
+  const auto& poses = experiment_.robots.initial_poses;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    plant_->add_robot(static_cast<int>(i), poses[i]);
+    if (reference_) reference_->add_robot(static_cast<int>(i), poses[i]);
+  }
+  switch (experiment_.centre.init) {
+    case CentreSpec::Init::Centroid: {
+      // The paper does not give q_c(0): the robots' centroid, at rest.
+      Eigen::Vector2d c = Eigen::Vector2d::Zero();
+      for (const auto& p : poses) c += p.position;
+      state_.centre.q_c = c / static_cast<double>(poses.size());
+      break;
+    }
+    case CentreSpec::Init::Goal:
+      state_.centre.q_c = experiment_.goal.position;
+      state_.centre.p_c = experiment_.goal.velocity;
+      break;
+    case CentreSpec::Init::Explicit:
+      state_.centre.q_c = experiment_.centre.position;
+      state_.centre.p_c = experiment_.centre.velocity;
+      break;
+  }
+  state_.goal = experiment_.goal.position;
+  total_steps_ = std::lround(experiment_.sim.duration / experiment_.sim.dt);
+  apply_events();
+  sense();
+}
+
+bool Simulation::done() const { return state_.step >= total_steps_; }
+
+void Simulation::apply_events() {
+  const auto& events = experiment_.events;
+  // Half a step of slack: an event at t fires at the first step at or after t.
+  while (state_.next_event < events.size() && events[state_.next_event].time <= state_.t + 0.5 * experiment_.sim.dt) {
+    const Event& e = events[state_.next_event++];
+    if (e.kind == Event::Kind::Fail) {
+      plant_->fail_robot(e.robot);
+      if (reference_) reference_->fail_robot(e.robot);
+    } else {
+      plant_->add_robot(e.robot, e.pose);
+      if (reference_) reference_->add_robot(e.robot, e.pose);
+    }
+  }
+}
+
+void Simulation::sense() {
+  plant_->sense(state_.robots);
+  if (reference_) {
+    reference_->sense(state_.agents);
+  } else {
+    state_.agents = state_.robots;
+  }
+}
+
+void Simulation::collect_law_inputs() {
+  law_agents_.clear();
+  law_ids_.clear();
+  circles_.clear();
+  for (const auto& o : experiment_.obstacles) circles_.push_back({o.centre, o.radius});
+  const bool avoid_failed = experiment_.law.failed_robots == LawParams::FailedRobots::Obstacle;
+  for (std::size_t id = 0; id < state_.agents.size(); ++id) {
+    const RobotState& a = state_.agents[id];
+    if (a.active) {
+      law_agents_.push_back({a.q, a.p});
+      law_ids_.push_back(static_cast<int>(id));
+    } else if (avoid_failed) {
+      // A failed robot is a circular obstacle of the footprint radius where it stands.
+      circles_.push_back({state_.robots[id].q, plant_->footprint_radius()});
+    }
+  }
+}
+
+void Simulation::step() {
+  const double dt = experiment_.sim.dt;
+  collect_law_inputs();
+  law_.compute(law_agents_, state_.centre, circles_, u_law_);
+
+  const std::size_t n = state_.robots.size();
+  state_.u.assign(n, Eigen::Vector2d::Zero());
+  for (std::size_t k = 0; k < law_ids_.size(); ++k) state_.u[law_ids_[k]] = u_law_[k];
+  commands_.assign(n, Command{});
+  for (std::size_t id = 0; id < n; ++id) {
+    commands_[id].u = state_.u[id];
+    if (reference_) {
+      commands_[id].has_reference = true;
+      commands_[id].q_d = state_.agents[id].q;
+      commands_[id].p_d = state_.agents[id].p;
+    }
+  }
+  plant_->advance(commands_, dt);
+  if (reference_) {
+    reference_commands_.assign(n, Command{});
+    for (std::size_t id = 0; id < n; ++id) reference_commands_[id].u = state_.u[id];
+    reference_->advance(reference_commands_, dt);
+  }
+
+  // Centre point, paper (10), with the same semi-implicit Euler step; the goal may move.
+  const Eigen::Vector2d a_c = centre_acceleration(state_.centre, state_.goal, experiment_.goal.velocity,
+                                                  experiment_.law.k_g1, experiment_.law.k_g2);
+  state_.centre.p_c += a_c * dt;
+  state_.centre.q_c += state_.centre.p_c * dt;
+
+  ++state_.step;
+  state_.t = static_cast<double>(state_.step) * dt;
+  state_.goal = experiment_.goal.position + experiment_.goal.velocity * state_.t;
+  apply_events();
+  sense();
+  check_finite();
+}
+
+void Simulation::check_finite() const {
+  for (std::size_t id = 0; id < state_.robots.size(); ++id) {
+    const RobotState& r = state_.robots[id];
+    if (!r.q.allFinite() || !r.p.allFinite() || !std::isfinite(r.theta)) {
+      std::ostringstream msg;
+      msg << "robot " << id << " has a non-finite state at t = " << state_.t << " s (step " << state_.step << ")";
+      throw RunError(msg.str());
+    }
+  }
+  if (!state_.centre.q_c.allFinite() || !state_.centre.p_c.allFinite()) {
+    throw RunError("the centre point has a non-finite state at t = " + std::to_string(state_.t) + " s");
+  }
+}
+
+Sample Simulation::sample() {
+  Sample s;
+  s.t = state_.t;
+  s.centre = state_.centre.q_c;
+  s.goal = state_.goal;
+
+  points_.clear();
+  for (const auto& r : state_.robots) {
+    if (r.active) points_.push_back(r.q);
+  }
+  s.active = static_cast<int>(points_.size());
+  const PolygonFit fit = fit_polygon(points_);
+  s.polygon_error = fit.error;
+  s.centroid = fit.centroid;
+  s.shape = formation_shape(points_);
+
+  points_.clear();
+  for (const auto& r : state_.robots) points_.push_back(r.q);
+  s.min_robot_distance = min_pair_distance(points_);
+
+  const double footprint = plant_->footprint_radius();
+  s.min_obstacle_clearance = std::numeric_limits<double>::infinity();
+  for (const auto& r : state_.robots) {
+    for (const auto& o : experiment_.obstacles) {
+      s.min_obstacle_clearance = std::min(s.min_obstacle_clearance, (r.q - o.centre).norm() - o.radius - footprint);
+    }
+  }
+
+  collect_law_inputs();
+  s.energy = law_.energy(law_agents_, state_.centre, circles_).H;
+
+  if (reference_) {
+    for (std::size_t id = 0; id < state_.robots.size(); ++id) {
+      s.tracking_error_max = std::max(s.tracking_error_max, (state_.robots[id].q - state_.agents[id].q).norm());
+    }
+  }
+  return s;
+}
+
+}  // namespace polyform
