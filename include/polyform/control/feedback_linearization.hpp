@@ -1,0 +1,57 @@
+#pragma once
+// Oriolo's dynamic feedback linearization of the unicycle x' = v cos th, y' = v sin th,
+// th' = omega: a compensator state xi with
+//   xi' = u1 cos th + u2 sin th,   v = xi,   omega = (u2 cos th - u1 sin th) / xi,
+// so that (x'', y'') = u. It is singular at xi = 0; how the start and the goal are handled is
+// described with DflParams and in docs/physics.md.
+#include <Eigen/Core>
+
+namespace polyform {
+
+struct DflParams {
+  /// m/s, width of the singular zone: 1/xi is replaced by xi / (xi^2 + xi_epsilon^2), and
+  /// for |xi| < xi_epsilon the compensator is pushed forward (see command()).
+  double xi_epsilon = 1.0;
+  /// m/s^2: inside the singular zone a command shorter than this means "stay": the robot
+  /// holds (xi decays to 0, omega = 0) until |u| exceeds 2 * a_stop.
+  double a_stop = 0.2;
+  double stop_time = 0.5;  ///< s, time constant of xi -> 0 while holding
+  double max_lead = 1.0;   ///< m/s, anti-windup: |xi - v_measured| never exceeds this
+};
+
+/// What the low-level layer is asked to produce.
+struct UnicycleCommand {
+  double v = 0.0;          ///< m/s, desired forward speed (= xi)
+  double omega = 0.0;      ///< rad/s, desired yaw rate
+  double v_dot = 0.0;      ///< m/s^2, xi'
+  double omega_dot = 0.0;  ///< rad/s^2, omega' with u held constant over the step
+  bool holding = false;    ///< true in the stop zone
+};
+
+class FeedbackLinearization {
+public:
+  explicit FeedbackLinearization(DflParams params = {}, double xi0 = 0.0);
+
+  /// The unicycle command for acceleration `u` (m/s^2) at heading `theta` (rad). Outside the
+  /// singular zone this is the exact law. Inside (|xi| < xi_epsilon):
+  ///   xi' = w |u| + (1 - w) u_par,  w = 1 - |xi| / xi_epsilon  (a robot at rest starts forward),
+  ///   omega = u_perp xi / (xi^2 + xi_epsilon^2)                (0 at xi = 0: no spin on the spot),
+  /// unless the stop zone holds it. Updates only the stop-zone flag.
+  UnicycleCommand command(const Eigen::Vector2d& u, double theta);
+
+  /// Integrates the compensator over `dt` with the rate the actuators achieved
+  /// (`xi_dot_achieved` = v_dot / saturation scale), then keeps xi within max_lead of the
+  /// measured speed `v_measured` (anti-windup).
+  void advance(double xi_dot_achieved, double v_measured, double dt);
+
+  [[nodiscard]] double xi() const { return xi_; }
+  [[nodiscard]] bool holding() const { return holding_; }
+  [[nodiscard]] const DflParams& params() const { return params_; }
+
+private:
+  DflParams params_;
+  double xi_ = 0.0;
+  bool holding_ = false;
+};
+
+}  // namespace polyform

@@ -1,0 +1,57 @@
+#pragma once
+// A Bullet dynamics world (double precision, z up): a ground plane, gravity, static cylinder
+// obstacles and a fixed step. Single-threaded and deterministic: stepSimulation(dt, 0), one
+// solver, no sleeping bodies, no random solver order.
+#include <memory>
+#include <vector>
+
+#include "polyform/experiment/experiment.hpp"
+
+class btBroadphaseInterface;
+class btCollisionDispatcher;
+class btCollisionShape;
+class btDefaultCollisionConfiguration;
+class btDiscreteDynamicsWorld;
+class btRigidBody;
+class btSequentialImpulseConstraintSolver;
+
+namespace polyform {
+
+class BulletWorld {
+public:
+  /// Uses rate_hz, gravity, ground_friction and solver_iterations of `spec`.
+  explicit BulletWorld(const PhysicsSpec& spec);
+  ~BulletWorld();
+  BulletWorld(const BulletWorld&) = delete;
+  BulletWorld& operator=(const BulletWorld&) = delete;
+
+  /// A static vertical cylinder standing on the ground, tagged as obstacle `index`.
+  void add_obstacle(const Obstacle& obstacle, int index);
+  /// One fixed step of 1 / rate_hz.
+  void step();
+
+  [[nodiscard]] double time_step() const { return time_step_; }
+  [[nodiscard]] double time() const { return static_cast<double>(steps_) * time_step_; }
+  [[nodiscard]] long steps() const { return steps_; }
+  [[nodiscard]] double ground_friction() const { return ground_friction_; }
+  [[nodiscard]] double gravity() const { return gravity_; }
+
+  [[nodiscard]] btDiscreteDynamicsWorld& dynamics() { return *world_; }
+  [[nodiscard]] const btDiscreteDynamicsWorld& dynamics() const { return *world_; }
+  [[nodiscard]] const btCollisionDispatcher& dispatcher() const { return *dispatcher_; }
+
+private:
+  double time_step_;
+  double ground_friction_;
+  double gravity_;
+  long steps_ = 0;
+  std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
+  std::unique_ptr<btDiscreteDynamicsWorld> world_;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+  std::vector<std::unique_ptr<btRigidBody>> static_bodies_;
+};
+
+}  // namespace polyform

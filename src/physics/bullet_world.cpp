@@ -1,0 +1,68 @@
+#include "polyform/physics/bullet_world.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "polyform/physics/body_tag.hpp"
+
+namespace polyform {
+namespace {
+
+std::unique_ptr<btRigidBody> make_static(btCollisionShape* shape, const btTransform& where, double friction,
+                                         BodyKind kind, int id) {
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
+  info.m_startWorldTransform = where;
+  info.m_friction = friction;
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setUserIndex(static_cast<int>(kind));
+  body->setUserIndex2(id);
+  return body;
+}
+
+}  // namespace
+
+BulletWorld::BulletWorld(const PhysicsSpec& spec)
+    : time_step_(1.0 / spec.rate_hz), ground_friction_(spec.ground_friction), gravity_(spec.gravity) {
+  if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz)) throw std::invalid_argument("physics rate must be > 0");
+  configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
+  dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
+  broadphase_ = std::make_unique<btDbvtBroadphase>();
+  solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
+  world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                     configuration_.get());
+  world_->setGravity(btVector3(0.0, 0.0, -spec.gravity));
+  auto& info = world_->getSolverInfo();
+  info.m_numIterations = spec.solver_iterations;
+  info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;  // deterministic constraint order
+
+  shapes_.push_back(std::make_unique<btStaticPlaneShape>(btVector3(0.0, 0.0, 1.0), 0.0));
+  btTransform at;
+  at.setIdentity();
+  static_bodies_.push_back(make_static(shapes_.back().get(), at, spec.ground_friction, BodyKind::Ground, 0));
+  world_->addRigidBody(static_bodies_.back().get());
+}
+
+BulletWorld::~BulletWorld() {
+  for (auto it = static_bodies_.rbegin(); it != static_bodies_.rend(); ++it) world_->removeRigidBody(it->get());
+}
+
+void BulletWorld::add_obstacle(const Obstacle& obstacle, int index) {
+  const double r = obstacle.radius;
+  const double half_h = 0.5 * obstacle.height;
+  shapes_.push_back(std::make_unique<btCylinderShapeZ>(btVector3(r, r, half_h)));
+  btTransform at;
+  at.setIdentity();
+  at.setOrigin(btVector3(obstacle.centre.x(), obstacle.centre.y(), half_h));
+  // Obstacles take the ground's friction coefficient.
+  static_bodies_.push_back(make_static(shapes_.back().get(), at, ground_friction_, BodyKind::Obstacle, index));
+  world_->addRigidBody(static_bodies_.back().get());
+}
+
+void BulletWorld::step() {
+  world_->stepSimulation(time_step_, 0, time_step_);
+  ++steps_;
+}
+
+}  // namespace polyform

@@ -1,0 +1,169 @@
+#include "polyform/physics/diff_drive_body.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "polyform/physics/body_tag.hpp"
+#include "polyform/physics/bullet_world.hpp"
+
+namespace polyform {
+namespace {
+
+btVector3 spin_axis(const btRigidBody& chassis) { return chassis.getWorldTransform().getBasis().getColumn(1); }
+
+void tag(btRigidBody& body, int id) {
+  body.setUserIndex(static_cast<int>(BodyKind::Robot));
+  body.setUserIndex2(id);
+  body.setActivationState(DISABLE_DEACTIVATION);
+}
+
+}  // namespace
+
+DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id, const Pose2& pose)
+    : world_(world) {
+  const auto props = mass_properties(model);
+  const double r = model.wheels.radius;
+  const double b = 0.5 * model.wheels.track_width;
+  const double z_c = chassis_com_height(model);
+  axle_to_com_ = model.chassis.offset;
+  axle_below_com_ = z_c - r;
+  brake_torque_ = model.motor.brake_torque;
+  // Stable for the lightest case (a wheel off the ground): one step removes half its spin.
+  brake_gain_ = 0.5 * props.wheel_spin_inertia / world.time_step();
+
+  const btQuaternion yaw(btVector3(0.0, 0.0, 1.0), pose.theta);
+  const btMatrix3x3 basis(yaw);
+  const btVector3 axle(pose.position.x(), pose.position.y(), r);  // axle midpoint, world frame
+
+  // Chassis: box centred on its centre of mass, plus the caster ball at its contact point.
+  const double l = model.chassis.length;
+  const double w = model.chassis.width;
+  const double h = model.chassis.height;
+  box_ = std::make_unique<btBoxShape>(btVector3(0.5 * l, 0.5 * w, 0.5 * h));
+  caster_ = std::make_unique<btSphereShape>(model.caster.radius);
+  chassis_shape_ = std::make_unique<btCompoundShape>(false, 2);
+  btTransform local;
+  local.setIdentity();
+  chassis_shape_->addChildShape(local, box_.get());
+  local.setOrigin(btVector3(model.caster.position - axle_to_com_, 0.0, model.caster.radius - z_c));
+  chassis_shape_->addChildShape(local, caster_.get());
+  // btCompoundShape::calculateLocalInertia uses the bounding box: the box's inertia by hand
+  // (the caster ball is massless).
+  const double m_c = model.chassis.mass;
+  const btVector3 chassis_inertia(m_c * (w * w + h * h) / 12.0, m_c * (l * l + h * h) / 12.0,
+                                  m_c * (l * l + w * w) / 12.0);
+  btTransform chassis_at(basis, axle + basis * btVector3(axle_to_com_, 0.0, axle_below_com_));
+  btRigidBody::btRigidBodyConstructionInfo chassis_info(m_c, nullptr, chassis_shape_.get(), chassis_inertia);
+  chassis_info.m_startWorldTransform = chassis_at;
+  chassis_info.m_friction = model.chassis.friction;
+  chassis_ = std::make_unique<btRigidBody>(chassis_info);
+  tag(*chassis_, id);
+
+  // Wheels: sphere contact (a single contact point under the axle), cylinder inertia with the
+  // spin axis along the body's y.
+  wheel_shape_ = std::make_unique<btSphereShape>(r);
+  const btVector3 wheel_inertia(props.wheel_tilt_inertia, props.wheel_spin_inertia, props.wheel_tilt_inertia);
+  auto make_wheel = [&](double side) {
+    btRigidBody::btRigidBodyConstructionInfo info(model.wheels.mass, nullptr, wheel_shape_.get(), wheel_inertia);
+    info.m_startWorldTransform = btTransform(basis, axle + basis * btVector3(0.0, side * b, 0.0));
+    info.m_friction = model.wheels.friction;
+    auto body = std::make_unique<btRigidBody>(info);
+    tag(*body, id);
+    return body;
+  };
+  wheel_left_ = make_wheel(1.0);
+  wheel_right_ = make_wheel(-1.0);
+
+  const btVector3 y_axis(0.0, 1.0, 0.0);
+  auto make_hinge = [&](btRigidBody& wheel, double side) {
+    const btVector3 pivot_in_chassis(-axle_to_com_, side * b, -axle_below_com_);
+    return std::make_unique<btHingeConstraint>(*chassis_, wheel, pivot_in_chassis, btVector3(0.0, 0.0, 0.0), y_axis,
+                                               y_axis);
+  };
+  hinge_left_ = make_hinge(*wheel_left_, 1.0);
+  hinge_right_ = make_hinge(*wheel_right_, -1.0);
+
+  auto& dyn = world_.dynamics();
+  dyn.addRigidBody(chassis_.get());
+  dyn.addRigidBody(wheel_left_.get());
+  dyn.addRigidBody(wheel_right_.get());
+  dyn.addConstraint(hinge_left_.get(), true);  // no collisions between a wheel and its chassis
+  dyn.addConstraint(hinge_right_.get(), true);
+}
+
+DiffDriveBody::~DiffDriveBody() {
+  auto& dyn = world_.dynamics();
+  dyn.removeConstraint(hinge_right_.get());
+  dyn.removeConstraint(hinge_left_.get());
+  dyn.removeRigidBody(wheel_right_.get());
+  dyn.removeRigidBody(wheel_left_.get());
+  dyn.removeRigidBody(chassis_.get());
+}
+
+void DiffDriveBody::set_wheel_torques(double left, double right) {
+  if (braking_) return;
+  tau_left_ = left;
+  tau_right_ = right;
+}
+
+void DiffDriveBody::engage_brake() {
+  braking_ = true;
+  tau_left_ = 0.0;
+  tau_right_ = 0.0;
+}
+
+void DiffDriveBody::apply_torques(double dt) {
+  const btVector3 axis = spin_axis(*chassis_);
+  double left = tau_left_;
+  double right = tau_right_;
+  if (braking_) {
+    // A saturated viscous brake on each wheel's spin relative to the chassis.
+    const btVector3& w_c = chassis_->getAngularVelocity();
+    const double rel_l = (wheel_left_->getAngularVelocity() - w_c).dot(axis);
+    const double rel_r = (wheel_right_->getAngularVelocity() - w_c).dot(axis);
+    left = std::clamp(-brake_gain_ * rel_l, -brake_torque_, brake_torque_);
+    right = std::clamp(-brake_gain_ * rel_r, -brake_torque_, brake_torque_);
+    tau_left_ = left;
+    tau_right_ = right;
+  }
+  wheel_left_->applyTorqueImpulse(axis * (left * dt));
+  wheel_right_->applyTorqueImpulse(axis * (right * dt));
+  chassis_->applyTorqueImpulse(axis * (-(left + right) * dt));
+}
+
+DiffDriveState DiffDriveBody::state() const {
+  const btTransform& t = chassis_->getWorldTransform();
+  const btMatrix3x3& basis = t.getBasis();
+  const btVector3 to_axle = basis * btVector3(-axle_to_com_, 0.0, -axle_below_com_);
+  const btVector3 axle = t.getOrigin() + to_axle;
+  const btVector3& w = chassis_->getAngularVelocity();
+  const btVector3 axle_velocity = chassis_->getLinearVelocity() + w.cross(to_axle);
+  const btVector3 forward = basis.getColumn(0);
+  DiffDriveState s;
+  s.q = {axle.x(), axle.y()};
+  s.p = {axle_velocity.x(), axle_velocity.y()};
+  s.theta = std::atan2(forward.y(), forward.x());
+  const Eigen::Vector2d heading(std::cos(s.theta), std::sin(s.theta));
+  s.v = s.p.dot(heading);
+  s.omega = w.z();
+  const btVector3 axis = basis.getColumn(1);
+  s.wheel_left = (wheel_left_->getAngularVelocity() - w).dot(axis);
+  s.wheel_right = (wheel_right_->getAngularVelocity() - w).dot(axis);
+  return s;
+}
+
+double DiffDriveBody::joint_error() const {
+  double worst = 0.0;
+  for (const auto* hinge : {hinge_left_.get(), hinge_right_.get()}) {
+    const btVector3 in_a = hinge->getRigidBodyA().getWorldTransform() * hinge->getAFrame().getOrigin();
+    const btVector3 in_b = hinge->getRigidBodyB().getWorldTransform() * hinge->getBFrame().getOrigin();
+    worst = std::max(worst, static_cast<double>((in_a - in_b).length()));
+  }
+  return worst;
+}
+
+double DiffDriveBody::chassis_height() const { return chassis_->getWorldTransform().getOrigin().z(); }
+
+}  // namespace polyform

@@ -1,0 +1,190 @@
+#include "polyform/physics/robot_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "polyform/experiment/json_reader.hpp"
+
+#ifndef POLYFORM_ASSET_DIR
+#error "POLYFORM_ASSET_DIR must be defined by the build"
+#endif
+
+namespace polyform {
+namespace {
+
+void check(bool ok, const JsonObject& where, std::string_view key, const std::string& message) {
+  if (!ok) throw where.error(key, message);
+}
+
+void check(bool ok, const std::string& path, const std::string& message, const std::string& file) {
+  if (!ok) throw ConfigError(path, message, file);
+}
+
+}  // namespace
+
+std::string robot_model_path(const std::string& name) {
+  return std::string(POLYFORM_ASSET_DIR) + "/robots/" + name + ".json";
+}
+
+RobotModel load_robot_model(const std::string& path) { return parse_robot_model(read_json_file(path), path); }
+
+RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file) {
+  RobotModel m;
+  const auto pos = Range::positive();
+  const auto nonneg = Range::non_negative();
+  JsonObject root(j, "", file);
+  m.name = root.string("name", m.name);
+  m.description = root.string("description", m.description);
+
+  auto ch = root.object("chassis");
+  m.chassis.length = ch.number("length", m.chassis.length, pos, "m");
+  m.chassis.width = ch.number("width", m.chassis.width, pos, "m");
+  m.chassis.height = ch.number("height", m.chassis.height, pos, "m");
+  m.chassis.mass = ch.number("mass", m.chassis.mass, pos, "kg");
+  m.chassis.offset = ch.number("offset", m.chassis.offset, {}, "m");
+  m.chassis.ground_clearance = ch.number("ground_clearance", m.chassis.ground_clearance, pos, "m");
+  m.chassis.friction = ch.number("friction", m.chassis.friction, nonneg);
+  ch.finish();
+
+  auto wh = root.object("wheels");
+  m.wheels.radius = wh.number("radius", m.wheels.radius, pos, "m");
+  m.wheels.width = wh.number("width", m.wheels.width, pos, "m");
+  m.wheels.mass = wh.number("mass", m.wheels.mass, pos, "kg");
+  m.wheels.track_width = wh.number("track_width", m.wheels.track_width, pos, "m");
+  m.wheels.friction = wh.number("friction", m.wheels.friction, pos);
+  check(m.wheels.track_width > m.wheels.width, wh, "track_width", "must exceed the wheel width");
+  wh.finish();
+
+  auto ca = root.object("caster");
+  m.caster.position = ca.number("position", m.caster.position, pos, "m");
+  m.caster.radius = ca.number("radius", m.caster.radius, pos, "m");
+  ca.finish();
+
+  auto mo = root.object("motor");
+  m.motor.torque_limit = mo.number("torque_limit", m.motor.torque_limit, pos, "N m");
+  m.motor.brake_torque = mo.number("brake_torque", m.motor.brake_torque, nonneg, "N m");
+  mo.finish();
+
+  auto co = root.object("controller");
+  m.controller.k_v = co.number("k_v", m.controller.k_v, pos, "1/s");
+  m.controller.k_omega = co.number("k_omega", m.controller.k_omega, pos, "1/s");
+  m.controller.xi_epsilon = co.number("xi_epsilon", m.controller.xi_epsilon, pos, "m/s");
+  m.controller.stop_acceleration = co.number("stop_acceleration", m.controller.stop_acceleration, nonneg, "m/s^2");
+  m.controller.stop_time = co.number("stop_time", m.controller.stop_time, pos, "s");
+  m.controller.max_lead = co.number("max_lead", m.controller.max_lead, pos, "m/s");
+  m.controller.acceleration_margin =
+      co.number("acceleration_margin", m.controller.acceleration_margin, {0.0, 1.0, true, false});
+  co.finish();
+  root.finish();
+
+  // Geometry that Bullet would accept but that is not a robot.
+  const double front = m.chassis.offset + 0.5 * m.chassis.length;
+  const double rear = m.chassis.offset - 0.5 * m.chassis.length;
+  check(m.caster.position > m.chassis.offset && m.caster.position < front, "/caster/position",
+        "the caster must sit under the chassis, ahead of its centre of mass (between chassis.offset and its front)",
+        file);
+  check(rear < 0.0, "/chassis/offset", "the axle must lie under the chassis (offset < length / 2)", file);
+  check(m.caster.radius < m.chassis.ground_clearance + m.chassis.height, "/caster/radius",
+        "the caster ball must fit under the chassis top", file);
+  check(2.0 * m.caster.radius >= m.chassis.ground_clearance, "/caster/radius",
+        "the caster ball must reach the chassis underside (2 radius >= chassis.ground_clearance)", file);
+  check(m.wheels.radius > m.chassis.ground_clearance, "/wheels/radius",
+        "the axle (at wheel radius) must be above the chassis underside", file);
+  return m;
+}
+
+nlohmann::json to_json(const RobotModel& m) {
+  nlohmann::json j;
+  j["name"] = m.name;
+  j["description"] = m.description;
+  j["chassis"] = {{"length", m.chassis.length},
+                  {"width", m.chassis.width},
+                  {"height", m.chassis.height},
+                  {"mass", m.chassis.mass},
+                  {"offset", m.chassis.offset},
+                  {"ground_clearance", m.chassis.ground_clearance},
+                  {"friction", m.chassis.friction}};
+  j["wheels"] = {{"radius", m.wheels.radius},
+                 {"width", m.wheels.width},
+                 {"mass", m.wheels.mass},
+                 {"track_width", m.wheels.track_width},
+                 {"friction", m.wheels.friction}};
+  j["caster"] = {{"position", m.caster.position}, {"radius", m.caster.radius}};
+  j["motor"] = {{"torque_limit", m.motor.torque_limit}, {"brake_torque", m.motor.brake_torque}};
+  j["controller"] = {{"k_v", m.controller.k_v},
+                     {"k_omega", m.controller.k_omega},
+                     {"xi_epsilon", m.controller.xi_epsilon},
+                     {"stop_acceleration", m.controller.stop_acceleration},
+                     {"stop_time", m.controller.stop_time},
+                     {"max_lead", m.controller.max_lead},
+                     {"acceleration_margin", m.controller.acceleration_margin}};
+  return j;
+}
+
+double chassis_com_height(const RobotModel& m) { return m.chassis.ground_clearance + 0.5 * m.chassis.height; }
+
+MassProperties mass_properties(const RobotModel& m) {
+  MassProperties p;
+  const double m_c = m.chassis.mass;
+  const double m_w = m.wheels.mass;
+  const double r = m.wheels.radius;
+  const double b = 0.5 * m.wheels.track_width;
+  p.mass = m_c + 2.0 * m_w;
+  p.com_ahead = m_c * m.chassis.offset / p.mass;
+  p.com_height = (m_c * chassis_com_height(m) + 2.0 * m_w * r) / p.mass;
+  p.wheel_spin_inertia = 0.5 * m_w * r * r;
+  p.wheel_tilt_inertia = m_w * (3.0 * r * r + m.wheels.width * m.wheels.width) / 12.0;
+  const double l = m.chassis.length;
+  const double w = m.chassis.width;
+  const double chassis_yaw = m_c * (l * l + w * w) / 12.0 + m_c * m.chassis.offset * m.chassis.offset;
+  p.yaw_inertia = chassis_yaw + 2.0 * (p.wheel_tilt_inertia + m_w * b * b);
+  return p;
+}
+
+DriveModel drive_model(const RobotModel& m) {
+  const auto p = mass_properties(m);
+  DriveModel d;
+  d.r = m.wheels.radius;
+  d.b = 0.5 * m.wheels.track_width;
+  d.M_e = p.mass + 2.0 * p.wheel_spin_inertia / (d.r * d.r);
+  d.J_e = p.yaw_inertia + 2.0 * p.wheel_spin_inertia * d.b * d.b / (d.r * d.r);
+  d.m_d = m.chassis.mass * m.chassis.offset;
+  d.tau_max = m.motor.torque_limit;
+  return d;
+}
+
+TractionModel traction_model(const RobotModel& m, double ground_friction, double gravity) {
+  const auto p = mass_properties(m);
+  TractionModel t;
+  t.mu = m.wheels.friction * ground_friction;  // Bullet's default combination is the product
+  t.g = gravity;
+  t.h = p.com_height;
+  t.d = p.com_ahead;
+  t.c = m.caster.position;
+  t.b = 0.5 * m.wheels.track_width;
+  return t;
+}
+
+DflParams dfl_params(const RobotModel& m) {
+  DflParams d;
+  d.xi_epsilon = m.controller.xi_epsilon;
+  d.a_stop = m.controller.stop_acceleration;
+  d.stop_time = m.controller.stop_time;
+  d.max_lead = m.controller.max_lead;
+  return d;
+}
+
+SpeedLoopGains speed_loop_gains(const RobotModel& m) { return {m.controller.k_v, m.controller.k_omega}; }
+
+double footprint_radius(const RobotModel& m) {
+  const double half_w = 0.5 * m.chassis.width;
+  const double front = m.chassis.offset + 0.5 * m.chassis.length;
+  const double rear = m.chassis.offset - 0.5 * m.chassis.length;
+  const double chassis = std::max(std::hypot(front, half_w), std::hypot(rear, half_w));
+  // Wheel collision shapes are spheres of the wheel radius about the wheel centres.
+  const double wheel = 0.5 * m.wheels.track_width + m.wheels.radius;
+  const double caster = m.caster.position + m.caster.radius;
+  return std::max({chassis, wheel, caster});
+}
+
+}  // namespace polyform

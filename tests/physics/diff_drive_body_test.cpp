@@ -1,0 +1,220 @@
+// Actuation and contacts of a Bullet differential-drive robot, against the model it is built from.
+#include "polyform/physics/diff_drive_body.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "polyform/physics/bullet_world.hpp"
+#include "polyform/physics/contact_tracker.hpp"
+
+namespace polyform {
+namespace {
+
+RobotModel model() { return load_robot_model(robot_model_path("diff_drive")); }
+
+Pose2 pose(double x, double y, double theta) {
+  Pose2 p;
+  p.position = {x, y};
+  p.theta = theta;
+  return p;
+}
+
+// Runs `seconds` of physics with the torques held.
+void run(BulletWorld& world, std::vector<DiffDriveBody*> bodies, double seconds, ContactTracker* tracker = nullptr) {
+  const int n = static_cast<int>(std::lround(seconds / world.time_step()));
+  for (int k = 0; k < n; ++k) {
+    for (auto* b : bodies) b->apply_torques(world.time_step());
+    world.step();
+    if (tracker != nullptr) tracker->update(world.dispatcher(), world.time());
+  }
+}
+
+TEST(DiffDriveBody, StartsAtRestWhereItWasPut) {
+  BulletWorld world(PhysicsSpec{});
+  DiffDriveBody body(world, model(), 0, pose(3.0, -2.0, 0.7));
+  auto s = body.state();
+  EXPECT_NEAR(s.q.x(), 3.0, 1e-12);
+  EXPECT_NEAR(s.q.y(), -2.0, 1e-12);
+  EXPECT_NEAR(s.theta, 0.7, 1e-12);
+  run(world, {&body}, 1.0);
+  s = body.state();
+  // Settling into the contacts moves it by well under a millimetre.
+  EXPECT_NEAR(s.q.x(), 3.0, 1e-3);
+  EXPECT_NEAR(s.q.y(), -2.0, 1e-3);
+  EXPECT_NEAR(s.theta, 0.7, 1e-4);
+  EXPECT_LT(s.p.norm(), 1e-3);
+}
+
+// Equal torques tau on both wheels: the model (drive_model) predicts
+//   a = 2 tau / (r M_e)  (omega = 0, so no coupling terms).
+// Tolerance: the only modelling differences are the wheels' penetration into the ground
+// (rolling radius r - delta, delta below 1 mm as asserted here) and solver residuals; the
+// acceleration scales as 1/r to first order, so 2 delta / r < 0.6 % bounds it; we allow 0.6 %.
+TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRate) {
+  const auto m = model();
+  const auto d = drive_model(m);
+  BulletWorld world(PhysicsSpec{});
+  DiffDriveBody body(world, m, 0, pose(0.0, 0.0, 0.0));
+  run(world, {&body}, 0.5);  // settle
+  const double tau = 150.0;
+  body.set_wheel_torques(tau, tau);
+  const auto s0 = body.state();
+  const double t = 3.0;
+  run(world, {&body}, t);
+  const auto s1 = body.state();
+  const double predicted = 2.0 * tau / (d.r * d.M_e);  // 2.381 m/s^2
+  const double measured = (s1.v - s0.v) / t;
+  EXPECT_NEAR(measured / predicted, 1.0, 0.006) << "measured " << measured << " predicted " << predicted;
+  // Rolling without slip: wheel spin r * phi' equals v to 0.5 %.
+  EXPECT_NEAR(d.r * s1.wheel_left / s1.v, 1.0, 0.005);
+  EXPECT_NEAR(d.r * s1.wheel_right / s1.v, 1.0, 0.005);
+  // Straight: no heading drift, no sideways motion (the prototype saw 0.03 deg over 10 s).
+  EXPECT_LT(std::abs(s1.theta), 1e-3);
+  EXPECT_LT(std::abs(s1.q.y()), 0.01);
+  EXPECT_LT(body.joint_error(), 2e-3);
+  RecordProperty("accel_ratio", std::to_string(measured / predicted));
+  std::printf("straight: predicted %.5f m/s^2, measured %.5f (ratio %.5f), heading %.2e rad, y %.2e m, joint %.2e m\n",
+              predicted, measured, measured / predicted, s1.theta, s1.q.y(), body.joint_error());
+}
+
+TEST(DiffDriveBody, NoHeadingDriftAtSpeed) {
+  BulletWorld world(PhysicsSpec{});
+  DiffDriveBody body(world, model(), 0, pose(0.0, 0.0, 0.5));
+  body.set_wheel_torques(250.0, 250.0);
+  run(world, {&body}, 4.0);  // to about 15.9 m/s
+  body.set_wheel_torques(0.0, 0.0);
+  run(world, {&body}, 4.0);  // coast
+  const auto s = body.state();
+  EXPECT_GT(s.v, 13.0);
+  EXPECT_LT(std::abs(s.theta - 0.5), 2e-3) << s.theta;
+  // Distance off the straight line through the start along heading 0.5.
+  const double off = -std::sin(0.5) * s.q.x() + std::cos(0.5) * s.q.y();
+  EXPECT_LT(std::abs(off), 0.05);
+  EXPECT_LT(body.joint_error(), 2e-3);
+  std::printf("coasting at %.2f m/s after %.1f m: heading drift %.2e rad, off-line %.3e m, joint %.2e m\n", s.v,
+              s.q.norm(), s.theta - 0.5, off, body.joint_error());
+}
+
+// Opposite torques +-T: at v = 0 the model gives J_e omega' = 2 b T / r. With the centre of
+// mass d ahead of the axle the coupled model also pushes the axle forward, M_e v' = m_d omega^2
+// (the prototype's "a spin is not a spin"), and slows the spin by m_d v omega / J_e.
+// Measured: omega follows the uncoupled J_e omega' = 2bT/r to 1e-4 (the coupling would slow it
+// by 1.3 % at 1 s; Bullet lets the axle creep sideways at about 2 cm/s instead of providing the
+// full lateral force), and the forward drift matches the coupled model to 3 %. Asserted:
+// omega within 0.5 % of the uncoupled value (half the coupling effect), the drift within 10 %
+// of the coupled model's and under 0.1 m while the robot turns more than 0.6 rad.
+TEST(DiffDriveBody, OppositeTorquesSpinInPlaceAsTheModelPredicts) {
+  const auto m = model();
+  const auto d = drive_model(m);
+  BulletWorld world(PhysicsSpec{});
+  DiffDriveBody body(world, m, 0, pose(0.0, 0.0, 0.0));
+  run(world, {&body}, 0.5);
+  const double T = 60.0;
+  body.set_wheel_torques(-T, T);
+  const auto s0 = body.state();
+  double v = 0.0;
+  double omega = 0.0;
+  double yaw = 0.0;
+  Eigen::Vector2d drift = Eigen::Vector2d::Zero();
+  const double h = world.time_step();
+  for (int k = 0; k < 240; ++k) {  // 1 s
+    body.apply_torques(h);
+    world.step();
+    const double v_dot = d.m_d * omega * omega / d.M_e;
+    const double omega_dot = (2.0 * d.b * T / d.r - d.m_d * v * omega) / d.J_e;
+    v += v_dot * h;
+    omega += omega_dot * h;
+    yaw += omega * h;
+    drift += v * h * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+  }
+  const auto s1 = body.state();
+  const double uncoupled = 2.0 * d.b * T / (d.r * d.J_e);
+  EXPECT_NEAR(s1.omega / uncoupled, 1.0, 0.005) << s1.omega << " vs " << uncoupled;
+  EXPECT_GT(s1.theta - s0.theta, 0.6);
+  const double moved = (s1.q - s0.q).norm();
+  EXPECT_NEAR(moved / drift.norm(), 1.0, 0.1) << moved << " vs " << drift.norm();
+  EXPECT_LT(moved, 0.1);
+  EXPECT_GT(s1.v, 0.0);  // forward, as the centrifugal term says
+  std::printf("spin: omega %.5f rad/s (uncoupled %.5f, coupled %.5f), axle moved %.4f m (coupled model %.4f)\n",
+              s1.omega, uncoupled, omega, moved, drift.norm());
+}
+
+TEST(DiffDriveBody, BrakeStopsAndHoldsARobot) {
+  BulletWorld world(PhysicsSpec{});
+  DiffDriveBody body(world, model(), 0, pose(0.0, 0.0, 0.0));
+  body.set_wheel_torques(200.0, 200.0);
+  run(world, {&body}, 3.0);
+  EXPECT_GT(body.state().v, 9.0);
+  body.engage_brake();
+  body.set_wheel_torques(300.0, 300.0);  // ignored once braking
+  run(world, {&body}, 6.0);
+  const auto s = body.state();
+  EXPECT_LT(std::abs(s.v), 0.01);
+  const auto x = s.q.x();
+  run(world, {&body}, 2.0);
+  EXPECT_NEAR(body.state().q.x(), x, 1e-3);
+  EXPECT_LE(std::abs(body.torque_left()), model().motor.brake_torque);
+}
+
+TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherMakeOneContact) {
+  BulletWorld world(PhysicsSpec{});
+  ContactTracker tracker;
+  DiffDriveBody a(world, model(), 0, pose(-4.0, 0.0, 0.0));
+  DiffDriveBody b(world, model(), 1, pose(4.0, 0.0, std::numbers::pi));
+  DiffDriveBody lone(world, model(), 2, pose(0.0, 30.0, 0.0));  // drives alone: only ground contact
+  a.set_wheel_torques(100.0, 100.0);
+  b.set_wheel_torques(100.0, 100.0);
+  lone.set_wheel_torques(100.0, 100.0);
+  run(world, {&a, &b, &lone}, 0.5, &tracker);
+  std::vector<ContactOnset> out;
+  tracker.drain(out);
+  EXPECT_TRUE(out.empty());
+  run(world, {&a, &b, &lone}, 2.5, &tracker);
+  tracker.drain(out);
+  // Measured: the first impact at 1.85 s, then the chassis bounce apart on their hinged wheels and
+  // the motors, still pushing, make a second impact at 2.25 s. A contact that chattered every
+  // physics step would give hundreds.
+  ASSERT_GE(out.size(), 1u);
+  EXPECT_LE(out.size(), 3u);
+  for (const auto& c : out) {
+    EXPECT_EQ(c.robot, 0);
+    EXPECT_TRUE(c.with_robot);
+    EXPECT_EQ(c.other, 1);
+  }
+  // Both noses start 4 - 1.3 = 2.7 m from x = 0; at a = 2 tau/(r M_e) = 1.587 m/s^2 they meet
+  // at sqrt(2 * 2.7 / 1.587) = 1.84 s.
+  EXPECT_NEAR(out[0].time, 1.84, 0.05);
+  EXPECT_EQ(world.steps(), 720);
+}
+
+TEST(ContactTracker, RobotDrivenAtAnObstacleRecordsItsIndex) {
+  BulletWorld world(PhysicsSpec{});
+  Obstacle far;
+  far.centre = {100.0, 100.0};
+  Obstacle wall;
+  wall.centre = {10.0, 0.0};
+  wall.radius = 3.0;
+  world.add_obstacle(far, 0);
+  world.add_obstacle(wall, 1);
+  ContactTracker tracker;
+  DiffDriveBody a(world, model(), 4, pose(0.0, 0.0, 0.0));
+  a.set_wheel_torques(100.0, 100.0);
+  run(world, {&a}, 4.0, &tracker);
+  std::vector<ContactOnset> out;
+  tracker.drain(out);
+  // Measured: impact at 2.68 s, a bounce, a second impact at 3.05 s.
+  ASSERT_GE(out.size(), 1u);
+  EXPECT_LE(out.size(), 3u);
+  for (const auto& c : out) {
+    EXPECT_EQ(c.robot, 4);
+    EXPECT_FALSE(c.with_robot);
+    EXPECT_EQ(c.other, 1);
+  }
+  // Nose at 1.3 m, obstacle face at 7 m: 5.7 m at 1.587 m/s^2 takes 2.68 s.
+  EXPECT_NEAR(out[0].time, 2.68, 0.05);
+}
+
+}  // namespace
+}  // namespace polyform

@@ -1,0 +1,115 @@
+#include "polyform/physics/robot_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "polyform/experiment/config_error.hpp"
+
+namespace polyform {
+namespace {
+
+nlohmann::json asset() { return to_json(load_robot_model(robot_model_path("diff_drive"))); }
+
+// Expects parse_robot_model(j) to throw a ConfigError at `path` whose text names the file.
+void expect_error(const nlohmann::json& j, const std::string& path, const std::string& words) {
+  try {
+    (void)parse_robot_model(j, "robot.json");
+    FAIL() << "no error for " << path;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), path) << e.what();
+    EXPECT_EQ(e.file(), "robot.json");
+    EXPECT_NE(std::string(e.what()).find("robot.json: " + path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotModel, AssetFileLoadsWithItsValues) {
+  const auto path = robot_model_path("diff_drive");
+  EXPECT_TRUE(std::filesystem::exists(path)) << path;
+  EXPECT_EQ(path, std::string(POLYFORM_SOURCE_DIR) + "/assets/robots/diff_drive.json");
+  const auto m = load_robot_model(path);
+  EXPECT_EQ(m.name, "diff_drive");
+  EXPECT_DOUBLE_EQ(m.chassis.mass, 300.0);
+  EXPECT_DOUBLE_EQ(m.wheels.radius, 0.35);
+  EXPECT_DOUBLE_EQ(m.wheels.track_width, 1.3);
+  EXPECT_DOUBLE_EQ(m.caster.position, 1.1);
+  EXPECT_DOUBLE_EQ(m.motor.torque_limit, 350.0);
+}
+
+TEST(RobotModel, ToJsonRoundTrips) {
+  auto j = asset();
+  j["wheels"]["radius"] = 0.4;
+  j["controller"]["k_v"] = 5.5;
+  const auto m = parse_robot_model(j, "x.json");
+  EXPECT_DOUBLE_EQ(m.wheels.radius, 0.4);
+  EXPECT_DOUBLE_EQ(m.controller.k_v, 5.5);
+  EXPECT_EQ(to_json(m), j);
+}
+
+TEST(RobotModel, UnknownKeyNamesItsPath) {
+  auto j = asset();
+  j["wheels"]["radiuss"] = 0.3;
+  expect_error(j, "/wheels/radiuss", "unknown key");
+  auto k = asset();
+  k["turbo"] = true;
+  expect_error(k, "/turbo", "unknown key");
+}
+
+TEST(RobotModel, WrongTypeNamesItsPath) {
+  auto j = asset();
+  j["motor"]["torque_limit"] = "lots";
+  expect_error(j, "/motor/torque_limit", "expected a number");
+  auto k = asset();
+  k["chassis"] = 3;
+  expect_error(k, "/chassis", "expected an object");
+}
+
+TEST(RobotModel, OutOfRangeNamesItsPath) {
+  auto j = asset();
+  j["chassis"]["mass"] = -1.0;
+  expect_error(j, "/chassis/mass", "> 0");
+  auto k = asset();
+  k["controller"]["acceleration_margin"] = 1.5;
+  expect_error(k, "/controller/acceleration_margin", "(0, 1]");
+}
+
+TEST(RobotModel, InconsistentGeometryNamesItsPath) {
+  auto j = asset();
+  j["caster"]["position"] = 0.2;  // behind the chassis centre of mass (0.3): yaw-unstable
+  expect_error(j, "/caster/position", "ahead of its centre of mass");
+  auto k = asset();
+  k["wheels"]["radius"] = 0.1;  // axle below the chassis underside
+  expect_error(k, "/wheels/radius", "underside");
+}
+
+TEST(RobotModel, MissingAndMalformedFilesAreConfigErrors) {
+  EXPECT_THROW((void)load_robot_model("/nonexistent/robot.json"), ConfigError);
+  const auto path = std::filesystem::temp_directory_path() / "polyform_bad_robot.json";
+  std::ofstream(path) << "{ \"chassis\": { \"mass\": 3,, } }";
+  try {
+    (void)load_robot_model(path.string());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), path.string());
+    EXPECT_NE(std::string(e.what()).find("line 1"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(RobotModel, DerivedQuantitiesByHand) {
+  const auto m = load_robot_model(robot_model_path("diff_drive"));
+  const auto d = drive_model(m);
+  // M = 300 + 2*20 = 340; I_w = 20 * 0.35^2 / 2 = 1.225; M_e = 340 + 2*1.225/0.1225 = 360.
+  EXPECT_NEAR(d.M_e, 360.0, 1e-9);
+  EXPECT_NEAR(d.m_d, 90.0, 1e-9);
+  // J = 300 (4 + 1)/12 + 300*0.09 + 2 (20 (3*0.1225 + 0.04)/12 + 20*0.4225) = 170.258333;
+  // J_e = J + 2*1.225*0.4225/0.1225 = 178.708333.
+  EXPECT_NEAR(d.J_e, 178.708333, 1e-5);
+  // Footprint: chassis front corner (1.3, 0.5).
+  EXPECT_NEAR(footprint_radius(m), std::hypot(1.3, 0.5), 1e-12);
+}
+
+}  // namespace
+}  // namespace polyform
