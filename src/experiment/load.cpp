@@ -316,7 +316,7 @@ Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
   }
   std::stable_sort(e.events.begin(), e.events.end(), [](const Event& a, const Event& b) { return a.time < b.time; });
 
-  e.robots.initial_poses = place_robots(e.robots, e.goal, e.obstacles);
+  e.robots.initial_poses = place_robots(e.robots, e.goal, e.obstacles, file);
   for (auto& ev : e.events) {
     if (ev.kind == Event::Kind::Join && !std::isfinite(ev.pose.theta)) {
       const Eigen::Vector2d to_goal = e.goal.position - ev.pose.position;

@@ -22,7 +22,8 @@ bool clear_of_obstacles(const Eigen::Vector2d& x, const std::vector<Obstacle>& o
 
 }  // namespace
 
-std::vector<Pose2> place_robots(const RobotsSpec& robots, const GoalSpec& goal, const std::vector<Obstacle>& obstacles) {
+std::vector<Pose2> place_robots(const RobotsSpec& robots, const GoalSpec& goal, const std::vector<Obstacle>& obstacles,
+                                const std::string& file) {
   const Placement& pl = robots.placement;
   std::vector<Pose2> poses;
   std::mt19937_64 rng(pl.seed);
@@ -34,7 +35,8 @@ std::vector<Pose2> place_robots(const RobotsSpec& robots, const GoalSpec& goal, 
       throw ConfigError("/robots/placement",
                         "cannot place " + std::to_string(robots.count) + " robots at least " +
                             std::to_string(robots.min_spacing) + " m apart in the box centre +- half_extent (and " +
-                            "outside the obstacles); enlarge half_extent or reduce robots.min_spacing");
+                            "outside the obstacles); enlarge half_extent or reduce robots.min_spacing",
+                        file);
     }
     const Eigen::Vector2d x(pl.centre.x() + (2.0 * uniform01(rng) - 1.0) * pl.half_extent.x(),
                             pl.centre.y() + (2.0 * uniform01(rng) - 1.0) * pl.half_extent.y());

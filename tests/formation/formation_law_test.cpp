@@ -1,0 +1,176 @@
+#include "polyform/formation/formation_law.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "polyform/formation/sigma.hpp"
+
+namespace polyform {
+namespace {
+
+std::vector<Agent> random_agents(int n, double spread, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> pos(-spread, spread);
+  std::uniform_real_distribution<double> vel(-2.0, 2.0);
+  std::vector<Agent> a(static_cast<std::size_t>(n));
+  for (auto& x : a) {
+    x.q = {pos(rng), pos(rng)};
+    x.p = {vel(rng), vel(rng)};
+  }
+  return a;
+}
+
+// Gradient of `f(agents)` with respect to agent i's position, by central differences.
+template <class F>
+Eigen::Vector2d numeric_gradient(std::vector<Agent> agents, std::size_t i, F f) {
+  const double h = 1e-6;
+  Eigen::Vector2d g;
+  for (int k = 0; k < 2; ++k) {
+    const double q0 = agents[i].q[k];
+    agents[i].q[k] = q0 + h;
+    const double up = f(agents);
+    agents[i].q[k] = q0 - h;
+    const double down = f(agents);
+    agents[i].q[k] = q0;
+    g[k] = (up - down) / (2 * h);
+  }
+  return g;
+}
+
+TEST(FormationLaw, UAlphaIsMinusKf1GradVAlpha) {
+  for (double h : {0.2, 0.9}) {
+    LawParams p;
+    p.h_alpha = h;
+    FormationLaw law(p);
+    auto agents = random_agents(12, 30.0, 7);
+    for (auto& a : agents) a.p.setZero();  // consensus term off: u_alpha is the gradient part
+    FormationTerms terms;
+    law.compute_terms(agents, CentreState{}, {}, terms);
+    FormationLaw probe(p);
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const Eigen::Vector2d grad =
+          numeric_gradient(agents, i, [&](const std::vector<Agent>& a) { return probe.energy(a, CentreState{}, {}).V_alpha; });
+      EXPECT_LT((terms.u_alpha[i] + p.k_f1 * grad).norm(), 1e-5 * (1.0 + terms.u_alpha[i].norm())) << "agent " << i;
+    }
+  }
+}
+
+TEST(FormationLaw, UnitDirectionIsNotTheGradient) {
+  // The paper's words (n_ij a unit vector) give a different, non-gradient field.
+  LawParams p;
+  p.n_ij = LawParams::PairDirection::Unit;
+  FormationLaw law(p);
+  std::vector<Agent> agents(2);
+  agents[1].q = {5.0, 0.0};
+  FormationTerms terms;
+  law.compute_terms(agents, CentreState{}, {}, terms);
+  const double phi = law.potentials().phi_alpha(sigma_norm(5.0, p.epsilon));
+  EXPECT_NEAR(terms.u_alpha[0].x(), p.k_f1 * phi, 1e-12);
+  EXPECT_NEAR(terms.u_alpha[0].y(), 0.0, 1e-15);
+}
+
+TEST(FormationLaw, UBetaIsMinusKo1GradVBetaOutsideACircle) {
+  LawParams p;
+  p.k_o2 = 0.0;
+  FormationLaw law(p);
+  const std::vector<Circle> obstacles = {{{0.0, 10.0}, 5.0}};
+  std::vector<Agent> agents(1);
+  for (const Eigen::Vector2d& q : {Eigen::Vector2d(3.0, 2.0), Eigen::Vector2d(-10.0, 14.0), Eigen::Vector2d(0.0, -3.0)}) {
+    agents[0].q = q;
+    FormationTerms terms;
+    law.compute_terms(agents, CentreState{}, obstacles, terms);
+    const Eigen::Vector2d grad =
+        numeric_gradient(agents, 0, [&](const std::vector<Agent>& a) { return law.energy(a, CentreState{}, obstacles).V_beta; });
+    EXPECT_GT(terms.u_beta[0].norm(), 1e-3);
+    EXPECT_LT((terms.u_beta[0] + p.k_o1 * grad).norm(), 1e-6) << q.transpose();
+    // Repulsive: points away from the obstacle's centre.
+    EXPECT_GT(terms.u_beta[0].dot(q - obstacles[0].centre), 0.0);
+  }
+}
+
+TEST(FormationLaw, InsideAnObstaclePushOutPushesOutAndLiteralPullsIn) {
+  const std::vector<Circle> obstacles = {{{0.0, 0.0}, 5.0}};
+  std::vector<Agent> agents(1);
+  agents[0].q = {3.0, 0.0};
+  FormationTerms terms;
+  LawParams p;
+  FormationLaw(p).compute_terms(agents, CentreState{}, obstacles, terms);
+  EXPECT_GT(terms.u_beta[0].x(), 0.0);
+  p.obstacle_interior = LawParams::ObstacleInterior::Literal;
+  FormationLaw(p).compute_terms(agents, CentreState{}, obstacles, terms);
+  EXPECT_LT(terms.u_beta[0].x(), 0.0);
+}
+
+TEST(FormationLaw, UGammaIsTheQuadraticAttraction) {
+  LawParams p;
+  FormationLaw law(p);
+  std::vector<Agent> agents(1);
+  agents[0].q = {10.0, -4.0};
+  agents[0].p = {1.0, 2.0};
+  const CentreState c{{1.0, 1.0}, {0.5, 0.0}};
+  FormationTerms terms;
+  law.compute_terms(agents, c, {}, terms);
+  const Eigen::Vector2d expected = -p.k_c1 * (agents[0].q - c.q_c) - p.k_c2 * (agents[0].p - c.p_c);
+  EXPECT_LT((terms.u_gamma[0] - expected).norm(), 1e-12);
+}
+
+TEST(FormationLaw, CompleteAdjacencyEqualsExplicitSum) {
+  LawParams p;
+  p.adjacency = LawParams::Adjacency::Complete;
+  p.k_f1 = 0.0;
+  FormationLaw law(p);
+  const auto agents = random_agents(9, 100.0, 3);
+  FormationTerms terms;
+  law.compute_terms(agents, CentreState{}, {}, terms);
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (const auto& a : agents) sum += a.p - agents[i].p;
+    EXPECT_LT((terms.u_alpha[i] - p.k_f2 * sum).norm(), 1e-12);
+  }
+}
+
+TEST(BetaAgent, ProjectsOntoTheCircle) {
+  const Circle c{{0.0, 10.0}, 5.0};
+  const Eigen::Vector2d q(12.0, 10.0);
+  const Eigen::Vector2d p(3.0, 4.0);
+  const BetaAgent b = beta_agent(c, q, p);
+  EXPECT_LT((b.q_hat - Eigen::Vector2d(5.0, 10.0)).norm(), 1e-12);
+  // Velocity projected on the tangent and scaled by mu = R/||q - y|| = 5/12.
+  EXPECT_LT((b.p_hat - Eigen::Vector2d(0.0, 4.0 * 5.0 / 12.0)).norm(), 1e-12);
+  EXPECT_FALSE(b.inside);
+  for (double angle = 0.0; angle < 6.28; angle += 0.5) {
+    const Eigen::Vector2d x = c.centre + 9.0 * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    EXPECT_NEAR((beta_agent(c, x, p).q_hat - c.centre).norm(), c.radius, 1e-12);
+  }
+}
+
+TEST(CentrePoint, ReachesTheGoalAndMatchesItsVelocity) {
+  const LawParams p;
+  CentreState c{{-90.0, -90.0}, {0.0, 0.0}};
+  const Eigen::Vector2d q_g(80.0, 80.0);
+  const double dt = 0.01;
+  double peak = 0.0;
+  for (int k = 0; k < 20000; ++k) {  // 200 s
+    c.p_c += centre_acceleration(c, q_g, Eigen::Vector2d::Zero(), p.k_g1, p.k_g2) * dt;
+    c.q_c += c.p_c * dt;
+    peak = std::max(peak, c.p_c.norm());
+  }
+  EXPECT_LT((c.q_c - q_g).norm(), 0.01);
+  EXPECT_LT(c.p_c.norm(), 0.001);
+  // The paper's k_g1, k_g2 make it peak at about 13.2 m/s (measured independently in the notes).
+  EXPECT_NEAR(peak, 13.2, 0.2);
+
+  // A moving goal: the centre ends up travelling with it.
+  CentreState m{{0.0, 0.0}, {0.0, 0.0}};
+  const Eigen::Vector2d v_g(1.0, -0.5);
+  for (int k = 0; k < 30000; ++k) {
+    const Eigen::Vector2d g = v_g * (k * dt);
+    m.p_c += centre_acceleration(m, g, v_g, p.k_g1, p.k_g2) * dt;
+    m.q_c += m.p_c * dt;
+  }
+  EXPECT_LT((m.p_c - v_g).norm(), 1e-3);
+}
+
+}  // namespace
+}  // namespace polyform
