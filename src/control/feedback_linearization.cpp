@@ -33,11 +33,19 @@ UnicycleCommand FeedbackLinearization::command(const Eigen::Vector2d& u, double 
     out.v_dot = -xi_ / params_.stop_time;
     return out;
   }
-  // 1/xi regularized: g(xi) = xi / (xi^2 + eps^2), odd, bounded by 1/(2 eps), equal to 1/xi
-  // to within (eps/xi)^2 away from the zone.
-  const double den = xi_ * xi_ + eps * eps;
-  const double g = xi_ / den;
-  const double g_prime = (eps * eps - xi_ * xi_) / (den * den);
+  // 1/xi regularized inside the zone by the odd cubic g(xi) = 2 xi / eps^2 - xi^3 / eps^4,
+  // which meets 1/xi with equal value and slope at |xi| = eps (C1), is 0 at xi = 0 and never
+  // exceeds 1.09 / eps. Outside the zone g = 1/xi exactly.
+  double g = 0.0;
+  double g_prime = 0.0;
+  if (singular) {
+    const double e2 = eps * eps;
+    g = xi_ * (2.0 - xi_ * xi_ / e2) / e2;
+    g_prime = (2.0 - 3.0 * xi_ * xi_ / e2) / e2;
+  } else {
+    g = 1.0 / xi_;
+    g_prime = -g * g;
+  }
   const double w = singular ? 1.0 - std::abs(xi_) / eps : 0.0;
   out.v_dot = w * u_norm + (1.0 - w) * u_par;  // xi' (exact law when w = 0)
   out.omega = u_perp * g;

@@ -9,8 +9,8 @@
 namespace polyform {
 
 struct DflParams {
-  /// m/s, width of the singular zone: 1/xi is replaced by xi / (xi^2 + xi_epsilon^2), and
-  /// for |xi| < xi_epsilon the compensator is pushed forward (see command()).
+  /// m/s, width of the singular zone |xi| < xi_epsilon: there 1/xi is replaced by a bounded
+  /// odd cubic and the compensator is pushed forward (see command()).
   double xi_epsilon = 1.0;
   /// m/s^2: inside the singular zone a command shorter than this means "stay": the robot
   /// holds (xi decays to 0, omega = 0) until |u| exceeds 2 * a_stop.
@@ -35,7 +35,8 @@ public:
   /// The unicycle command for acceleration `u` (m/s^2) at heading `theta` (rad). Outside the
   /// singular zone this is the exact law. Inside (|xi| < xi_epsilon):
   ///   xi' = w |u| + (1 - w) u_par,  w = 1 - |xi| / xi_epsilon  (a robot at rest starts forward),
-  ///   omega = u_perp xi / (xi^2 + xi_epsilon^2)                (0 at xi = 0: no spin on the spot),
+  ///   omega = u_perp g(xi), g = 2 xi / eps^2 - xi^3 / eps^4     (0 at xi = 0: no spin on the spot;
+  ///                                   g meets 1/xi with value and slope at |xi| = eps),
   /// unless the stop zone holds it. Updates only the stop-zone flag.
   UnicycleCommand command(const Eigen::Vector2d& u, double theta);
 
