@@ -1,0 +1,105 @@
+// The polyform executable as a user meets it: exit codes, messages, output folders.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+
+#include "support/scenario.hpp"
+
+namespace polyform {
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run_cli(const std::string& args, const std::filesystem::path& cwd) {
+  const std::string cmd = "cd '" + cwd.string() + "' && '" + std::string(POLYFORM_BINARY) + "' " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+void write(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+TEST(Cli, HelpAndVersion) {
+  const auto dir = testing::temp_dir("cli-help");
+  const Result help = run_cli("--help", dir);
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.output.find("polyform run [CONFIG]"), std::string::npos);
+  EXPECT_NE(help.output.find("Exit codes"), std::string::npos);
+  const Result version = run_cli("--version", dir);
+  EXPECT_EQ(version.code, 0);
+  EXPECT_EQ(version.output.rfind("polyform ", 0), 0U);
+}
+
+TEST(Cli, RunWithoutArgumentsRunsTheDefaultExperiment) {
+  const auto dir = testing::temp_dir("cli-default");
+  const Result r = run_cli("run --model point-mass --no-render --duration 20", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"trajectory.csv", "timeseries.csv", "metrics.json", "config.resolved.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "renders" / "hexagon" / f)) << f;
+  }
+  EXPECT_NE(r.output.find("shape"), std::string::npos);
+}
+
+TEST(Cli, BadInputExitsWithTwoAndLeavesTheOutputFolderAlone) {
+  const auto dir = testing::temp_dir("cli-bad");
+  std::filesystem::create_directories(dir / "out");
+  write(dir / "out" / "config.resolved.json", "previous run");
+  struct Case {
+    std::string text;
+    std::string expect;
+  };
+  for (const Case& c : {Case{"{\"robots\": {\"count\": 6,}}", "line 1, column"},
+                        Case{"{\"robots\": {\"cuont\": 6}}", "/robots/cuont: unknown key"},
+                        Case{"{\"obstacles\": [{\"radius\": -2}]}", "/obstacles/0/radius: expected a number > 0"},
+                        Case{"{\"events\": [{\"type\": \"fail\", \"robot\": 9, \"time\": 1}]}", "/events/0/robot"}}) {
+    write(dir / "bad.json", c.text);
+    const Result r = run_cli("run bad.json --out out", dir);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << r.output;
+    EXPECT_EQ(testing::read_file(dir / "out" / "config.resolved.json"), "previous run");
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.partial"));
+  }
+  EXPECT_EQ(run_cli("run --bogus", dir).code, 2);
+  EXPECT_EQ(run_cli("run --duration abc", dir).code, 2);
+  EXPECT_EQ(run_cli("run missing.json", dir).code, 2);
+  EXPECT_EQ(run_cli("frobnicate", dir).code, 2);
+}
+
+TEST(Cli, RefusesToReplaceAFolderThatIsNotAnOutput) {
+  const auto dir = testing::temp_dir("cli-foreign");
+  std::filesystem::create_directories(dir / "mine");
+  write(dir / "mine" / "thesis.tex", "precious");
+  const Result r = run_cli("run --model point-mass --no-render --duration 1 --out mine", dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(testing::read_file(dir / "mine" / "thesis.tex"), "precious");
+}
+
+TEST(Cli, ValidatePrintsTheResolvedExperiment) {
+  const auto dir = testing::temp_dir("cli-validate");
+  write(dir / "e.json", "{\"robots\": {\"count\": 4}}");
+  const Result r = run_cli("validate e.json", dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"k_f1\": 6.1317"), std::string::npos);
+}
+
+TEST(Cli, NonFiniteStateExitsWithOneNamingRobotAndTime) {
+  const auto dir = testing::temp_dir("cli-nan");
+  write(dir / "e.json", R"({"law": {"k_c1": 1e306}, "sim": {"model": "point-mass"}, "render": {"enabled": false}})");
+  const Result r = run_cli("run e.json --out out", dir);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("robot 0 has a non-finite state at t = "), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+}  // namespace
+}  // namespace polyform
