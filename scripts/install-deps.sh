@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs polyform's build and run dependencies from Debian 12's archive. Idempotent.
+# Run as root, or as a user with sudo.
+set -euo pipefail
+packages=(
+  cmake g++ make pkg-config          # toolchain
+  libeigen3-dev                      # vectors and small matrices
+  nlohmann-json3-dev                 # experiment and robot model files
+  libbullet-dev                      # rigid-body physics (double-precision build)
+  libosmesa6-dev                     # headless software OpenGL
+  libpng-dev                         # PNG frames and figures
+  libfreetype-dev fonts-dejavu-core  # text in frames and figures
+  ffmpeg                             # H.264 video
+  libgtest-dev libgmock-dev          # tests
+  libbenchmark-dev                   # benchmarks
+)
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then as_root=(sudo); fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  "${as_root[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
