@@ -1,0 +1,57 @@
+#pragma once
+// Cameras: where the eye is and what it frames, resolved for one frame into view and
+// projection matrices (OpenGL conventions: world z up, camera looking down -z).
+#include <Eigen/Core>
+
+#include <optional>
+
+#include "polyform/render/scene.hpp"
+
+namespace polyform::render {
+
+enum class CameraKind {
+  Follow,   ///< perspective, looks at the active robots' centroid, distance grows with the formation
+  Fixed,    ///< perspective, never moves, frames `framing` (default: the first frame's content)
+  TopDown,  ///< orthographic, straight down, frames `framing` (default: follows like Follow)
+};
+
+/// An axis-aligned region of the ground plane, m.
+struct Box2 {
+  Eigen::Vector2d min = Eigen::Vector2d::Zero();
+  Eigen::Vector2d max = Eigen::Vector2d::Zero();
+};
+
+struct CameraOptions {
+  CameraKind kind = CameraKind::Follow;
+  /// The region kept in view by Fixed and TopDown, m. TopDown maps it exactly (centred,
+  /// grown on one axis to the image's aspect). Unset: see CameraKind.
+  std::optional<Box2> framing;
+  double azimuth = -2.35619449;  ///< rad, direction from the target to the eye (-3pi/4: from the south-west)
+  double elevation = 0.75;       ///< rad, the eye's angle above the ground (Follow, Fixed)
+  double fov_y = 0.7853981634;   ///< rad, vertical field of view (Follow, Fixed)
+  double follow_min_size = 14.0;  ///< m, the smallest region side the following cameras frame
+  double follow_margin = 1.3;     ///< framed half-size over the formation's radius
+};
+
+/// A camera resolved for one frame and one image size.
+struct View {
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();        ///< world to eye
+  Eigen::Matrix4d projection = Eigen::Matrix4d::Identity();  ///< eye to clip
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero();             ///< m
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();          ///< m, the ground point looked at
+  double half_size = 1.0;  ///< m, half the framed region's side
+  bool orthographic = false;
+  int width = 1;   ///< px
+  int height = 1;  ///< px
+};
+
+/// The region holding everything in the frame: robots, obstacles, goal, centre, trails, m.
+[[nodiscard]] Box2 content_bounds(const SceneFrame& frame);
+
+[[nodiscard]] View make_view(const SceneFrame& frame, const CameraOptions& options, int width, int height);
+
+/// Pixel position (x right, y down, pixel centres at +0.5) of a world point; nullopt if the
+/// point is behind the eye.
+[[nodiscard]] std::optional<Eigen::Vector2d> project(const View& view, const Eigen::Vector3d& world);
+
+}  // namespace polyform::render

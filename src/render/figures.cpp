@@ -1,0 +1,314 @@
+#include "polyform/render/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "polyform/render/axis_ticks.hpp"
+#include "polyform/render/canvas.hpp"
+#include "polyform/render/colours.hpp"
+#include "polyform/render/png_writer.hpp"
+
+namespace polyform::render {
+namespace {
+
+constexpr Rgba kBlack{25, 25, 25, 255};
+constexpr Rgba kGrid{225, 225, 225, 255};
+constexpr Rgba kAxis{60, 60, 60, 255};
+
+/// A linear map from data to pixels for one axis.
+struct Scale {
+  double d0, d1, p0, p1;
+  [[nodiscard]] double operator()(double v) const { return p0 + (v - d0) / (d1 - d0) * (p1 - p0); }
+};
+
+struct Frame {
+  double left, top, width, height;
+  [[nodiscard]] double right() const { return left + width; }
+  [[nodiscard]] double bottom() const { return top + height; }
+};
+
+void draw_box(Canvas& c, const Frame& f) {
+  c.polyline({{f.left, f.top}, {f.right(), f.top}, {f.right(), f.bottom()}, {f.left, f.bottom()}}, kAxis, 1.5, true);
+}
+
+/// Grid lines, tick marks and tick labels for both axes of a panel.
+void draw_ticks(Canvas& c, const Frame& f, const Ticks& xt, const Scale& sx, const Ticks& yt, const Scale& sy,
+                bool x_labels, int font_px) {
+  for (const double v : xt.values) {
+    const double x = sx(v);
+    c.polyline({{x, f.top}, {x, f.bottom()}}, kGrid, 1.0);
+    c.polyline({{x, f.bottom()}, {x, f.bottom() - 6.0}}, kAxis, 1.5);
+    if (x_labels) {
+      c.text(x, f.bottom() + 6.0, format_tick(v, xt.step), font_px, kBlack, Align::Centre, Align::Start);
+    }
+  }
+  for (const double v : yt.values) {
+    const double y = sy(v);
+    c.polyline({{f.left, y}, {f.right(), y}}, kGrid, 1.0);
+    c.polyline({{f.left, y}, {f.left + 6.0, y}}, kAxis, 1.5);
+    c.text(f.left - 8.0, y, format_tick(v, yt.step), font_px, kBlack, Align::End, Align::Centre);
+  }
+}
+
+/// Splits a sequence at NaN points into drawable runs.
+std::vector<std::vector<Eigen::Vector2d>> runs(const std::vector<Eigen::Vector2d>& points) {
+  std::vector<std::vector<Eigen::Vector2d>> out(1);
+  for (const Eigen::Vector2d& p : points) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
+      if (!out.back().empty()) {
+        out.emplace_back();
+      }
+      continue;
+    }
+    out.back().push_back(p);
+  }
+  if (out.back().empty()) {
+    out.pop_back();
+  }
+  return out;
+}
+
+void cross(Canvas& c, const Eigen::Vector2d& p, double r, Rgba colour, double width) {
+  c.polyline({p + Eigen::Vector2d(-r, -r), p + Eigen::Vector2d(r, r)}, colour, width);
+  c.polyline({p + Eigen::Vector2d(-r, r), p + Eigen::Vector2d(r, -r)}, colour, width);
+}
+
+void save(Canvas& canvas, const std::filesystem::path& file, const FigureOptions& options) {
+  write_png(file, canvas.finish(), PngOptions{options.png_compression});
+}
+
+}  // namespace
+
+void write_trajectory_figure(const std::filesystem::path& file, const TrajectoryFigure& fig,
+                             const FigureOptions& options) {
+  Canvas c(options.width, options.height, options.font);
+  const int font_px = std::max(12, options.height / 60);
+  const Frame f{std::max(90.0, options.width * 0.085), std::max(60.0, options.height * 0.07), 0.0, 0.0};
+  const Frame frame{f.left, f.top, options.width - f.left - std::max(30.0, options.width * 0.03),
+                    options.height - f.top - std::max(75.0, options.height * 0.085)};
+
+  // Data bounds.
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  auto grow = [&](double x, double y, double r) {
+    if (std::isfinite(x) && std::isfinite(y)) {
+      x0 = std::min(x0, x - r);
+      x1 = std::max(x1, x + r);
+      y0 = std::min(y0, y - r);
+      y1 = std::max(y1, y + r);
+    }
+  };
+  for (const RobotTrack& r : fig.robots) {
+    for (const TrackSample& s : r.samples) {
+      grow(s.x, s.y, 0.0);
+    }
+  }
+  for (const ObstacleView& o : fig.obstacles) {
+    grow(o.x, o.y, o.radius);
+  }
+  if (fig.goal) {
+    grow(fig.goal->x(), fig.goal->y(), 0.0);
+  }
+  for (const Eigen::Vector2d& p : fig.final_polygon) {
+    grow(p.x(), p.y(), 0.0);
+  }
+  if (!std::isfinite(x0)) {
+    x0 = y0 = -10.0;
+    x1 = y1 = 10.0;
+  }
+  // Equal aspect: one scale for both axes, the data centred, 4% margin.
+  const double span = std::max({x1 - x0, y1 - y0, 1.0});
+  const double pad = 0.04 * span;
+  const double s = std::min(frame.width / (x1 - x0 + 2.0 * pad), frame.height / (y1 - y0 + 2.0 * pad));
+  const double cx = 0.5 * (x0 + x1);
+  const double cy = 0.5 * (y0 + y1);
+  const Scale sx{cx - frame.width / (2.0 * s), cx + frame.width / (2.0 * s), frame.left, frame.right()};
+  const Scale sy{cy - frame.height / (2.0 * s), cy + frame.height / (2.0 * s), frame.bottom(), frame.top};
+  const double target_x = std::max(4.0, frame.width / 110.0);
+  const double step = nice_ticks(sx.d0, sx.d1, static_cast<int>(target_x), false).step;
+  // The same step on both axes, as equal aspect asks.
+  const Ticks xt = nice_ticks(sx.d0, sx.d1, static_cast<int>(std::lround((sx.d1 - sx.d0) / step)), false);
+  const Ticks yt = nice_ticks(sy.d0, sy.d1, static_cast<int>(std::lround((sy.d1 - sy.d0) / xt.step)), false);
+  auto px = [&](double x, double y) { return Eigen::Vector2d(sx(x), sy(y)); };
+
+  draw_ticks(c, frame, xt, sx, yt, sy, true, font_px);
+  for (const ObstacleView& o : fig.obstacles) {
+    c.disc(px(o.x, o.y), o.radius * s, Rgba{196, 170, 140, 200});
+    c.ring(px(o.x, o.y), o.radius * s, Rgba{120, 95, 70, 255}, 2.0);
+  }
+  const double path_w = std::max(2.0, options.width / 500.0);
+  for (const RobotTrack& r : fig.robots) {
+    std::vector<Eigen::Vector2d> pts;
+    for (const TrackSample& sm : r.samples) {
+      pts.push_back(px(sm.x, sm.y));
+    }
+    for (const auto& run : runs(pts)) {
+      c.polyline(run, robot_colour(r.id), path_w);
+    }
+  }
+  if (fig.final_polygon.size() >= 2) {
+    std::vector<Eigen::Vector2d> poly;
+    for (const Eigen::Vector2d& p : fig.final_polygon) {
+      poly.push_back(px(p.x(), p.y()));
+    }
+    c.polyline(poly, kBlack, 2.0, true, true);
+  }
+  const double marker = std::max(5.0, options.width / 200.0);
+  for (const RobotTrack& r : fig.robots) {
+    const TrackSample* first = nullptr;
+    const TrackSample* last = nullptr;
+    const TrackSample* failed = nullptr;
+    for (const TrackSample& sm : r.samples) {
+      if (!std::isfinite(sm.x) || !std::isfinite(sm.y)) {
+        continue;
+      }
+      if (first == nullptr) {
+        first = &sm;
+      }
+      if (!sm.active && failed == nullptr) {
+        failed = &sm;
+      }
+      last = &sm;
+    }
+    if (first == nullptr) {
+      continue;
+    }
+    const Rgba colour = robot_colour(r.id);
+    c.disc(px(first->x, first->y), marker, Rgba{255, 255, 255, 255});
+    c.ring(px(first->x, first->y), marker, colour, 2.0);
+    c.disc(px(last->x, last->y), marker, last->active ? colour : Rgba{128, 128, 128, 255});
+    if (failed != nullptr) {
+      cross(c, px(failed->x, failed->y), marker * 1.3, kBlack, 2.5);
+    }
+  }
+  if (fig.goal) {
+    const Eigen::Vector2d g = px(fig.goal->x(), fig.goal->y());
+    c.ring(g, marker * 1.6, Rgba{200, 30, 30, 255}, 2.5);
+    cross(c, g, marker * 0.9, Rgba{200, 30, 30, 255}, 2.5);
+  }
+  draw_box(c, frame);
+
+  // Title, axis labels and a legend line under the title.
+  c.text(options.width / 2.0, frame.top * 0.45, fig.title, font_px + 6, kBlack, Align::Centre, Align::Centre);
+  c.text(frame.left + frame.width / 2.0, frame.bottom() + font_px * 2.8, "x (m)", font_px + 2, kBlack, Align::Centre,
+         Align::Centre);
+  c.text(frame.left - font_px * 4.2, frame.top + frame.height / 2.0, "y (m)", font_px + 2, kBlack, Align::Centre,
+         Align::Centre, Rotation::Ccw90);
+  double lx = frame.left + 14.0;
+  const double ly = frame.top + 18.0;
+  c.rect(frame.left + 4.0, frame.top + 4.0, 560.0 * font_px / 16.0, 28.0 * font_px / 16.0, Rgba{255, 255, 255, 220});
+  auto legend = [&](const std::string& label) {
+    c.text(lx + marker + 6.0, ly, label, font_px, kBlack, Align::Start, Align::Centre);
+    lx += marker + 24.0 + font_px * 0.55 * static_cast<double>(label.size());
+  };
+  c.ring({lx, ly}, marker, kBlack, 2.0);
+  legend("start");
+  c.disc({lx, ly}, marker, kBlack);
+  legend("end");
+  cross(c, {lx, ly}, marker, kBlack, 2.5);
+  legend("failure");
+  c.polyline({{lx - marker, ly}, {lx + marker + 8.0, ly}}, kBlack, 2.0, false, true);
+  lx += 10.0;
+  legend("final polygon");
+  c.ring({lx, ly}, marker * 1.2, Rgba{200, 30, 30, 255}, 2.5);
+  legend("goal");
+  save(c, file, options);
+}
+
+void write_time_plots(const std::filesystem::path& file, const TimePlots& plots, const FigureOptions& options) {
+  struct Panel {
+    const char* label;
+    const std::vector<double>* values;
+    bool zero_line;
+  };
+  std::vector<Panel> panels{{"polygon error", &plots.polygon_error, false},
+                            {"min robot distance (m)", &plots.min_robot_distance, false}};
+  if (!plots.min_obstacle_clearance.empty()) {
+    panels.push_back({"min obstacle clearance (m)", &plots.min_obstacle_clearance, true});
+  }
+  panels.push_back({"energy H", &plots.energy, false});
+  for (const Panel& p : panels) {
+    if (p.values->size() != plots.t.size()) {
+      throw std::runtime_error(std::string("time plots: '") + p.label + "' has " + std::to_string(p.values->size()) +
+                               " samples, t has " + std::to_string(plots.t.size()));
+    }
+  }
+
+  const int height = options.plot_height;
+  Canvas c(options.width, height, options.font);
+  const int font_px = std::max(12, options.width / 75);
+  const double left = std::max(110.0, options.width * 0.1);
+  const double right = std::max(30.0, options.width * 0.03);
+  const double top = std::max(60.0, height * 0.05);
+  const double bottom = std::max(70.0, height * 0.06);
+  const double gap = font_px * 1.2;
+  const double panel_h = (height - top - bottom - gap * static_cast<double>(panels.size() - 1)) /
+                         static_cast<double>(panels.size());
+
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+  for (const double t : plots.t) {
+    if (std::isfinite(t)) {
+      t0 = std::min(t0, t);
+      t1 = std::max(t1, t);
+    }
+  }
+  if (!std::isfinite(t0)) {
+    t0 = 0.0;
+    t1 = 1.0;
+  }
+  const Ticks xt = nice_ticks(t0, t1, std::max(4, options.width / 120), false);
+
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const Panel& p = panels[k];
+    const Frame frame{left, top + static_cast<double>(k) * (panel_h + gap), options.width - left - right, panel_h};
+    double v0 = std::numeric_limits<double>::infinity(), v1 = -v0;
+    for (std::size_t i = 0; i < plots.t.size(); ++i) {
+      const double v = (*p.values)[i];
+      if (std::isfinite(v) && std::isfinite(plots.t[i])) {
+        v0 = std::min(v0, v);
+        v1 = std::max(v1, v);
+      }
+    }
+    const bool has_data = std::isfinite(v0);
+    if (!has_data) {
+      v0 = 0.0;
+      v1 = 1.0;
+    }
+    if (p.zero_line) {
+      v0 = std::min(v0, 0.0);
+    }
+    const Ticks yt = nice_ticks(v0, v1, std::max(3, static_cast<int>(panel_h / 60.0)), true);
+    const Scale sx{xt.lo, xt.hi, frame.left, frame.right()};
+    const Scale sy{yt.lo, yt.hi, frame.bottom(), frame.top};
+    const bool last = k + 1 == panels.size();
+    draw_ticks(c, frame, xt, sx, yt, sy, last, font_px);
+    if (p.zero_line) {
+      c.polyline({{frame.left, sy(0.0)}, {frame.right(), sy(0.0)}}, Rgba{200, 30, 30, 255}, 1.5, false, true);
+    }
+    if (has_data) {
+      std::vector<Eigen::Vector2d> pts;
+      for (std::size_t i = 0; i < plots.t.size(); ++i) {
+        pts.emplace_back(sx(plots.t[i]), sy((*p.values)[i]));
+      }
+      for (const auto& run : runs(pts)) {
+        if (run.size() == 1) {
+          c.disc(run.front(), 2.5, Rgba{31, 119, 180, 255});
+        }
+        c.polyline(run, Rgba{31, 119, 180, 255}, 2.0);
+      }
+    } else {
+      c.text(frame.left + frame.width / 2.0, frame.top + frame.height / 2.0, "undefined over the whole run", font_px,
+             Rgba{130, 130, 130, 255}, Align::Centre, Align::Centre);
+    }
+    draw_box(c, frame);
+    c.text(frame.left - font_px * 4.6, frame.top + frame.height / 2.0, p.label, font_px, kBlack, Align::Centre,
+           Align::Centre, Rotation::Ccw90);
+  }
+  c.text(options.width / 2.0, top * 0.45, plots.title, font_px + 6, kBlack, Align::Centre, Align::Centre);
+  c.text(left + (options.width - left - right) / 2.0, height - bottom * 0.35, "time (s)", font_px + 2, kBlack,
+         Align::Centre, Align::Centre);
+  save(c, file, options);
+}
+
+}  // namespace polyform::render

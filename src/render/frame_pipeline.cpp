@@ -1,0 +1,138 @@
+#include "polyform/render/frame_pipeline.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+#include <system_error>
+
+#include "polyform/render/png_writer.hpp"
+#include "polyform/render/renderer.hpp"
+#include "polyform/render/video_encoder.hpp"
+
+namespace polyform::render {
+
+struct FramePipeline::Impl {
+  std::filesystem::path out_dir;
+  FrameOptions options;
+  ProgressCallback progress;
+  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<VideoEncoder> video;
+  std::chrono::steady_clock::time_point start;
+  int frames = 0;
+  bool pinned = false;
+  bool active = false;
+
+  [[nodiscard]] double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  void report(FrameProgress::Stage stage, const std::filesystem::path& out = {}) const {
+    if (progress) {
+      progress(FrameProgress{stage, frames, elapsed(), out});
+    }
+  }
+};
+
+FramePipeline::FramePipeline() : impl_(std::make_unique<Impl>()) {}
+FramePipeline::~FramePipeline() = default;
+
+void FramePipeline::begin(const std::filesystem::path& out_dir, const FrameOptions& options, ProgressCallback progress) {
+  if (impl_->active) {
+    throw std::runtime_error("FramePipeline::begin() called twice without finish()");
+  }
+  if (!(options.fps > 0.0)) {
+    throw std::runtime_error("render fps must be positive");
+  }
+  if (options.png_compression < 0 || options.png_compression > 9) {
+    throw std::runtime_error("PNG compression level must be 0..9, got " + std::to_string(options.png_compression));
+  }
+  if (options.video) {
+    check_ffmpeg(options.ffmpeg);
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(options.png_frames ? out_dir / "frames" : out_dir, ec);
+  if (ec) {
+    throw std::runtime_error("cannot create " + out_dir.string() + ": " + ec.message());
+  }
+  RenderOptions ro;
+  ro.width = options.width;
+  ro.height = options.height;
+  ro.camera = options.camera;
+  ro.msaa_samples = options.msaa_samples;
+  ro.font = options.font;
+  auto renderer = std::make_unique<Renderer>(ro);
+  std::unique_ptr<VideoEncoder> video;
+  if (options.video) {
+    VideoOptions vo;
+    vo.width = options.width;
+    vo.height = options.height;
+    vo.fps = options.fps;
+    vo.crf = options.video_crf;
+    vo.ffmpeg = options.ffmpeg;
+    video = std::make_unique<VideoEncoder>(out_dir / "video.mp4", out_dir / "ffmpeg.log", vo);
+  }
+  impl_->out_dir = out_dir;
+  impl_->options = options;
+  impl_->progress = std::move(progress);
+  impl_->renderer = std::move(renderer);
+  impl_->video = std::move(video);
+  impl_->start = std::chrono::steady_clock::now();
+  impl_->frames = 0;
+  impl_->pinned = false;
+  impl_->active = true;
+}
+
+void FramePipeline::add_frame(const SceneFrame& frame) {
+  if (!impl_->active) {
+    throw std::runtime_error("FramePipeline::add_frame() before begin()");
+  }
+  if (!impl_->pinned) {
+    // A Fixed camera without a framing region keeps the first frame's view for the whole run.
+    CameraOptions cam = impl_->options.camera;
+    if (cam.kind == CameraKind::Fixed && !cam.framing) {
+      cam.framing = content_bounds(frame);
+      impl_->renderer->set_camera(cam);
+    }
+    impl_->pinned = true;
+  }
+  const Image& image = impl_->renderer->render(frame);
+  if (impl_->options.png_frames) {
+    write_png(frame_path(impl_->frames), image, PngOptions{impl_->options.png_compression});
+  }
+  if (impl_->video) {
+    impl_->video->add_frame(image);
+  }
+  ++impl_->frames;
+  impl_->report(FrameProgress::Stage::Rendering);
+}
+
+void FramePipeline::finish() {
+  if (!impl_->active) {
+    return;
+  }
+  impl_->active = false;
+  std::filesystem::path out = impl_->out_dir / "frames";
+  if (impl_->video) {
+    impl_->report(FrameProgress::Stage::Encoding);
+    std::unique_ptr<VideoEncoder> video = std::move(impl_->video);
+    video->finish();
+    out = impl_->out_dir / "video.mp4";
+  }
+  impl_->renderer.reset();
+  impl_->report(FrameProgress::Stage::Done, out);
+}
+
+bool FramePipeline::active() const { return impl_->active; }
+int FramePipeline::frames() const { return impl_->frames; }
+
+double FramePipeline::next_frame_time() const {
+  return static_cast<double>(impl_->frames) / impl_->options.fps;
+}
+
+std::filesystem::path FramePipeline::frame_path(int index) const {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06d.png", index);
+  return impl_->out_dir / "frames" / name;
+}
+
+}  // namespace polyform::render

@@ -1,0 +1,67 @@
+#include "polyform/render/png_writer.hpp"
+
+#include <png.h>
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace polyform::render {
+namespace {
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+[[noreturn]] void on_png_error(png_structp, png_const_charp message) { throw std::runtime_error(message); }
+void on_png_warning(png_structp, png_const_charp) {}
+
+}  // namespace
+
+void write_png(const std::filesystem::path& file, const Image& image, const PngOptions& options) {
+  if (options.compression < 0 || options.compression > 9) {
+    throw std::runtime_error("PNG compression level must be 0..9, got " + std::to_string(options.compression));
+  }
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4U) {
+    throw std::runtime_error("write_png: malformed image for " + file.string());
+  }
+  std::unique_ptr<std::FILE, FileCloser> out(std::fopen(file.c_str(), "wb"));
+  if (!out) {
+    throw std::runtime_error("cannot open " + file.string() + " for writing");
+  }
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, on_png_error, on_png_warning);
+  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    throw std::runtime_error("libpng: out of memory writing " + file.string());
+  }
+  try {
+    png_init_io(png, out.get());
+    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+                 PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_level(png, options.compression);
+    // At fast levels, one cheap filter: adaptive filtering costs more than it saves there.
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, options.compression <= 3 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
+    png_write_info(png, info);
+    std::vector<png_const_bytep> rows(static_cast<std::size_t>(image.height));
+    for (int y = 0; y < image.height; ++y) {
+      rows[static_cast<std::size_t>(y)] = image.rgba.data() + image.index(0, y);
+    }
+    for (png_const_bytep row : rows) {
+      png_write_row(png, row);
+    }
+    png_write_end(png, nullptr);
+  } catch (const std::exception& e) {
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error("libpng: writing " + file.string() + ": " + e.what());
+  }
+  png_destroy_write_struct(&png, &info);
+  if (std::fflush(out.get()) != 0) {
+    throw std::runtime_error("cannot write " + file.string() + " (disk full?)");
+  }
+}
+
+}  // namespace polyform::render
