@@ -1,0 +1,69 @@
+// Events and goals on the point-mass model: joins, failures, a moving goal.
+#include <gtest/gtest.h>
+
+#include "polyform/models/point_mass_plant.hpp"
+#include "polyform/sim/simulation.hpp"
+#include "support/scenario.hpp"
+
+namespace polyform {
+namespace {
+
+nlohmann::json base(double duration) {
+  return {{"sim", {{"model", "point-mass"}, {"duration", duration}}}, {"render", {{"enabled", false}}}};
+}
+
+TEST(Events, AJoiningRobotAppearsAtItsPositionAndJoinsTheGroup) {
+  nlohmann::json doc = base(150);
+  doc["robots"] = {{"count", 5}};
+  doc["events"] = nlohmann::json::parse(R"([{"time": 30, "type": "join", "position": [0, -40]}])");
+  const Experiment e = load_experiment(doc);
+  Simulation sim(e, std::make_unique<PointMassPlant>());
+  while (sim.state().robots.size() == 5) sim.step();
+  ASSERT_EQ(sim.state().robots.size(), 6U);
+  EXPECT_NEAR(sim.state().t, 30.0, 1e-9);
+  EXPECT_EQ(sim.state().robots[5].q, Eigen::Vector2d(0, -40));
+  EXPECT_EQ(sim.state().robots[5].p, Eigen::Vector2d(0, 0));
+  while (!sim.done()) sim.step();
+  const Sample s = sim.sample();
+  EXPECT_EQ(s.active, 6);
+  EXPECT_LT((sim.state().robots[5].q - e.goal.position).norm(), 40.0);  // it went to the group at the goal
+}
+
+// Smallest distance from any other robot to robot 0 after it fails (failure scenario).
+double closest_to_failed_robot(const char* policy, unsigned seed) {
+  const auto doc = testing::scenario_doc("failure", {{"law", {{"failed_robots", policy}}},
+                                                     {"sim", {{"model", "point-mass"}}},
+                                                     {"robots", {{"placement", {{"seed", seed}}}}}});
+  const Experiment e = load_experiment(doc);
+  Simulation sim(e, std::make_unique<PointMassPlant>());
+  double closest = 1e9;
+  while (!sim.done()) {
+    sim.step();
+    if (sim.state().robots[0].active) continue;
+    for (std::size_t i = 1; i < sim.state().robots.size(); ++i) {
+      closest = std::min(closest, (sim.state().robots[i].q - sim.state().robots[0].q).norm());
+    }
+  }
+  return closest;
+}
+
+TEST(Events, OthersKeepClearOfAFailedRobotOnlyWhenItIsAnObstacle) {
+  // Measured with seed 2: 11.3 m as an obstacle; 0.73 m when it is left out of the law.
+  EXPECT_GT(closest_to_failed_robot("obstacle", 2), 10.0);
+  EXPECT_LT(closest_to_failed_robot("ignore", 2), 1.0);
+}
+
+TEST(Goal, AMovingGoalIsFollowed) {
+  nlohmann::json doc = base(200);
+  doc["goal"] = {{"position", {0, 0}}, {"velocity", {0.5, 0.25}}};
+  const Experiment e = load_experiment(doc);
+  Simulation sim(e, std::make_unique<PointMassPlant>());
+  while (!sim.done()) sim.step();
+  const Sample s = sim.sample();
+  EXPECT_LT((s.goal - Eigen::Vector2d(100, 50)).norm(), 1e-6);
+  EXPECT_LT((s.centre - s.goal).norm(), 1.0);
+  EXPECT_LT((s.centroid - s.goal).norm(), 3.0);
+}
+
+}  // namespace
+}  // namespace polyform
