@@ -2,6 +2,11 @@ file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.c
 foreach(src ${bench_sources})
   get_filename_component(stem ${src} NAME_WE)
   add_executable(${stem} ${src})
-  target_link_libraries(${stem} PRIVATE polyform_sim benchmark::benchmark polyform_warnings)
+  # render_bench measures the render library alone; the others run the simulation.
+  if(stem STREQUAL "render_bench")
+    target_link_libraries(${stem} PRIVATE polyform_render benchmark::benchmark polyform_warnings)
+  else()
+    target_link_libraries(${stem} PRIVATE polyform_sim benchmark::benchmark polyform_warnings)
+  endif()
   set_target_properties(${stem} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
 endforeach()

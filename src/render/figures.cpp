@@ -242,7 +242,7 @@ void write_time_plots(const std::filesystem::path& file, const TimePlots& plots,
   const double right = std::max(30.0, options.width * 0.03);
   const double top = std::max(60.0, height * 0.05);
   const double bottom = std::max(70.0, height * 0.06);
-  const double gap = font_px * 1.2;
+  const double gap = font_px * 2.2;
   const double panel_h = (height - top - bottom - gap * static_cast<double>(panels.size() - 1)) /
                          static_cast<double>(panels.size());
 

@@ -68,6 +68,7 @@ void FramePipeline::begin(const std::filesystem::path& out_dir, const FrameOptio
     vo.height = options.height;
     vo.fps = options.fps;
     vo.crf = options.video_crf;
+    vo.preset = options.video_preset;
     vo.ffmpeg = options.ffmpeg;
     video = std::make_unique<VideoEncoder>(out_dir / "video.mp4", out_dir / "ffmpeg.log", vo);
   }

@@ -21,6 +21,7 @@ struct FrameOptions {
   int png_compression = 1;  ///< zlib level 0..9
   int msaa_samples = 4;     ///< anti-aliasing samples per pixel; 0: off
   int video_crf = 23;       ///< x264 quality (lower is better, larger)
+  std::string video_preset = "veryfast";  ///< x264 speed preset (ultrafast ... veryslow)
   std::filesystem::path font;  ///< empty: DejaVu Sans from fonts-dejavu-core
   std::string ffmpeg = "ffmpeg";
 };
