@@ -222,7 +222,7 @@ void write_time_plots(const std::filesystem::path& file, const TimePlots& plots,
     const std::vector<double>* values;
     bool zero_line;
   };
-  std::vector<Panel> panels{{"polygon error", &plots.polygon_error, false},
+  std::vector<Panel> panels{{"polygon error (relative)", &plots.polygon_error, false},
                             {"min robot distance (m)", &plots.min_robot_distance, false}};
   if (!plots.min_obstacle_clearance.empty()) {
     panels.push_back({"min obstacle clearance (m)", &plots.min_obstacle_clearance, true});

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "polyform/render/frame_writer.hpp"
 #include "polyform/render/png_writer.hpp"
 #include "polyform/render/renderer.hpp"
 #include "polyform/render/video_encoder.hpp"
@@ -18,6 +19,7 @@ struct FramePipeline::Impl {
   ProgressCallback progress;
   std::unique_ptr<Renderer> renderer;
   std::unique_ptr<VideoEncoder> video;
+  std::unique_ptr<FrameWriter> writer;  // declared after video: destroyed before it
   std::chrono::steady_clock::time_point start;
   int frames = 0;
   bool pinned = false;
@@ -77,6 +79,7 @@ void FramePipeline::begin(const std::filesystem::path& out_dir, const FrameOptio
   impl_->progress = std::move(progress);
   impl_->renderer = std::move(renderer);
   impl_->video = std::move(video);
+  impl_->writer = std::make_unique<FrameWriter>(impl_->video.get(), PngOptions{options.png_compression});
   impl_->start = std::chrono::steady_clock::now();
   impl_->frames = 0;
   impl_->pinned = false;
@@ -97,11 +100,15 @@ void FramePipeline::add_frame(const SceneFrame& frame) {
     impl_->pinned = true;
   }
   const Image& image = impl_->renderer->render(frame);
+  std::optional<std::filesystem::path> png;
   if (impl_->options.png_frames) {
-    write_png(frame_path(impl_->frames), image, PngOptions{impl_->options.png_compression});
+    png = frame_path(impl_->frames);
   }
-  if (impl_->video) {
-    impl_->video->add_frame(image);
+  try {
+    impl_->writer->push(image, std::move(png));
+  } catch (...) {
+    abandon();
+    throw;
   }
   ++impl_->frames;
   impl_->report(FrameProgress::Stage::Rendering);
@@ -113,14 +120,28 @@ void FramePipeline::finish() {
   }
   impl_->active = false;
   std::filesystem::path out = impl_->out_dir / "frames";
-  if (impl_->video) {
+  try {
     impl_->report(FrameProgress::Stage::Encoding);
-    std::unique_ptr<VideoEncoder> video = std::move(impl_->video);
-    video->finish();
-    out = impl_->out_dir / "video.mp4";
+    impl_->writer->finish();
+    impl_->writer.reset();
+    if (impl_->video) {
+      impl_->video->finish();
+      out = impl_->out_dir / "video.mp4";
+    }
+  } catch (...) {
+    abandon();
+    throw;
   }
+  impl_->video.reset();
   impl_->renderer.reset();
   impl_->report(FrameProgress::Stage::Done, out);
+}
+
+void FramePipeline::abandon() {
+  impl_->active = false;
+  impl_->writer.reset();
+  impl_->video.reset();
+  impl_->renderer.reset();
 }
 
 bool FramePipeline::active() const { return impl_->active; }

@@ -129,6 +129,27 @@ TEST(FramePipeline, MissingFfmpegFailsAtBegin) {
   EXPECT_THROW(pipeline.add_frame(make_demo_scene(1)), std::runtime_error);
 }
 
+TEST(FramePipeline, AWriteFailureIsReportedAndEndsThePipeline) {
+  const auto dir = testing::fresh_dir("pipeline_write_error");
+  FrameOptions o;
+  o.width = 64;
+  o.height = 48;
+  o.video = false;
+  FramePipeline pipeline;
+  pipeline.begin(dir, o);
+  std::filesystem::remove_all(dir / "frames");  // the PNGs can no longer be written
+  try {
+    for (int i = 0; i < 5; ++i) {
+      pipeline.add_frame(make_demo_scene(3, i));
+    }
+    pipeline.finish();
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("frame_00000"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(pipeline.active());
+}
+
 TEST(VideoEncoder, CheckFfmpegAcceptsTheInstalledOne) { EXPECT_NO_THROW(check_ffmpeg()); }
 
 TEST(VideoEncoder, RejectsFramesOfAnotherSize) {

@@ -105,10 +105,13 @@ TEST(Renderer, ProjectMatchesTheTopDownMapping) {
   EXPECT_NEAR(p->y(), 60.0, 1e-6);
 }
 
-TEST(Renderer, SameFrameRendersIdenticalBytes) {
+class RendererDeterminism : public ::testing::TestWithParam<int> {};
+
+TEST_P(RendererDeterminism, SameFrameRendersIdenticalBytes) {
   RenderOptions o;
   o.width = 320;
   o.height = 180;
+  o.msaa_samples = GetParam();
   const SceneFrame frame = make_demo_scene(12, 3.0);
   Renderer a(o);
   const std::vector<std::uint8_t> first = a.render(frame).rgba;
@@ -119,6 +122,8 @@ TEST(Renderer, SameFrameRendersIdenticalBytes) {
   // And a different frame differs, so the comparison can fail.
   EXPECT_NE(first, b.render(make_demo_scene(12, 4.0)).rgba);
 }
+
+INSTANTIATE_TEST_SUITE_P(Msaa, RendererDeterminism, ::testing::Values(0, 4));
 
 TEST(Renderer, HudDrawsTextInTheTopLeftCorner) {
   RenderOptions o = top_down_options();

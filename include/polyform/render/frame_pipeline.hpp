@@ -19,7 +19,7 @@ struct FrameOptions {
   bool png_frames = true;   ///< DIR/frames/frame_000000.png, ...
   bool video = true;        ///< DIR/video.mp4 (H.264, yuv420p, even size), ffmpeg log in DIR/ffmpeg.log
   int png_compression = 1;  ///< zlib level 0..9
-  int msaa_samples = 4;     ///< anti-aliasing samples per pixel; 0: off
+  int msaa_samples = 0;     ///< anti-aliasing samples per pixel; 0: off (4 costs 2.5-4x the frame time)
   int video_crf = 23;       ///< x264 quality (lower is better, larger)
   std::string video_preset = "veryfast";  ///< x264 speed preset (ultrafast ... veryslow)
   std::filesystem::path font;  ///< empty: DejaVu Sans from fonts-dejavu-core
@@ -49,9 +49,11 @@ public:
   /// out_dir/frames), starts ffmpeg. Throws std::runtime_error with a clear message, so call
   /// it before the simulation starts.
   void begin(const std::filesystem::path& out_dir, const FrameOptions& options, ProgressCallback progress = {});
-  /// Renders the frame and writes it. Throws std::runtime_error on an I/O or ffmpeg failure.
+  /// Renders the frame and queues it for writing (a background thread writes the PNG and
+  /// feeds ffmpeg, in order). Throws std::runtime_error on an I/O or ffmpeg failure (met
+  /// while writing this or an earlier frame); the pipeline is then no longer active.
   void add_frame(const SceneFrame& frame);
-  /// Closes the video (waits for ffmpeg). Safe to call twice.
+  /// Writes the queued frames, closes the video (waits for ffmpeg). Safe to call twice.
   void finish();
 
   [[nodiscard]] bool active() const;
@@ -62,6 +64,8 @@ public:
   [[nodiscard]] std::filesystem::path frame_path(int index) const;
 
 private:
+  void abandon();  // after an error: stop the writer and ffmpeg, release the context
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -14,7 +14,7 @@ struct RenderOptions {
   int width = 1280;  ///< px
   int height = 720;  ///< px
   CameraOptions camera;
-  int msaa_samples = 4;       ///< anti-aliasing samples per pixel; 0 or 1: off
+  int msaa_samples = 0;       ///< anti-aliasing samples per pixel; 0 or 1: off (4 costs 2.5-4x the frame time)
   bool grid = true;           ///< metric grid on the ground (spacing 1, 2, 5, 10, ... m by zoom)
   bool robot_labels = true;   ///< each robot's id next to it
   bool hud = true;            ///< the heads-up overlay (time, polygon error, hud_lines)
