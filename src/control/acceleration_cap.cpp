@@ -35,4 +35,18 @@ Eigen::Vector2d cap_acceleration(const Eigen::Vector2d& u, double cap) {
   return u * (cap / n);
 }
 
+Eigen::Vector2d cap_tracking_acceleration(const Eigen::Vector2d& feedforward, const Eigen::Vector2d& feedback,
+                                          double cap) {
+  const Eigen::Vector2d sum = feedforward + feedback;
+  if (sum.norm() <= cap) return sum;
+  const double ff2 = feedforward.squaredNorm();
+  if (ff2 >= cap * cap) return cap_acceleration(feedforward, cap);
+  // |ff + s fb|^2 = cap^2: s^2 |fb|^2 + 2 s ff.fb + |ff|^2 - cap^2 = 0, the positive root
+  // (|ff| < cap, so the constant term is negative and exactly one root is positive).
+  const double fb2 = feedback.squaredNorm();
+  const double dot = feedforward.dot(feedback);
+  const double s = (-dot + std::sqrt(dot * dot - fb2 * (ff2 - cap * cap))) / fb2;
+  return feedforward + std::min(s, 1.0) * feedback;
+}
+
 }  // namespace polyform

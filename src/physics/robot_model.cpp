@@ -72,6 +72,7 @@ RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file) {
   m.controller.stop_acceleration = co.number("stop_acceleration", m.controller.stop_acceleration, nonneg, "m/s^2");
   m.controller.stop_time = co.number("stop_time", m.controller.stop_time, pos, "s");
   m.controller.max_lead = co.number("max_lead", m.controller.max_lead, pos, "m/s");
+  m.controller.min_turn_radius = co.number("min_turn_radius", m.controller.min_turn_radius, pos, "m");
   m.controller.acceleration_margin =
       co.number("acceleration_margin", m.controller.acceleration_margin, {0.0, 1.0, true, false});
   co.finish();
@@ -117,6 +118,7 @@ nlohmann::json to_json(const RobotModel& m) {
                      {"stop_acceleration", m.controller.stop_acceleration},
                      {"stop_time", m.controller.stop_time},
                      {"max_lead", m.controller.max_lead},
+                     {"min_turn_radius", m.controller.min_turn_radius},
                      {"acceleration_margin", m.controller.acceleration_margin}};
   return j;
 }
@@ -171,6 +173,7 @@ DflParams dfl_params(const RobotModel& m) {
   d.a_stop = m.controller.stop_acceleration;
   d.stop_time = m.controller.stop_time;
   d.max_lead = m.controller.max_lead;
+  d.min_turn_radius = m.controller.min_turn_radius;
   return d;
 }
 

@@ -25,8 +25,11 @@ struct Unicycle {
 
 TEST(FeedbackLinearization, AwayFromZeroTheLinearizedSystemIsADoubleIntegrator) {
   // xi0 = 6 m/s, outside the singular zone (epsilon 1 m/s) for the whole second (xi' = u_par
-  // keeps it above 3 m/s): the exact law, so the point moves as q0 + p0 t + u t^2 / 2.
-  FeedbackLinearization dfl(DflParams{}, 6.0);
+  // keeps it above 3 m/s): the exact law, so the point moves as q0 + p0 t + u t^2 / 2. The
+  // turning-radius limit is made negligible (1 mm) here: it is tested on its own below.
+  DflParams exact;
+  exact.min_turn_radius = 1e-3;
+  FeedbackLinearization dfl(exact, 6.0);
   Unicycle robot;
   robot.theta = 0.3;
   robot.v = 6.0;
@@ -44,16 +47,19 @@ TEST(FeedbackLinearization, AwayFromZeroTheLinearizedSystemIsADoubleIntegrator) 
   EXPECT_LT((robot.q - expected).norm(), 1.5e-4) << robot.q.transpose() << " vs " << expected.transpose();
 }
 
-TEST(FeedbackLinearization, AtRestTheCommandIsFiniteStartsForwardAndDoesNotSpin) {
+TEST(FeedbackLinearization, AtRestTheCommandIsFiniteAndDoesNotSpin) {
   FeedbackLinearization dfl;
   for (double angle = -3.0; angle <= 3.01; angle += 0.5) {
     const Eigen::Vector2d u = 4.0 * Eigen::Vector2d(std::cos(angle), std::sin(angle));
     const auto cmd = dfl.command(u, 0.0);
     EXPECT_TRUE(std::isfinite(cmd.omega) && std::isfinite(cmd.omega_dot) && std::isfinite(cmd.v_dot));
-    EXPECT_EQ(cmd.omega, 0.0);         // no yaw at zero speed
-    EXPECT_DOUBLE_EQ(cmd.v_dot, 4.0);  // always starts forward with the full |u|
+    EXPECT_EQ(cmd.omega, 0.0);  // no yaw at zero speed
+    // Along the heading the exact xi' = u_par; a sideways part also pushes forward.
+    EXPECT_DOUBLE_EQ(cmd.v_dot, 4.0 * (std::cos(angle) + std::abs(std::sin(angle))));
     EXPECT_FALSE(cmd.holding);
   }
+  // Straight to the left: the exact law has xi' = 0 and omega = infinity; here it drives off.
+  EXPECT_DOUBLE_EQ(dfl.command({0.0, 4.0}, 0.0).v_dot, 4.0);
 }
 
 TEST(FeedbackLinearization, YawRateIsContinuousThroughZeroSpeed) {
@@ -69,6 +75,35 @@ TEST(FeedbackLinearization, YawRateIsContinuousThroughZeroSpeed) {
     }
     EXPECT_LE(std::abs(omega), 1.09 * 3.0 / 1.0);  // max g = (4/3) sqrt(2/3) / eps = 1.089 / eps
     previous = omega;
+  }
+}
+
+TEST(FeedbackLinearization, LowSpeedTurnsAreCurvesNotPivots) {
+  // |omega| < |xi| / min_turn_radius (1 m): a curve of radius above 1 m at any speed.
+  const Eigen::Vector2d u(0.0, 3.9);
+  for (double xi : {0.05, 0.2, 0.5, 0.9, 1.5, 3.0}) {
+    FeedbackLinearization dfl(DflParams{}, xi);
+    const auto cmd = dfl.command(u, 0.0);
+    EXPECT_LT(std::abs(cmd.omega), xi / 1.0) << xi;
+    EXPECT_GT(cmd.omega, 0.0);
+  }
+  // At 8 m/s the limit changes omega by (omega_u / omega_m)^2 / 2 = (0.49 / 8)^2 / 2 = 0.19 %.
+  FeedbackLinearization fast(DflParams{}, 8.0);
+  EXPECT_NEAR(fast.command(u, 0.0).omega / (3.9 / 8.0), 1.0, 0.002);
+}
+
+// omega_dot is the time derivative of omega along xi' (u held): checked by finite differences
+// across the singular zone, including xi = 0 (where omega' is the limit, not 0).
+TEST(FeedbackLinearization, YawRateDerivativeMatchesFiniteDifferences) {
+  const Eigen::Vector2d u(0.8, 2.5);
+  for (double xi0 : {0.0, 0.3, 0.95, 1.2, 4.0}) {
+    FeedbackLinearization a(DflParams{}, xi0);
+    const double theta = 0.2;
+    const auto c0 = a.command(u, theta);
+    const double h = 1e-6;
+    FeedbackLinearization b(DflParams{}, xi0 + c0.v_dot * h);
+    const auto c1 = b.command(u, theta + c0.omega * h);
+    EXPECT_NEAR((c1.omega - c0.omega) / h, c0.omega_dot, 1e-4 * std::max(1.0, std::abs(c0.omega_dot))) << xi0;
   }
 }
 
@@ -100,7 +135,9 @@ TEST(FeedbackLinearization, AdvanceKeepsXiNearTheMeasuredSpeed) {
 TEST(FeedbackLinearization, TrackingLawOnAnIdealUnicycleConvergesToACircle) {
   const double R = 20.0;
   const double w = 0.4;  // 8 m/s
-  FeedbackLinearization dfl;
+  DflParams params;
+  params.min_turn_radius = 1e-3;  // see above
+  FeedbackLinearization dfl(params);
   Unicycle robot;
   robot.q = {R, -1.0};
   robot.theta = std::numbers::pi / 2;

@@ -24,4 +24,11 @@ struct AccelerationLimits {
 /// u scaled down to norm `cap` when it is longer (direction kept).
 [[nodiscard]] Eigen::Vector2d cap_acceleration(const Eigen::Vector2d& u, double cap);
 
+/// Tracking: feedforward + s * feedback with the largest s in [0, 1] that keeps the norm within
+/// `cap`: the reference's own acceleration is kept and only the correction is limited (a
+/// feedforward longer than the cap is itself scaled down). Scaling the whole sum instead lets
+/// a robot that lags a curving reference settle on a wider orbit behind it.
+[[nodiscard]] Eigen::Vector2d cap_tracking_acceleration(const Eigen::Vector2d& feedforward,
+                                                        const Eigen::Vector2d& feedback, double cap);
+
 }  // namespace polyform

@@ -17,6 +17,9 @@ struct DflParams {
   double a_stop = 0.2;
   double stop_time = 0.5;  ///< s, time constant of xi -> 0 while holding
   double max_lead = 1.0;   ///< m/s, anti-windup: |xi - v_measured| never exceeds this
+  /// m: |omega| < |xi| / min_turn_radius (smooth minimum), so that at low speed the robot curves
+  /// instead of pivoting (matters only at low speed: at 8 m/s it allows 8 rad/s).
+  double min_turn_radius = 1.0;
 };
 
 /// What the low-level layer is asked to produce.
@@ -34,9 +37,10 @@ public:
 
   /// The unicycle command for acceleration `u` (m/s^2) at heading `theta` (rad). Outside the
   /// singular zone this is the exact law. Inside (|xi| < xi_epsilon):
-  ///   xi' = w |u| + (1 - w) u_par,  w = 1 - |xi| / xi_epsilon  (a robot at rest starts forward),
+  ///   xi' = u_par + w |u_perp|,  w = 1 - |xi| / xi_epsilon   (a sideways command gets it moving),
   ///   omega = u_perp g(xi), g = 2 xi / eps^2 - xi^3 / eps^4     (0 at xi = 0: no spin on the spot;
   ///                                   g meets 1/xi with value and slope at |xi| = eps),
+  ///   and everywhere omega is softly limited to |xi| / min_turn_radius (a smooth minimum),
   /// unless the stop zone holds it. Updates only the stop-zone flag.
   UnicycleCommand command(const Eigen::Vector2d& u, double theta);
 

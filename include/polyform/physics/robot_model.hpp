@@ -56,6 +56,7 @@ struct RobotModel {
     double stop_acceleration = 0.2;    ///< m/s^2, DFL stop zone
     double stop_time = 0.5;            ///< s
     double max_lead = 1.0;             ///< m/s, anti-windup bound on xi - v
+    double min_turn_radius = 1.0;      ///< m, |omega| <= |xi| / min_turn_radius
     double acceleration_margin = 0.75; ///< fraction of the derived limit used as the cap
   } controller;
 };

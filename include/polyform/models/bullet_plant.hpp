@@ -1,0 +1,75 @@
+#pragma once
+// Robots as Bullet bodies: differential-drive robots (physics/diff_drive_body.hpp) driven by
+// wheel torques from Oriolo's dynamic feedback linearization (control/), in a world with the
+// experiment's ground, gravity and obstacles. One advance() = dt * physics.rate_hz physics
+// steps with the torques computed once at its start and re-applied every physics step.
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "polyform/control/acceleration_cap.hpp"
+#include "polyform/control/feedback_linearization.hpp"
+#include "polyform/models/plant.hpp"
+#include "polyform/physics/bullet_world.hpp"
+#include "polyform/physics/contact_tracker.hpp"
+#include "polyform/physics/diff_drive_body.hpp"
+#include "polyform/physics/robot_model.hpp"
+
+namespace polyform {
+
+class BulletPlant final : public Plant {
+public:
+  /// Builds the world with the experiment's physics options and obstacles; robots come with
+  /// add_robot(). Uses physics.{rate_hz, gravity, ground_friction, solver_iterations, k_p, k_d}.
+  BulletPlant(const Experiment& experiment, const RobotModel& model);
+  ~BulletPlant() override;
+
+  [[nodiscard]] std::string_view name() const override { return "bullet"; }
+  void add_robot(int id, const Pose2& pose) override;
+  /// Zero motor torque from now on and the holding brake engaged (model.motor.brake_torque):
+  /// the robot coasts to rest and stays a body the others must avoid.
+  void fail_robot(int id) override;
+  void sense(std::vector<RobotState>& out) const override;
+  /// Throws std::invalid_argument unless dt * physics.rate_hz is a positive integer (to 1e-9)
+  /// or when commands.size() differs from the number of robots.
+  void advance(const std::vector<Command>& commands, double dt) override;
+
+  [[nodiscard]] double footprint_radius() const override { return footprint_radius_; }
+  [[nodiscard]] RobotGeometry geometry() const override;
+  /// "tau_left", "tau_right" (N m, the motor torques held over the last step), "xi" (m/s).
+  [[nodiscard]] std::vector<std::string> extra_columns() const override;
+  void extra_values(int id, std::vector<double>& out) const override;
+  void drain_contacts(std::vector<Contact>& out) override;
+
+  /// Steps the same world with the torques held from the last advance(), with no sensing,
+  /// control or contact bookkeeping: the baseline of bench/step_bench.cpp.
+  void advance_open_loop(double dt);
+
+  [[nodiscard]] const AccelerationLimits& limits() const { return limits_; }
+  [[nodiscard]] const DiffDriveBody& body(int id) const { return *robots_.at(static_cast<std::size_t>(id)).body; }
+  [[nodiscard]] const FeedbackLinearization& dfl(int id) const { return robots_.at(static_cast<std::size_t>(id)).dfl; }
+  [[nodiscard]] const BulletWorld& world() const { return *world_; }
+  [[nodiscard]] double time() const { return world_->time(); }
+
+private:
+  struct Robot {
+    std::unique_ptr<DiffDriveBody> body;
+    FeedbackLinearization dfl;
+    bool failed = false;
+  };
+  int substeps(double dt) const;
+
+  RobotModel model_;
+  PhysicsSpec physics_;
+  DriveModel drive_;
+  SpeedLoopGains gains_;
+  AccelerationLimits limits_;
+  double footprint_radius_;
+  std::unique_ptr<BulletWorld> world_;
+  std::vector<Robot> robots_;  // destroyed before world_
+  ContactTracker contacts_;
+  std::vector<ContactOnset> onsets_;
+};
+
+}  // namespace polyform

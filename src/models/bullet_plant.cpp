@@ -1,0 +1,131 @@
+#include "polyform/models/bullet_plant.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "polyform/control/tracking_law.hpp"
+#include "polyform/control/wheel_torques.hpp"
+
+namespace polyform {
+
+BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model)
+    : model_(model),
+      physics_(experiment.physics),
+      drive_(drive_model(model)),
+      gains_(speed_loop_gains(model)),
+      limits_(acceleration_limits(drive_, traction_model(model, physics_.ground_friction, physics_.gravity),
+                                  model.controller.acceleration_margin)),
+      footprint_radius_(polyform::footprint_radius(model)),
+      world_(std::make_unique<BulletWorld>(physics_)) {
+  for (std::size_t k = 0; k < experiment.obstacles.size(); ++k) {
+    world_->add_obstacle(experiment.obstacles[k], static_cast<int>(k));
+  }
+}
+
+BulletPlant::~BulletPlant() { robots_.clear(); }
+
+void BulletPlant::add_robot(int id, const Pose2& pose) {
+  if (id != static_cast<int>(robots_.size())) throw std::invalid_argument("robots must be added in id order");
+  robots_.push_back({std::make_unique<DiffDriveBody>(*world_, model_, id, pose), FeedbackLinearization(dfl_params(model_)),
+                     false});
+}
+
+void BulletPlant::fail_robot(int id) {
+  auto& robot = robots_.at(static_cast<std::size_t>(id));
+  robot.failed = true;
+  robot.body->engage_brake();
+}
+
+void BulletPlant::sense(std::vector<RobotState>& out) const {
+  out.resize(robots_.size());
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    const auto s = robots_[i].body->state();
+    out[i].q = s.q;
+    out[i].p = s.p;
+    out[i].theta = s.theta;
+    out[i].active = !robots_[i].failed;
+  }
+}
+
+int BulletPlant::substeps(double dt) const {
+  const double n = dt * physics_.rate_hz;
+  const double rounded = std::round(n);
+  if (!(rounded >= 1.0) || std::abs(n - rounded) > 1e-9 * std::max(1.0, n)) {
+    throw std::invalid_argument("control step dt times physics.rate_hz must be a positive integer, got " +
+                                std::to_string(n));
+  }
+  return static_cast<int>(rounded);
+}
+
+void BulletPlant::advance(const std::vector<Command>& commands, double dt) {
+  const int n = substeps(dt);
+  if (commands.size() != robots_.size()) throw std::invalid_argument("one command per robot expected");
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    auto& robot = robots_[i];
+    if (robot.failed) continue;
+    const auto s = robot.body->state();
+    const auto& cmd = commands[i];
+    Eigen::Vector2d u;
+    if (cmd.has_reference) {
+      const Eigen::Vector2d full = tracking_acceleration(cmd.u, cmd.q_d, cmd.p_d, s.q, s.p, physics_.k_p, physics_.k_d);
+      u = cap_tracking_acceleration(cmd.u, full - cmd.u, limits_.cap);
+    } else {
+      u = cap_acceleration(cmd.u, limits_.cap);
+    }
+    const auto unicycle = robot.dfl.command(u, s.theta);
+    const auto tau = wheel_torques(drive_, gains_, unicycle, s.v, s.omega);
+    robot.body->set_wheel_torques(tau.left, tau.right);
+    robot.dfl.advance(unicycle.v_dot / tau.scale, s.v, dt);
+  }
+  const double h = world_->time_step();
+  for (int k = 0; k < n; ++k) {
+    for (auto& robot : robots_) robot.body->apply_torques(h);
+    world_->step();
+    contacts_.update(world_->dispatcher(), world_->time());
+  }
+}
+
+void BulletPlant::advance_open_loop(double dt) {
+  const int n = substeps(dt);
+  const double h = world_->time_step();
+  for (int k = 0; k < n; ++k) {
+    for (auto& robot : robots_) robot.body->apply_torques(h);
+    world_->step();
+  }
+}
+
+RobotGeometry BulletPlant::geometry() const {
+  RobotGeometry g;
+  g.chassis_length = model_.chassis.length;
+  g.chassis_width = model_.chassis.width;
+  g.chassis_height = model_.chassis.height;
+  g.chassis_offset = model_.chassis.offset;
+  g.wheel_radius = model_.wheels.radius;
+  g.wheel_width = model_.wheels.width;
+  g.track_width = model_.wheels.track_width;
+  return g;
+}
+
+std::vector<std::string> BulletPlant::extra_columns() const { return {"tau_left", "tau_right", "xi"}; }
+
+void BulletPlant::extra_values(int id, std::vector<double>& out) const {
+  const auto& robot = robots_.at(static_cast<std::size_t>(id));
+  out.push_back(robot.body->torque_left());
+  out.push_back(robot.body->torque_right());
+  out.push_back(robot.dfl.xi());
+}
+
+void BulletPlant::drain_contacts(std::vector<Contact>& out) {
+  onsets_.clear();
+  contacts_.drain(onsets_);
+  for (const auto& c : onsets_) {
+    Contact contact;
+    contact.time = c.time;
+    contact.robot = c.robot;
+    contact.with = c.with_robot ? Contact::With::Robot : Contact::With::Obstacle;
+    contact.other = c.other;
+    out.push_back(contact);
+  }
+}
+
+}  // namespace polyform

@@ -1,0 +1,329 @@
+// BulletPlant: DFL tracking on physical robots, the start from rest and the stop at a point,
+// contacts, failures and determinism. Figures quoted in comments were measured on this build
+// (240 Hz physics, 60 Hz control, assets/robots/diff_drive.json, K_p = K_d = 4).
+#include "polyform/models/bullet_plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <numbers>
+#include <stdexcept>
+
+namespace polyform {
+namespace {
+
+constexpr double kDt = 1.0 / 60.0;
+
+RobotModel model() { return load_robot_model(robot_model_path("diff_drive")); }
+
+Pose2 pose(double x, double y, double theta) {
+  Pose2 p;
+  p.position = {x, y};
+  p.theta = theta;
+  return p;
+}
+
+struct Reference {
+  Eigen::Vector2d q, p, a;
+};
+using ReferenceFn = std::function<Reference(double)>;
+
+// What one robot did while tracking a reference with the virtual feed.
+struct Run {
+  double rms_after = 0.0;       // m, RMS position error for t >= transient
+  double max_after = 0.0;       // m
+  double max_torque_step = 0.0; // N m, largest change of a wheel torque between control steps
+  double max_torque_step_after_first = 0.0;
+  double max_abs_omega_slow = 0.0;  // rad/s, largest |yaw rate| while |v| < 0.5 m/s
+  double max_abs_omega = 0.0;
+  double max_joint_error = 0.0;
+  bool finite = true;
+  RobotState last;
+  double last_v = 0.0;
+  bool holding = false;
+};
+
+Run track(const ReferenceFn& ref, const Pose2& start, double duration, double transient) {
+  Experiment e;
+  BulletPlant plant(e, model());
+  plant.add_robot(0, start);
+  std::vector<RobotState> states;
+  std::vector<Command> commands(1);
+  std::vector<double> extra;
+  Run out;
+  double sum2 = 0.0;
+  int n2 = 0;
+  double prev_l = 0.0;
+  double prev_r = 0.0;
+  const int steps = static_cast<int>(std::lround(duration / kDt));
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * kDt;
+    plant.sense(states);
+    const auto r = ref(t);
+    const auto& s = states[0];
+    if (!(s.q.allFinite() && s.p.allFinite() && std::isfinite(s.theta))) {
+      out.finite = false;
+      break;
+    }
+    const double err = (s.q - r.q).norm();
+    if (t >= transient) {
+      sum2 += err * err;
+      ++n2;
+      out.max_after = std::max(out.max_after, err);
+    }
+    const auto body = plant.body(0).state();
+    out.max_abs_omega = std::max(out.max_abs_omega, std::abs(body.omega));
+    if (std::abs(body.v) < 0.5) out.max_abs_omega_slow = std::max(out.max_abs_omega_slow, std::abs(body.omega));
+    commands[0].has_reference = true;
+    commands[0].u = r.a;
+    commands[0].q_d = r.q;
+    commands[0].p_d = r.p;
+    plant.advance(commands, kDt);
+    extra.clear();
+    plant.extra_values(0, extra);
+    if (!(std::isfinite(extra[0]) && std::isfinite(extra[1]) && std::isfinite(extra[2]))) out.finite = false;
+    const double step = std::max(std::abs(extra[0] - prev_l), std::abs(extra[1] - prev_r));
+    out.max_torque_step = std::max(out.max_torque_step, step);
+    if (k > 0) out.max_torque_step_after_first = std::max(out.max_torque_step_after_first, step);
+    prev_l = extra[0];
+    prev_r = extra[1];
+    out.max_joint_error = std::max(out.max_joint_error, plant.body(0).joint_error());
+  }
+  plant.sense(states);
+  out.last = states[0];
+  out.last_v = plant.body(0).state().v;
+  out.holding = plant.dfl(0).holding();
+  out.rms_after = n2 > 0 ? std::sqrt(sum2 / n2) : 0.0;
+  return out;
+}
+
+// Shared by every run that starts from rest: no torque spikes after the first control step
+// (the first one steps from 0 to the command), no pivoting at low speed, no joint drift.
+// Measured: torque steps 29 to 47 N m per control step after the first, yaw rate below
+// 0.5 m/s at most 0.49 rad/s (the DFL bound |xi| / min_turn_radius), joint error under 0.5 mm.
+void expect_smooth(const Run& r) {
+  EXPECT_TRUE(r.finite);
+  EXPECT_LE(r.max_torque_step_after_first, 0.25 * model().motor.torque_limit);  // 87.5 N m per 1/60 s
+  EXPECT_LE(r.max_torque_step, model().motor.torque_limit);
+  EXPECT_LE(r.max_abs_omega_slow, 0.55);  // 0.5 / min_turn_radius plus 10 % for the yaw loop's lag
+  EXPECT_LT(r.max_joint_error, 1e-3);
+}
+
+void print(const char* what, const Run& r) {
+  std::printf("%s: RMS %.4f m, max %.4f m after transient; max torque step %.1f N m (%.1f after the first); "
+              "max |omega| %.3f rad/s (%.3f below 0.5 m/s); joint error %.2e m\n",
+              what, r.rms_after, r.max_after, r.max_torque_step, r.max_torque_step_after_first, r.max_abs_omega,
+              r.max_abs_omega_slow, r.max_joint_error);
+}
+
+// R 30 m at 8 m/s needs 2.1 m/s^2 of the 3.9 m/s^2 cap for the circle itself. (R 20 m at
+// 8 m/s needs 3.2 m/s^2: from rest the lagging robot then has too little acceleration left to
+// catch up and orbits behind the reference with errors of tens of metres.)
+TEST(BulletPlant, TracksACircleFromRest) {
+  const double R = 30.0;
+  const double w = 8.0 / 30.0;
+  auto ref = [&](double t) {
+    const Eigen::Vector2d c(std::cos(w * t), std::sin(w * t));
+    const Eigen::Vector2d s(-std::sin(w * t), std::cos(w * t));
+    return Reference{R * c, R * w * s, -R * w * w * c};
+  };
+  const auto r = track(ref, pose(R, 0.0, std::numbers::pi / 2), 40.0, 15.0);
+  print("circle R 30 m, 8 m/s", r);
+  ASSERT_TRUE(r.finite);
+  // Measured after 15 s: RMS 4.8 mm, max 5.2 mm. Asserted about 3x.
+  EXPECT_LT(r.rms_after, 0.015);
+  EXPECT_LT(r.max_after, 0.02);
+  expect_smooth(r);
+}
+
+TEST(BulletPlant, TracksAFigureEight) {
+  const double A = 30.0;
+  const double w = 0.2;  // peak 8.5 m/s at the crossing
+  auto ref = [&](double t) {
+    const double s1 = std::sin(w * t), c1 = std::cos(w * t);
+    const double s2 = std::sin(2 * w * t), c2 = std::cos(2 * w * t);
+    return Reference{{A * s1, 0.5 * A * s2}, {A * w * c1, A * w * c2}, {-A * w * w * s1, -2.0 * A * w * w * s2}};
+  };
+  const auto r = track(ref, pose(0.0, 0.0, std::numbers::pi / 4), 50.0, 15.0);
+  print("figure-eight 60 x 30 m", r);
+  ASSERT_TRUE(r.finite);
+  // Measured after 15 s (one period is 31.4 s): RMS 12.5 mm, max 19.3 mm. Asserted about 3x.
+  EXPECT_LT(r.rms_after, 0.04);
+  EXPECT_LT(r.max_after, 0.06);
+  expect_smooth(r);
+}
+
+// A smooth (quintic) rest-to-rest move of `length` along `direction`, over `T` seconds.
+ReferenceFn rest_to_rest(Eigen::Vector2d from, Eigen::Vector2d direction, double length, double T) {
+  direction.normalize();
+  return [=](double t) {
+    const double s = std::clamp(t / T, 0.0, 1.0);
+    const double pos = length * (10 * std::pow(s, 3) - 15 * std::pow(s, 4) + 6 * std::pow(s, 5));
+    const double vel = (t < T) ? length / T * (30 * s * s - 60 * s * s * s + 30 * std::pow(s, 4)) : 0.0;
+    const double acc = (t < T) ? length / (T * T) * (60 * s - 180 * s * s + 120 * s * s * s) : 0.0;
+    return Reference{from + pos * direction, vel * direction, acc * direction};
+  };
+}
+
+TEST(BulletPlant, StartsFromRestAndStopsAtAPointSmoothly) {
+  // 40 m in 10 s (peak 7.5 m/s), starting at rest with xi = 0 and ending at rest.
+  const auto ref = rest_to_rest({0.0, 0.0}, {1.0, 0.0}, 40.0, 10.0);
+  const auto r = track(ref, pose(0.0, 0.0, 0.0), 20.0, 12.0);
+  print("rest-to-rest 40 m", r);
+  std::printf("  final error %.4f m, speed %.2e m/s\n", (r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), r.last_v);
+  ASSERT_TRUE(r.finite);
+  // Measured: 1.1 mm RMS after 12 s; it comes to rest and holds (stop zone).
+  EXPECT_LT((r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), 0.01);
+  EXPECT_LT(std::abs(r.last_v), 1e-3);
+  EXPECT_TRUE(r.holding);
+  expect_smooth(r);
+}
+
+TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStops) {
+  // The goal lies 90 degrees to the left of the heading: the exact law would demand an
+  // infinite yaw rate at t = 0. The robot must drive off forward and curve round.
+  const auto ref = rest_to_rest({0.0, 0.0}, {0.0, 1.0}, 40.0, 10.0);
+  const auto r = track(ref, pose(0.0, 0.0, 0.0), 25.0, 15.0);
+  print("sideways start, 40 m", r);
+  std::printf("  final error %.4f m, speed %.2e m/s\n", (r.last.q - Eigen::Vector2d(0.0, 40.0)).norm(), r.last_v);
+  ASSERT_TRUE(r.finite);
+  EXPECT_LT((r.last.q - Eigen::Vector2d(0.0, 40.0)).norm(), 0.01);
+  EXPECT_LT(std::abs(r.last_v), 1e-3);
+  EXPECT_TRUE(r.holding);
+  expect_smooth(r);
+}
+
+TEST(BulletPlant, AdvanceRejectsAStepThatIsNotAWholeNumberOfPhysicsSteps) {
+  Experiment e;
+  BulletPlant plant(e, model());
+  plant.add_robot(0, pose(0.0, 0.0, 0.0));
+  std::vector<Command> commands(1);
+  EXPECT_THROW(plant.advance(commands, 1.0 / 50.0), std::invalid_argument);  // 4.8 steps
+  EXPECT_THROW(plant.advance(commands, 0.0), std::invalid_argument);
+  std::vector<Command> two(2);
+  EXPECT_THROW(plant.advance(two, kDt), std::invalid_argument);
+  plant.advance(commands, 1.0 / 30.0);  // 8 steps
+  EXPECT_EQ(plant.world().steps(), 8);
+}
+
+TEST(BulletPlant, ReportsColumnsFootprintAndGeometry) {
+  Experiment e;
+  BulletPlant plant(e, model());
+  EXPECT_EQ(plant.extra_columns(), (std::vector<std::string>{"tau_left", "tau_right", "xi"}));
+  EXPECT_NEAR(plant.footprint_radius(), std::hypot(1.3, 0.5), 1e-12);
+  EXPECT_DOUBLE_EQ(plant.geometry().track_width, 1.3);
+  EXPECT_NEAR(plant.limits().cap, 0.75 * plant.limits().torque, 1e-12);
+}
+
+// Measured feed: u applied directly, toward a point.
+void drive_towards(BulletPlant& plant, const std::vector<Eigen::Vector2d>& targets, double seconds) {
+  std::vector<RobotState> states;
+  std::vector<Command> commands(targets.size());
+  for (int k = 0; k < static_cast<int>(std::lround(seconds / kDt)); ++k) {
+    plant.sense(states);
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      commands[i].u = 1.0 * (targets[i] - states[i].q) - 1.0 * states[i].p;
+    }
+    plant.advance(commands, kDt);
+  }
+}
+
+TEST(BulletPlant, RecordsRobotAndObstacleContacts) {
+  Experiment e;
+  Obstacle o;
+  o.centre = {0.0, 30.0};
+  o.radius = 4.0;
+  e.obstacles = {o};
+  BulletPlant plant(e, model());
+  plant.add_robot(0, pose(-10.0, 0.0, 0.0));
+  plant.add_robot(1, pose(10.0, 0.0, std::numbers::pi));
+  plant.add_robot(2, pose(0.0, 15.0, std::numbers::pi / 2));
+  // Robots 0 and 1 are sent to each other's start, robot 2 to the obstacle's centre.
+  drive_towards(plant, {{10.0, 0.0}, {-10.0, 0.0}, {0.0, 30.0}}, 8.0);
+  std::vector<Contact> contacts;
+  plant.drain_contacts(contacts);
+  int robot = 0;
+  int obstacle = 0;
+  for (const auto& c : contacts) {
+    std::printf("contact t=%.3f robot %d %s %d\n", c.time, c.robot, c.with == Contact::With::Robot ? "robot" : "obstacle",
+                c.other);
+    if (c.with == Contact::With::Robot) {
+      ++robot;
+      EXPECT_EQ(c.robot, 0);
+      EXPECT_EQ(c.other, 1);
+    } else {
+      ++obstacle;
+      EXPECT_EQ(c.robot, 2);
+      EXPECT_EQ(c.other, 0);
+    }
+    EXPECT_GT(c.time, 0.5);
+  }
+  // Measured: first robot-robot contact at 2.12 s, robot-obstacle at 2.30 s; the PD command keeps
+  // pushing, so the bodies bounce and touch again (about ten onsets in 8 s). A contact that
+  // chattered every physics step would give hundreds (8 s = 1920 steps).
+  EXPECT_GE(robot, 1);
+  EXPECT_GE(obstacle, 1);
+  EXPECT_LE(contacts.size(), 30u);
+  ASSERT_FALSE(contacts.empty());
+  EXPECT_NEAR(contacts.front().time, 2.12, 0.1);
+  contacts.clear();
+  plant.drain_contacts(contacts);
+  EXPECT_TRUE(contacts.empty());  // drained
+}
+
+TEST(BulletPlant, FailedRobotBrakesToRestAndStays) {
+  Experiment e;
+  BulletPlant plant(e, model());
+  plant.add_robot(0, pose(0.0, 0.0, 0.0));
+  drive_towards(plant, {{200.0, 0.0}}, 4.0);
+  std::vector<RobotState> states;
+  plant.sense(states);
+  EXPECT_GT(states[0].p.norm(), 8.0);
+  plant.fail_robot(0);
+  drive_towards(plant, {{200.0, 0.0}}, 6.0);  // commands are ignored now
+  plant.sense(states);
+  EXPECT_FALSE(states[0].active);
+  EXPECT_LT(states[0].p.norm(), 0.01);
+  const Eigen::Vector2d at = states[0].q;
+  drive_towards(plant, {{200.0, 0.0}}, 2.0);
+  plant.sense(states);
+  EXPECT_LT((states[0].q - at).norm(), 1e-3);
+}
+
+// Everything that defines the state after a scenario with contacts, as raw bytes.
+std::vector<double> scenario_state() {
+  Experiment e;
+  Obstacle o;
+  o.centre = {0.0, 25.0};
+  o.radius = 3.0;
+  e.obstacles = {o};
+  BulletPlant plant(e, model());
+  plant.add_robot(0, pose(-10.0, 0.0, 0.1));
+  plant.add_robot(1, pose(10.0, 0.5, 3.0));
+  plant.add_robot(2, pose(0.0, 12.0, 1.4));
+  drive_towards(plant, {{10.0, 0.0}, {-10.0, 0.0}, {0.0, 25.0}}, 6.0);
+  std::vector<RobotState> states;
+  plant.sense(states);
+  std::vector<double> out;
+  for (int i = 0; i < 3; ++i) {
+    out.insert(out.end(), {states[i].q.x(), states[i].q.y(), states[i].p.x(), states[i].p.y(), states[i].theta});
+    plant.extra_values(i, out);
+  }
+  std::vector<Contact> contacts;
+  plant.drain_contacts(contacts);
+  for (const auto& c : contacts) out.insert(out.end(), {c.time, double(c.robot), double(c.other)});
+  return out;
+}
+
+TEST(BulletPlant, SameScenarioTwiceIsBitIdentical) {
+  const auto a = scenario_state();
+  const auto b = scenario_state();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_GT(a.size(), 3u * 8u);  // at least one contact happened
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+}
+
+}  // namespace
+}  // namespace polyform
