@@ -44,10 +44,10 @@ BENCHMARK(BM_RenderReadback)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-/// One 90-frame clip per iteration, begin() to finish(): the encoder's tail is included.
-void run_pipeline(benchmark::State& state, bool png, int compression, bool video) {
+/// One 150-frame clip per iteration, begin() to finish(): ffmpeg's start and tail are included.
+void run_pipeline(benchmark::State& state, bool png, int compression, bool video, const char* preset = "veryfast") {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "polyform_render_bench";
-  constexpr int kFrames = 90;
+  constexpr int kFrames = 150;
   FrameOptions o;
   o.width = kWidth;
   o.height = kHeight;
@@ -55,6 +55,7 @@ void run_pipeline(benchmark::State& state, bool png, int compression, bool video
   o.png_compression = compression;
   o.video = video;
   o.msaa_samples = 0;
+  o.video_preset = preset;
   const int robots = static_cast<int>(state.range(0));
   for (auto _ : state) {
     std::filesystem::remove_all(dir);
@@ -77,6 +78,14 @@ BENCHMARK(BM_PipelinePng)->ArgNames({"robots", "level"})->Args({50, 1})->Args({5
 
 void BM_PipelineVideo(benchmark::State& state) { run_pipeline(state, false, 1, true); }
 BENCHMARK(BM_PipelineVideo)->ArgNames({"robots"})->Arg(6)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+/// x264 presets faster than the default, for machines where video cannot keep up.
+void BM_PipelineVideoPreset(benchmark::State& state) {
+  constexpr const char* kPresets[] = {"veryfast", "superfast", "ultrafast"};
+  state.SetLabel(kPresets[state.range(1)]);
+  run_pipeline(state, false, 1, true, kPresets[state.range(1)]);
+}
+BENCHMARK(BM_PipelineVideoPreset)->ArgNames({"robots", "preset"})->Args({50, 1})->Args({50, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 void BM_PipelinePngAndVideo(benchmark::State& state) { run_pipeline(state, true, 1, true); }
 BENCHMARK(BM_PipelinePngAndVideo)->ArgNames({"robots"})->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
