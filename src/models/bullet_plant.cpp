@@ -85,15 +85,6 @@ void BulletPlant::advance(const std::vector<Command>& commands, double dt) {
   }
 }
 
-void BulletPlant::advance_open_loop(double dt) {
-  const int n = substeps(dt);
-  const double h = world_->time_step();
-  for (int k = 0; k < n; ++k) {
-    for (auto& robot : robots_) robot.body->apply_torques(h);
-    world_->step();
-  }
-}
-
 RobotGeometry BulletPlant::geometry() const {
   RobotGeometry g;
   g.chassis_length = model_.chassis.length;

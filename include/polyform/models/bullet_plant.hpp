@@ -42,10 +42,6 @@ public:
   void extra_values(int id, std::vector<double>& out) const override;
   void drain_contacts(std::vector<Contact>& out) override;
 
-  /// Steps the same world with the torques held from the last advance(), with no sensing,
-  /// control or contact bookkeeping: the baseline of bench/step_bench.cpp.
-  void advance_open_loop(double dt);
-
   [[nodiscard]] const AccelerationLimits& limits() const { return limits_; }
   [[nodiscard]] const DiffDriveBody& body(int id) const { return *robots_.at(static_cast<std::size_t>(id)).body; }
   [[nodiscard]] const FeedbackLinearization& dfl(int id) const { return robots_.at(static_cast<std::size_t>(id)).dfl; }
