@@ -259,6 +259,14 @@ struct Renderer::Impl {
     glEnable(GL_COLOR_MATERIAL);
     glDisable(GL_LIGHTING);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Anti-aliased lines (grid, trails, polygon) are cheap, unlike multisampling; they are
+    // drawn with blending on.
+    if (options.smooth_lines) {
+      glEnable(GL_LINE_SMOOTH);
+      glHint(GL_LINE_SMOOTH_HINT, GL_NICEST);
+    } else {
+      glDisable(GL_LINE_SMOOTH);
+    }
 
     if (!v.orthographic) {
       // Fade the far ground into the sky.
@@ -300,6 +308,8 @@ struct Renderer::Impl {
     const double x0 = std::floor((cx - half) / step) * step;
     const double y0 = std::floor((cy - half) / step) * step;
     const int n = static_cast<int>(std::ceil(2.0 * half / step)) + 1;
+    glEnable(GL_BLEND);
+    glDepthMask(GL_FALSE);
     for (const bool majors : {false, true}) {
       glLineWidth(majors ? 1.6F : 1.0F);
       if (majors) {
@@ -324,6 +334,8 @@ struct Renderer::Impl {
       }
       glEnd();
     }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
   }
 
   void draw_shadows(const SceneFrame& frame) {

@@ -7,7 +7,7 @@
 namespace polyform::render {
 
 struct PngOptions {
-  int compression = 1;  ///< zlib level 0 (none, fastest) .. 9 (smallest); 1 is about 1.5x faster than 6
+  int compression = 1;  ///< zlib level 0 (none) .. 9 (smallest, slowest); 1 is about 2x faster than 6
 };
 
 /// Writes an 8-bit RGBA PNG (the alpha channel is kept). Throws std::runtime_error naming the
