@@ -149,10 +149,14 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, const std::filesys
   posix_spawn_file_actions_addclose(&actions, in[0]);
   const std::string size = std::to_string(options.width) + "x" + std::to_string(options.height);
   Argv argv{{options.ffmpeg, "-hide_banner", "-nostdin", "-y", "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size,
-             "-framerate", format_fps(options.fps), "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v",
-             "libx264", "-preset", options.preset, "-crf", std::to_string(options.crf), "-pix_fmt", "yuv420p",
-             "-movflags", "+faststart", file.string()},
+             "-framerate", format_fps(options.fps), "-i", "-"},
             {}};
+  if (options.width % 2 != 0 || options.height % 2 != 0) {
+    // yuv420p needs even sizes: add one black column and/or row (no scaling, pixels stay sharp).
+    argv.args.insert(argv.args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"});
+  }
+  argv.args.insert(argv.args.end(), {"-c:v", "libx264", "-preset", options.preset, "-crf", std::to_string(options.crf),
+                                     "-pix_fmt", "yuv420p", "-movflags", "+faststart", file.string()});
   const int rc = posix_spawnp(&pid_, options.ffmpeg.c_str(), &actions, nullptr, argv.get(), environ);
   posix_spawn_file_actions_destroy(&actions);
   close(in[0]);
