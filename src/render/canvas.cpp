@@ -81,11 +81,16 @@ Canvas::Canvas(int width, int height, const std::filesystem::path& font)
 }
 
 Canvas::~Canvas() {
-  if (fbo_ != 0) {
-    context_->make_current(width_, height_);
-    glDeleteFramebuffers(1, &fbo_);
-    glDeleteRenderbuffers(1, &colour_rb_);
+  if (fbo_ == 0) {
+    return;
   }
+  try {
+    context_->make_current(width_, height_);
+  } catch (const std::exception&) {
+    return;  // the objects go with the context
+  }
+  glDeleteFramebuffers(1, &fbo_);
+  glDeleteRenderbuffers(1, &colour_rb_);
 }
 
 Font& Canvas::font(int size) {

@@ -111,6 +111,13 @@ struct Renderer::Impl {
   int samples = 0;
   MeshRange box, cylinder, disc, octahedron;
 
+  static std::unique_ptr<GlContext> non_null(std::unique_ptr<GlContext> c) {
+    if (!c) {
+      throw std::runtime_error("Renderer: no GL context given");
+    }
+    return c;
+  }
+
   static const RenderOptions& validated(const RenderOptions& o) {
     if (o.width <= 0 || o.height <= 0) {
       throw std::runtime_error("render size must be positive, got " + std::to_string(o.width) + "x" +
@@ -121,7 +128,7 @@ struct Renderer::Impl {
 
   Impl(const RenderOptions& o, std::unique_ptr<GlContext> c)
       : options(validated(o)),
-        context(std::move(c)),
+        context(non_null(std::move(c))),
         hud_font(o.font, std::max(12, o.height / 36)),
         label_font(o.font, std::max(10, o.height / 56)),
         image(o.width, o.height) {
@@ -132,7 +139,11 @@ struct Renderer::Impl {
   }
 
   ~Impl() {
-    context->make_current(options.width, options.height);
+    try {
+      context->make_current(options.width, options.height);
+    } catch (const std::exception&) {
+      return;  // the objects go with the context
+    }
     if (fbo != 0) {
       glDeleteFramebuffers(1, &fbo);
       glDeleteRenderbuffers(1, &colour_rb);
