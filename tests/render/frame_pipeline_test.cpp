@@ -83,6 +83,35 @@ TEST(FramePipeline, OddSizeGivesPngFramesAndAnEvenSizedVideo) {
   EXPECT_EQ(reports.back().out, dir / "video.mp4");
 }
 
+std::vector<std::uint8_t> file_bytes(const std::filesystem::path& file) {
+  std::vector<std::uint8_t> bytes(std::filesystem::file_size(file));
+  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(file.c_str(), "rb"), std::fclose);
+  EXPECT_EQ(std::fread(bytes.data(), 1, bytes.size(), f.get()), bytes.size());
+  return bytes;
+}
+
+TEST(FramePipeline, TheSameRunWritesIdenticalFrames) {
+  FrameOptions o;
+  o.width = 160;
+  o.height = 90;
+  o.video = false;
+  std::vector<std::filesystem::path> dirs{testing::fresh_dir("pipeline_same_a"), testing::fresh_dir("pipeline_same_b")};
+  for (const auto& dir : dirs) {
+    FramePipeline pipeline;
+    pipeline.begin(dir, o);
+    for (int i = 0; i < 4; ++i) {
+      pipeline.add_frame(make_demo_scene(8, 2.0 + 0.5 * i));
+    }
+    pipeline.finish();
+  }
+  for (int i = 0; i < 4; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", i);
+    EXPECT_EQ(file_bytes(dirs[0] / "frames" / name), file_bytes(dirs[1] / "frames" / name)) << name;
+  }
+  EXPECT_NE(file_bytes(dirs[0] / "frames" / "frame_000000.png"), file_bytes(dirs[0] / "frames" / "frame_000001.png"));
+}
+
 TEST(FramePipeline, PngOnlyWritesNoVideo) {
   const auto dir = testing::fresh_dir("pipeline_png_only");
   FrameOptions o;
