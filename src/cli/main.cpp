@@ -67,7 +67,7 @@ struct Args {
 };
 
 class UsageError : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 
@@ -95,7 +95,8 @@ Args parse_args(const std::vector<std::string>& argv) {
   Args a;
   if (argv.empty()) throw UsageError("missing command (run, validate); see polyform --help");
   a.command = argv[0];
-  if (a.command != "run" && a.command != "validate") throw UsageError("unknown command \"" + a.command + "\"; see polyform --help");
+  if (a.command != "run" && a.command != "validate")
+    throw UsageError("unknown command \"" + a.command + "\"; see polyform --help");
   for (std::size_t i = 1; i < argv.size(); ++i) {
     const std::string& s = argv[i];
     auto value = [&]() -> const std::string& {
@@ -107,7 +108,8 @@ Args parse_args(const std::vector<std::string>& argv) {
       a.out = value();
     } else if (run && s == "--model") {
       a.model = value();
-      if (*a.model != "point-mass" && *a.model != "bullet") throw UsageError("--model expects point-mass or bullet, got \"" + *a.model + "\"");
+      if (*a.model != "point-mass" && *a.model != "bullet")
+        throw UsageError("--model expects point-mass or bullet, got \"" + *a.model + "\"");
     } else if (run && s == "--duration") {
       a.duration = parse_double(s, value());
     } else if (run && s == "--seed") {
@@ -151,7 +153,8 @@ void apply_overrides(nlohmann::json& doc, const Args& a) {
   if (a.duration) section("sim")["duration"] = *a.duration;
   if (a.seed) {
     auto& robots = section("robots");
-    if (!robots.contains("placement") || !robots["placement"].is_object()) robots["placement"] = nlohmann::json::object();
+    if (!robots.contains("placement") || !robots["placement"].is_object())
+      robots["placement"] = nlohmann::json::object();
     robots["placement"]["seed"] = *a.seed;
   }
   if (a.no_render) section("render")["enabled"] = false;

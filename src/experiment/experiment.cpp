@@ -5,7 +5,8 @@
 namespace polyform {
 
 int Experiment::total_robots() const {
-  const auto joins = std::count_if(events.begin(), events.end(), [](const Event& e) { return e.kind == Event::Kind::Join; });
+  const auto joins =
+      std::count_if(events.begin(), events.end(), [](const Event& e) { return e.kind == Event::Kind::Join; });
   return robots.count + static_cast<int>(joins);
 }
 

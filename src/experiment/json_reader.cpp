@@ -84,7 +84,7 @@ const nlohmann::json* JsonObject::find(std::string_view key) {
 
 const nlohmann::json* JsonObject::raw(std::string_view key) { return find(key); }
 
-double JsonObject::number(std::string_view key, double fallback, Range range, std::string_view unit) {
+double JsonObject::number(std::string_view key, double fallback, const Range& range, std::string_view unit) {
   const auto* v = find(key);
   const std::string suffix = unit.empty() ? std::string{} : " (" + std::string(unit) + ")";
   if (v == nullptr) return fallback;
@@ -189,9 +189,9 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
     std::string what = e.what();
     const auto colon = what.rfind(": ");
     if (colon != std::string::npos) what = what.substr(colon + 2);
-    throw ConfigError("", "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(column) +
-                              ": " + what,
-                      file);
+    throw ConfigError(
+        "", "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + what,
+        file);
   }
 }
 

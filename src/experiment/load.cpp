@@ -26,19 +26,20 @@ struct Names {
   }
 };
 
-const Names<LawParams::DistanceUnits> kUnits{{{LawParams::DistanceUnits::Metric, "metric"},
-                                              {LawParams::DistanceUnits::Sigma, "sigma"}}};
-const Names<LawParams::PairDirection> kPair{{{LawParams::PairDirection::SigmaGradient, "sigma_gradient"},
-                                             {LawParams::PairDirection::Unit, "unit"}}};
+const Names<LawParams::DistanceUnits> kUnits{
+    {{LawParams::DistanceUnits::Metric, "metric"}, {LawParams::DistanceUnits::Sigma, "sigma"}}};
+const Names<LawParams::PairDirection> kPair{
+    {{LawParams::PairDirection::SigmaGradient, "sigma_gradient"}, {LawParams::PairDirection::Unit, "unit"}}};
 const Names<LawParams::Adjacency> kAdj{{{LawParams::Adjacency::Binary, "binary"},
                                         {LawParams::Adjacency::Bump, "bump"},
                                         {LawParams::Adjacency::Complete, "complete"}}};
-const Names<LawParams::ObstacleInterior> kInterior{{{LawParams::ObstacleInterior::PushOut, "push_out"},
-                                                    {LawParams::ObstacleInterior::Literal, "literal"}}};
-const Names<LawParams::FailedRobots> kFailed{{{LawParams::FailedRobots::Obstacle, "obstacle"},
-                                              {LawParams::FailedRobots::Ignore, "ignore"}}};
+const Names<LawParams::ObstacleInterior> kInterior{
+    {{LawParams::ObstacleInterior::PushOut, "push_out"}, {LawParams::ObstacleInterior::Literal, "literal"}}};
+const Names<LawParams::FailedRobots> kFailed{
+    {{LawParams::FailedRobots::Obstacle, "obstacle"}, {LawParams::FailedRobots::Ignore, "ignore"}}};
 const Names<ModelKind> kModel{{{ModelKind::PointMass, "point-mass"}, {ModelKind::Bullet, "bullet"}}};
-const Names<PhysicsSpec::Feed> kFeed{{{PhysicsSpec::Feed::Virtual, "virtual"}, {PhysicsSpec::Feed::Measured, "measured"}}};
+const Names<PhysicsSpec::Feed> kFeed{
+    {{PhysicsSpec::Feed::Virtual, "virtual"}, {PhysicsSpec::Feed::Measured, "measured"}}};
 const Names<RenderSpec::Camera> kCamera{{{RenderSpec::Camera::Follow, "follow"},
                                          {RenderSpec::Camera::Fixed, "fixed"},
                                          {RenderSpec::Camera::TopDown, "top_down"}}};
@@ -117,7 +118,8 @@ void read_robots(JsonObject o, RobotsSpec& r) {
     p.seed = static_cast<unsigned>(pl.integer("seed", static_cast<int>(p.seed), 0, std::numeric_limits<int>::max()));
   } else {
     const auto* poses = pl.array("poses");
-    if (poses == nullptr || poses->empty()) throw pl.error("poses", "expected a non-empty array of [x, y] or [x, y, theta]");
+    if (poses == nullptr || poses->empty())
+      throw pl.error("poses", "expected a non-empty array of [x, y] or [x, y, theta]");
     for (std::size_t i = 0; i < poses->size(); ++i) {
       p.poses.push_back(read_pose((*poses)[i], index_path(pl.child_path("poses"), i), pl.file()));
     }
@@ -194,8 +196,10 @@ void read_physics(JsonObject o, PhysicsSpec& p, double dt) {
   p.k_d = o.number("k_d", p.k_d, Range::non_negative(), "1/s");
   const double substeps = dt * p.rate_hz;
   if (std::abs(substeps - std::round(substeps)) > 1e-6 || std::round(substeps) < 1.0) {
-    throw o.error("rate_hz", "expected a rate that divides the control step sim.dt into a whole number of physics "
-                             "steps (sim.dt * rate_hz = " + std::to_string(substeps) + ")");
+    throw o.error("rate_hz",
+                  "expected a rate that divides the control step sim.dt into a whole number of physics "
+                  "steps (sim.dt * rate_hz = " +
+                      std::to_string(substeps) + ")");
   }
   o.finish();
 }
@@ -218,23 +222,26 @@ std::string two(double a, double b) { return "(" + std::to_string(a) + ", " + st
 
 void check_placement(const Experiment& e, const std::string& file) {
   const auto& poses = e.robots.initial_poses;
-  const std::string where = e.robots.placement.kind == Placement::Kind::Explicit ? "/robots/placement/poses" : "/robots/placement";
+  const std::string where =
+      e.robots.placement.kind == Placement::Kind::Explicit ? "/robots/placement/poses" : "/robots/placement";
   for (std::size_t i = 0; i < poses.size(); ++i) {
     for (std::size_t j = i + 1; j < poses.size(); ++j) {
       const double dist = (poses[i].position - poses[j].position).norm();
       if (dist < e.robots.min_spacing || dist == 0.0) {
-        throw ConfigError(index_path(where, j), "robots " + std::to_string(i) + " and " + std::to_string(j) +
-                                                    " overlap: " + std::to_string(dist) + " m apart, closer than " +
-                                                    "robots.min_spacing = " + std::to_string(e.robots.min_spacing) + " m",
+        throw ConfigError(index_path(where, j),
+                          "robots " + std::to_string(i) + " and " + std::to_string(j) +
+                              " overlap: " + std::to_string(dist) + " m apart, closer than " +
+                              "robots.min_spacing = " + std::to_string(e.robots.min_spacing) + " m",
                           file);
       }
     }
     for (std::size_t k = 0; k < e.obstacles.size(); ++k) {
       const auto& o = e.obstacles[k];
       if ((poses[i].position - o.centre).norm() < o.radius) {
-        throw ConfigError(index_path(where, i), "robot " + std::to_string(i) + " at " +
-                                                    two(poses[i].position.x(), poses[i].position.y()) +
-                                                    " is inside obstacle " + std::to_string(k), file);
+        throw ConfigError(index_path(where, i),
+                          "robot " + std::to_string(i) + " at " + two(poses[i].position.x(), poses[i].position.y()) +
+                              " is inside obstacle " + std::to_string(k),
+                          file);
       }
     }
   }
@@ -304,13 +311,17 @@ Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
     if (ev.kind != Event::Kind::Fail) continue;
     const std::string path = index_path("/events", i) + "/robot";
     if (ev.robot >= total) {
-      throw ConfigError(path, "robot " + std::to_string(ev.robot) + " does not exist (robots are 0.." +
-                                  std::to_string(total - 1) + ", joining robots included)", file);
+      throw ConfigError(path,
+                        "robot " + std::to_string(ev.robot) + " does not exist (robots are 0.." +
+                            std::to_string(total - 1) + ", joining robots included)",
+                        file);
     }
     for (const Event& join : e.events) {
       if (join.kind == Event::Kind::Join && join.robot == ev.robot && join.time > ev.time) {
-        throw ConfigError(path, "robot " + std::to_string(ev.robot) + " fails at t = " + std::to_string(ev.time) +
-                                    " s, before it joins at t = " + std::to_string(join.time) + " s", file);
+        throw ConfigError(path,
+                          "robot " + std::to_string(ev.robot) + " fails at t = " + std::to_string(ev.time) +
+                              " s, before it joins at t = " + std::to_string(join.time) + " s",
+                          file);
       }
     }
   }
@@ -343,7 +354,8 @@ void check_footprint(const Experiment& e, double radius) {
     for (std::size_t k = 0; k < e.obstacles.size(); ++k) {
       if ((poses[i].position - e.obstacles[k].centre).norm() < e.obstacles[k].radius + radius) {
         throw ConfigError("/robots/placement", "robot " + std::to_string(i) + "'s body (footprint radius " +
-                                                   std::to_string(radius) + " m) overlaps obstacle " + std::to_string(k));
+                                                   std::to_string(radius) + " m) overlaps obstacle " +
+                                                   std::to_string(k));
       }
     }
   }
@@ -364,21 +376,37 @@ nlohmann::json to_json(const Experiment& e) {
     placement["seed"] = pl.seed;
   } else {
     placement["poses"] = json::array();
-    for (const auto& p : e.robots.initial_poses) placement["poses"].push_back({p.position.x(), p.position.y(), p.theta});
+    for (const auto& p : e.robots.initial_poses)
+      placement["poses"].push_back({p.position.x(), p.position.y(), p.theta});
   }
   switch (pl.heading) {
     case Placement::Heading::TowardGoal: placement["heading"] = "toward_goal"; break;
     case Placement::Heading::Random: placement["heading"] = "random"; break;
     case Placement::Heading::Fixed: placement["heading"] = pl.heading_value; break;
   }
-  j["robots"] = {{"count", e.robots.count}, {"model", e.robots.model}, {"min_spacing", e.robots.min_spacing},
+  j["robots"] = {{"count", e.robots.count},
+                 {"model", e.robots.model},
+                 {"min_spacing", e.robots.min_spacing},
                  {"placement", placement}};
   const LawParams& l = e.law;
-  j["law"] = {{"epsilon", l.epsilon}, {"d", l.d}, {"r", l.r}, {"h_alpha", l.h_alpha}, {"h_beta", l.h_beta},
-              {"k_f1", l.k_f1}, {"k_f2", l.k_f2}, {"k_c1", l.k_c1}, {"k_c2", l.k_c2}, {"k_g1", l.k_g1},
-              {"k_g2", l.k_g2}, {"k_o1", l.k_o1}, {"k_o2", l.k_o2}, {"d_beta", l.d_beta},
-              {"distance_units", kUnits.name(l.distance_units)}, {"n_ij", kPair.name(l.n_ij)},
-              {"adjacency", kAdj.name(l.adjacency)}, {"obstacle_interior", kInterior.name(l.obstacle_interior)},
+  j["law"] = {{"epsilon", l.epsilon},
+              {"d", l.d},
+              {"r", l.r},
+              {"h_alpha", l.h_alpha},
+              {"h_beta", l.h_beta},
+              {"k_f1", l.k_f1},
+              {"k_f2", l.k_f2},
+              {"k_c1", l.k_c1},
+              {"k_c2", l.k_c2},
+              {"k_g1", l.k_g1},
+              {"k_g2", l.k_g2},
+              {"k_o1", l.k_o1},
+              {"k_o2", l.k_o2},
+              {"d_beta", l.d_beta},
+              {"distance_units", kUnits.name(l.distance_units)},
+              {"n_ij", kPair.name(l.n_ij)},
+              {"adjacency", kAdj.name(l.adjacency)},
+              {"obstacle_interior", kInterior.name(l.obstacle_interior)},
               {"failed_robots", kFailed.name(l.failed_robots)}};
   j["goal"] = {{"position", vec(e.goal.position)}, {"velocity", vec(e.goal.velocity)}};
   j["centre"] = {{"init", kCentre.name(e.centre.init)}};
@@ -387,24 +415,40 @@ nlohmann::json to_json(const Experiment& e) {
     j["centre"]["velocity"] = vec(e.centre.velocity);
   }
   j["obstacles"] = json::array();
-  for (const auto& o : e.obstacles) j["obstacles"].push_back({{"centre", vec(o.centre)}, {"radius", o.radius}, {"height", o.height}});
+  for (const auto& o : e.obstacles)
+    j["obstacles"].push_back({{"centre", vec(o.centre)}, {"radius", o.radius}, {"height", o.height}});
   j["events"] = json::array();
   for (const auto& ev : e.events) {
     if (ev.kind == Event::Kind::Fail) {
       j["events"].push_back({{"time", ev.time}, {"type", "fail"}, {"robot", ev.robot}});
     } else {
-      j["events"].push_back({{"time", ev.time}, {"type", "join"}, {"position", vec(ev.pose.position)}, {"theta", ev.pose.theta}});
+      j["events"].push_back(
+          {{"time", ev.time}, {"type", "join"}, {"position", vec(ev.pose.position)}, {"theta", ev.pose.theta}});
     }
   }
-  j["sim"] = {{"model", kModel.name(e.sim.model)}, {"dt", e.sim.dt}, {"duration", e.sim.duration},
+  j["sim"] = {{"model", kModel.name(e.sim.model)},
+              {"dt", e.sim.dt},
+              {"duration", e.sim.duration},
               {"sample_period", e.sim.sample_period}};
   const PhysicsSpec& p = e.physics;
-  j["physics"] = {{"rate_hz", p.rate_hz}, {"gravity", p.gravity}, {"ground_friction", p.ground_friction},
-                  {"solver_iterations", p.solver_iterations}, {"feed", kFeed.name(p.feed)}, {"k_p", p.k_p}, {"k_d", p.k_d}};
+  j["physics"] = {{"rate_hz", p.rate_hz},
+                  {"gravity", p.gravity},
+                  {"ground_friction", p.ground_friction},
+                  {"solver_iterations", p.solver_iterations},
+                  {"feed", kFeed.name(p.feed)},
+                  {"k_p", p.k_p},
+                  {"k_d", p.k_d}};
   const RenderSpec& r = e.render;
-  j["render"] = {{"enabled", r.enabled}, {"width", r.width}, {"height", r.height}, {"fps", r.fps},
-                 {"camera", kCamera.name(r.camera)}, {"png_frames", r.png_frames}, {"video", r.video},
-                 {"png_compression", r.png_compression}, {"figures", r.figures}, {"trail_seconds", r.trail_seconds}};
+  j["render"] = {{"enabled", r.enabled},
+                 {"width", r.width},
+                 {"height", r.height},
+                 {"fps", r.fps},
+                 {"camera", kCamera.name(r.camera)},
+                 {"png_frames", r.png_frames},
+                 {"video", r.video},
+                 {"png_compression", r.png_compression},
+                 {"figures", r.figures},
+                 {"trail_seconds", r.trail_seconds}};
   return j;
 }
 

@@ -18,8 +18,8 @@ Eigen::Vector2d FormationLaw::n_ij(const Eigen::Vector2d& q_ij) const {
   return norm > 0.0 ? Eigen::Vector2d(q_ij / norm) : Eigen::Vector2d::Zero();
 }
 
-void FormationLaw::compute(std::span<const Agent> agents, const CentreState& centre,
-                           std::span<const Circle> obstacles, std::vector<Eigen::Vector2d>& u) {
+void FormationLaw::compute(std::span<const Agent> agents, const CentreState& centre, std::span<const Circle> obstacles,
+                           std::vector<Eigen::Vector2d>& u) {
   compute_terms(agents, centre, obstacles, terms_);
   u.resize(agents.size());
   for (std::size_t i = 0; i < agents.size(); ++i) u[i] = terms_.u_alpha[i] + terms_.u_beta[i] + terms_.u_gamma[i];
@@ -64,8 +64,8 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
       // robot that has entered is pushed back out (see LawParams::ObstacleInterior).
       const bool mirror = beta.inside && params_.obstacle_interior == LawParams::ObstacleInterior::PushOut;
       const Eigen::Vector2d n_ik = sigma_grad(mirror ? Eigen::Vector2d(-q_ik) : q_ik, eps);
-      terms.u_beta[i] += params_.k_o1 * potentials_.phi_beta(z) * n_ik +
-                         params_.k_o2 * potentials_.b_ik(z) * (beta.p_hat - ai.p);
+      terms.u_beta[i] +=
+          params_.k_o1 * potentials_.phi_beta(z) * n_ik + params_.k_o2 * potentials_.b_ik(z) * (beta.p_hat - ai.p);
     }
 
     // u_gamma = -k_c1 (q_i - q_c) - k_c2 (p_i - p_c)   (14)
@@ -81,7 +81,8 @@ Energy FormationLaw::energy(std::span<const Agent> agents, const CentreState& ce
   const double d_beta_m = potentials_.distances().d_beta_m;
   for (std::size_t i = 0; i < agents.size(); ++i) {
     for (int j : lists_.of(static_cast<int>(i))) {
-      if (static_cast<std::size_t>(j) > i) e.V_alpha += potentials_.psi_alpha(sigma_norm(agents[j].q - agents[i].q, eps));
+      if (static_cast<std::size_t>(j) > i)
+        e.V_alpha += potentials_.psi_alpha(sigma_norm(agents[j].q - agents[i].q, eps));
     }
     for (const Circle& obstacle : obstacles) {
       const BetaAgent beta = beta_agent(obstacle, agents[i].q, agents[i].p);

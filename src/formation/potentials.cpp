@@ -7,7 +7,9 @@ namespace {
 // Table resolution: psi agrees with the integral of phi to ~1e-10 (tests check 1e-8).
 constexpr int kTableIntervals = 4096;
 
-double phi_alpha_of(double z, const LawDistances& d, double h) { return rho_h(z / d.r_alpha, h) * sigma1(z - d.d_alpha); }
+double phi_alpha_of(double z, const LawDistances& d, double h) {
+  return rho_h(z / d.r_alpha, h) * sigma1(z - d.d_alpha);
+}
 double phi_beta_of(double z, const LawDistances& d, double h) {
   return rho_h(z / d.d_beta, h) * (sigma1(z - d.d_beta) - 1.0);
 }

@@ -148,7 +148,8 @@ nlohmann::json Recorder::metrics(const Simulation& sim, double wall_time_s) cons
   }
   if (sim.virtual_feed()) {
     m["tracking_error_max_m"] = tracking_max;
-    m["tracking_error_rms_m"] = tracking_count_ > 0 ? std::sqrt(tracking_sum2_ / static_cast<double>(tracking_count_)) : 0.0;
+    m["tracking_error_rms_m"] =
+        tracking_count_ > 0 ? std::sqrt(tracking_sum2_ / static_cast<double>(tracking_count_)) : 0.0;
   } else {
     m["tracking_error_max_m"] = nullptr;
     m["tracking_error_rms_m"] = nullptr;

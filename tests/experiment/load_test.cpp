@@ -38,7 +38,8 @@ TEST(LoadExperiment, DefaultsAreThePapersValues) {
 TEST(LoadExperiment, ResolvedJsonLoadsToTheSameExperiment) {
   json doc = minimal();
   doc["obstacles"] = json::parse(R"([{"centre": [0, 10], "radius": 4}])");
-  doc["events"] = json::parse(R"([{"time": 5, "type": "join", "position": [50, 50]}, {"time": 9, "type": "fail", "robot": 3}])");
+  doc["events"] =
+      json::parse(R"([{"time": 5, "type": "join", "position": [50, 50]}, {"time": 9, "type": "fail", "robot": 3}])");
   const Experiment a = load_experiment(doc);
   const json resolved = to_json(a);
   const Experiment b = load_experiment(resolved);
@@ -130,7 +131,8 @@ TEST(LoadExperimentErrors, OverlappingRobotsAndRobotsInObstacles) {
   json crowded = minimal();
   crowded["robots"] = {{"count", 500}, {"placement", {{"half_extent", {5, 5}}}}};
   expect_error(crowded, "/robots/placement", "cannot place 500 robots");
-  json count = json::parse(R"({"robots": {"count": 4, "placement": {"kind": "explicit", "poses": [[0, 0], [10, 0]]}}})");
+  json count =
+      json::parse(R"({"robots": {"count": 4, "placement": {"kind": "explicit", "poses": [[0, 0], [10, 0]]}}})");
   expect_error(count, "/robots/count", "placement.poses lists 2");
 }
 
@@ -139,7 +141,8 @@ TEST(LoadExperimentErrors, EventsNamingMissingRobots) {
   doc["events"] = json::parse(R"([{"time": 4, "type": "fail", "robot": 3}])");
   expect_error(doc, "/events/0/robot", "robot 3 does not exist");
   json early = minimal();
-  early["events"] = json::parse(R"([{"time": 9, "type": "join", "position": [0, 0]}, {"time": 4, "type": "fail", "robot": 3}])");
+  early["events"] =
+      json::parse(R"([{"time": 9, "type": "join", "position": [0, 0]}, {"time": 4, "type": "fail", "robot": 3}])");
   expect_error(early, "/events/1/robot", "before it joins");
   json type = minimal();
   type["events"] = json::parse(R"([{"time": 4, "type": "explode", "robot": 0}])");

@@ -49,8 +49,8 @@ TEST(FormationLaw, UAlphaIsMinusKf1GradVAlpha) {
     law.compute_terms(agents, CentreState{}, {}, terms);
     FormationLaw probe(p);
     for (std::size_t i = 0; i < agents.size(); ++i) {
-      const Eigen::Vector2d grad =
-          numeric_gradient(agents, i, [&](const std::vector<Agent>& a) { return probe.energy(a, CentreState{}, {}).V_alpha; });
+      const Eigen::Vector2d grad = numeric_gradient(
+          agents, i, [&](const std::vector<Agent>& a) { return probe.energy(a, CentreState{}, {}).V_alpha; });
       EXPECT_LT((terms.u_alpha[i] + p.k_f1 * grad).norm(), 1e-5 * (1.0 + terms.u_alpha[i].norm())) << "agent " << i;
     }
   }
@@ -76,12 +76,13 @@ TEST(FormationLaw, UBetaIsMinusKo1GradVBetaOutsideACircle) {
   FormationLaw law(p);
   const std::vector<Circle> obstacles = {{{0.0, 10.0}, 5.0}};
   std::vector<Agent> agents(1);
-  for (const Eigen::Vector2d& q : {Eigen::Vector2d(3.0, 2.0), Eigen::Vector2d(-10.0, 14.0), Eigen::Vector2d(0.0, -3.0)}) {
+  for (const Eigen::Vector2d& q :
+       {Eigen::Vector2d(3.0, 2.0), Eigen::Vector2d(-10.0, 14.0), Eigen::Vector2d(0.0, -3.0)}) {
     agents[0].q = q;
     FormationTerms terms;
     law.compute_terms(agents, CentreState{}, obstacles, terms);
-    const Eigen::Vector2d grad =
-        numeric_gradient(agents, 0, [&](const std::vector<Agent>& a) { return law.energy(a, CentreState{}, obstacles).V_beta; });
+    const Eigen::Vector2d grad = numeric_gradient(
+        agents, 0, [&](const std::vector<Agent>& a) { return law.energy(a, CentreState{}, obstacles).V_beta; });
     EXPECT_GT(terms.u_beta[0].norm(), 1e-3);
     EXPECT_LT((terms.u_beta[0] + p.k_o1 * grad).norm(), 1e-6) << q.transpose();
     // Repulsive: points away from the obstacle's centre.

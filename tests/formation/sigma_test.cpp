@@ -9,13 +9,15 @@ TEST(SigmaNorm, MatchesDefinitionAndInverse) {
   const double eps = 2.0;
   EXPECT_DOUBLE_EQ(sigma_norm(0.0, eps), 0.0);
   EXPECT_NEAR(sigma_norm(20.0, eps), (std::sqrt(1.0 + 2.0 * 400.0) - 1.0) / 2.0, 1e-12);
-  for (double z : {0.1, 1.0, 7.5, 20.0, 25.0, 300.0}) EXPECT_NEAR(sigma_norm_inverse(sigma_norm(z, eps), eps), z, 1e-9 * z);
+  for (double z : {0.1, 1.0, 7.5, 20.0, 25.0, 300.0})
+    EXPECT_NEAR(sigma_norm_inverse(sigma_norm(z, eps), eps), z, 1e-9 * z);
 }
 
 TEST(SigmaNorm, GradientMatchesFiniteDifference) {
   const double eps = 2.0;
   const double h = 1e-6;
-  for (const Eigen::Vector2d& z : {Eigen::Vector2d(3.0, -4.0), Eigen::Vector2d(0.2, 0.1), Eigen::Vector2d(-15.0, 12.0)}) {
+  for (const Eigen::Vector2d& z :
+       {Eigen::Vector2d(3.0, -4.0), Eigen::Vector2d(0.2, 0.1), Eigen::Vector2d(-15.0, 12.0)}) {
     Eigen::Vector2d fd;
     for (int k = 0; k < 2; ++k) {
       Eigen::Vector2d dz = Eigen::Vector2d::Zero();

@@ -6,8 +6,8 @@ namespace polyform {
 namespace {
 
 TEST(Determinism, SameConfigAndSeedGiveByteIdenticalOutputs) {
-  const auto doc = testing::scenario_doc("failure", {{"sim", {{"model", "point-mass"}, {"duration", 60}}},
-                                                     {"render", {{"enabled", false}}}});
+  const auto doc = testing::scenario_doc(
+      "failure", {{"sim", {{"model", "point-mass"}, {"duration", 60}}}, {"render", {{"enabled", false}}}});
   const auto a = testing::temp_dir("det-a");
   const auto b = testing::temp_dir("det-b");
   testing::run_doc(doc, a / "out");
@@ -25,8 +25,8 @@ TEST(Determinism, SameConfigAndSeedGiveByteIdenticalOutputs) {
 }
 
 TEST(Outputs, ColumnsAndMetricsContract) {
-  const auto doc = testing::scenario_doc("hexagon", {{"sim", {{"model", "point-mass"}, {"duration", 5}}},
-                                                     {"render", {{"enabled", false}}}});
+  const auto doc = testing::scenario_doc(
+      "hexagon", {{"sim", {{"model", "point-mass"}, {"duration", 5}}}, {"render", {{"enabled", false}}}});
   const auto dir = testing::temp_dir("contract") / "out";
   const auto m = testing::run_doc(doc, dir);
   const std::string traj = testing::read_file(dir / "trajectory.csv");

@@ -67,7 +67,7 @@ TEST(PaperScenariosPointMass, AfterAFailureTheOthersDoNotFormARegularPentagon) {
   // The failed robot stays where it stopped at t = 40 s, inactive, to the end.
   std::istringstream traj(testing::read_file(dir / "trajectory.csv"));
   std::string line;
-  std::getline(traj, line);  // header
+  std::getline(traj, line);                   // header
   std::vector<std::array<double, 4>> robot0;  // t, x, y, active
   while (std::getline(traj, line)) {
     std::istringstream row(line);

@@ -27,8 +27,8 @@ inline nlohmann::json scenario_doc(const std::string& name, const nlohmann::json
 
 /// A fresh, empty temporary folder for one test.
 inline std::filesystem::path temp_dir(const std::string& label) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("polyform-test-" + label + "-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("polyform-test-" + label + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

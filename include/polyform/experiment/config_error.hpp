@@ -6,7 +6,7 @@
 namespace polyform {
 
 class ConfigError : public std::runtime_error {
-public:
+ public:
   /// `path` is a JSON pointer such as "/obstacles/1/radius" ("" for the whole document);
   /// `file` names the file it came from, when there is one.
   ConfigError(std::string path, const std::string& message, std::string file = {})
@@ -15,7 +15,7 @@ public:
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] const std::string& file() const { return file_; }
 
-private:
+ private:
   static std::string format(const std::string& file, const std::string& path, const std::string& message) {
     std::string out = file.empty() ? std::string{} : file + ": ";
     out += path.empty() ? std::string{"(document)"} : path;

@@ -23,7 +23,7 @@ struct Placement {
   enum class Kind { Random, Explicit };
   Kind kind = Kind::Random;
   // Random: uniform in the axis-aligned box centre +- half_extent, at least min_spacing apart.
-  Eigen::Vector2d centre{-90.0, -90.0};    ///< m
+  Eigen::Vector2d centre{-90.0, -90.0};     ///< m
   Eigen::Vector2d half_extent{10.0, 10.0};  ///< m
   unsigned seed = 1;                        ///< random placement and random headings
   enum class Heading { TowardGoal, Random, Fixed };
@@ -46,7 +46,7 @@ struct RobotsSpec {
 
 /// The goal point q_g, p_g. A moving goal follows q_g(t) = position + velocity * t.
 struct GoalSpec {
-  Eigen::Vector2d position{80.0, 80.0};        ///< m
+  Eigen::Vector2d position{80.0, 80.0};                ///< m
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s
 };
 
@@ -78,16 +78,16 @@ enum class ModelKind { PointMass, Bullet };
 
 struct SimSpec {
   ModelKind model = ModelKind::PointMass;
-  double dt = 1.0 / 60.0;        ///< s, control step (and the point-mass integration step)
-  double duration = 150.0;       ///< s
-  double sample_period = 0.1;    ///< s, output rows
+  double dt = 1.0 / 60.0;      ///< s, control step (and the point-mass integration step)
+  double duration = 150.0;     ///< s
+  double sample_period = 0.1;  ///< s, output rows
 };
 
 /// Physics options (used by the bullet model only).
 struct PhysicsSpec {
-  double rate_hz = 240.0;          ///< physics steps per second; must be a multiple of 1/dt
-  double gravity = 9.81;           ///< m/s^2
-  double ground_friction = 1.0;    ///< Coulomb coefficient of the ground
+  double rate_hz = 240.0;        ///< physics steps per second; must be a multiple of 1/dt
+  double gravity = 9.81;         ///< m/s^2
+  double ground_friction = 1.0;  ///< Coulomb coefficient of the ground
   int solver_iterations = 10;
   /// How the formation law is fed: "measured" (closed loop on the robots' states) or
   /// "virtual" (ideal double-integrator agents that the robots track, Oriolo's DFL tracking).
@@ -105,10 +105,10 @@ struct RenderSpec {
   double fps = 30.0;  ///< frames per simulated second
   enum class Camera { Follow, Fixed, TopDown };
   Camera camera = Camera::Follow;
-  bool png_frames = true;   ///< write frames/frame_NNNNNN.png
-  bool video = true;        ///< write video.mp4
-  int png_compression = 1;  ///< zlib level 0..9
-  bool figures = true;      ///< trajectories.png and plots.png
+  bool png_frames = true;       ///< write frames/frame_NNNNNN.png
+  bool video = true;            ///< write video.mp4
+  int png_compression = 1;      ///< zlib level 0..9
+  bool figures = true;          ///< trajectories.png and plots.png
   double trail_seconds = 20.0;  ///< s of trail drawn behind each robot
 };
 

@@ -29,12 +29,12 @@ struct Range {
 };
 
 class JsonObject {
-public:
+ public:
   /// Throws ConfigError unless `j` is an object (a null `j` reads as an empty object).
   JsonObject(const nlohmann::json& j, std::string path, std::string file = {});
 
   [[nodiscard]] bool has(std::string_view key) const;
-  double number(std::string_view key, double fallback, Range range = {}, std::string_view unit = {});
+  double number(std::string_view key, double fallback, const Range& range = {}, std::string_view unit = {});
   int integer(std::string_view key, int fallback, int lo, int hi);
   bool boolean(std::string_view key, bool fallback);
   std::string string(std::string_view key, std::string fallback);
@@ -56,7 +56,7 @@ public:
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] ConfigError error(std::string_view key, const std::string& message) const;
 
-private:
+ private:
   const nlohmann::json* find(std::string_view key);
 
   const nlohmann::json* json_;

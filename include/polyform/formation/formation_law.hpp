@@ -30,7 +30,7 @@ struct Energy {
 };
 
 class FormationLaw {
-public:
+ public:
   explicit FormationLaw(const LawParams& params);
 
   /// u_i for every agent   (paper (9)).
@@ -47,7 +47,7 @@ public:
   /// The neighbour lists of the last compute/energy call.
   [[nodiscard]] const NeighbourLists& neighbours() const { return lists_; }
 
-private:
+ private:
   void update_neighbours(std::span<const Agent> agents);
   [[nodiscard]] Eigen::Vector2d n_ij(const Eigen::Vector2d& q_ij) const;
 

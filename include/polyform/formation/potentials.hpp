@@ -18,7 +18,7 @@ struct LawDistances {
 LawDistances law_distances(const LawParams& params);
 
 class Potentials {
-public:
+ public:
   explicit Potentials(const LawParams& params);
 
   [[nodiscard]] const LawDistances& distances() const { return dist_; }
@@ -37,7 +37,7 @@ public:
   /// b_ik = rho_h(z / d_beta) (Olfati-Saber's obstacle weight).
   [[nodiscard]] double b_ik(double z) const;
 
-private:
+ private:
   LawParams params_;
   LawDistances dist_;
   TabulatedIntegral int_phi_alpha_;

@@ -8,7 +8,7 @@
 namespace polyform {
 
 class TabulatedIntegral {
-public:
+ public:
   /// Tabulates on [0, z_max] with `intervals` Gauss-Legendre (5-point) panels.
   /// Beyond z_max, f is taken as 0 (F stays at F(z_max)); below 0, F(z) = 0.
   TabulatedIntegral(std::function<double(double)> f, double z_max, int intervals);
@@ -17,7 +17,7 @@ public:
   [[nodiscard]] double operator()(double z) const;
   [[nodiscard]] double z_max() const { return z_max_; }
 
-private:
+ private:
   std::function<double(double)> f_;
   double z_max_ = 0.0;
   double step_ = 1.0;

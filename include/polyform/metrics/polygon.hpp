@@ -8,7 +8,7 @@
 namespace polyform {
 
 struct PolygonFit {
-  double error = 0.0;                                 ///< RMS distance to the fitted polygon / R; NaN if K < 3
+  double error = 0.0;                                  ///< RMS distance to the fitted polygon / R; NaN if K < 3
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  ///< c (m)
   double radius = 0.0;                                 ///< mean distance to c, R (m)
   double phase = 0.0;                                  ///< best phase phi (rad)

@@ -51,7 +51,7 @@ struct RobotGeometry {
 };
 
 class Plant {
-public:
+ public:
   Plant() = default;
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;

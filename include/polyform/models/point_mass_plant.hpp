@@ -6,7 +6,7 @@
 namespace polyform {
 
 class PointMassPlant final : public Plant {
-public:
+ public:
   [[nodiscard]] std::string_view name() const override { return "point-mass"; }
   void add_robot(int id, const Pose2& pose) override;
   void fail_robot(int id) override;
@@ -14,7 +14,7 @@ public:
   void advance(const std::vector<Command>& commands, double dt) override;
   [[nodiscard]] double footprint_radius() const override { return 0.0; }
 
-private:
+ private:
   std::vector<RobotState> robots_;
 };
 

@@ -18,7 +18,7 @@ namespace polyform {
 inline constexpr double kFormedPolygonError = 0.05;
 
 class Recorder {
-public:
+ public:
   Recorder(const std::filesystem::path& dir, const Plant& plant);
 
   /// One output sample: a row per present robot in trajectory.csv, one row in timeseries.csv.
@@ -31,7 +31,7 @@ public:
 
   [[nodiscard]] const std::vector<Sample>& samples() const { return samples_; }
 
-private:
+ private:
   std::ofstream trajectory_;
   std::ofstream timeseries_;
   std::ofstream contacts_;

@@ -29,7 +29,7 @@ struct Progress {
 };
 
 struct RunOptions {
-  std::filesystem::path out_dir;  ///< replaced as a whole only when the run succeeds
+  std::filesystem::path out_dir;                  ///< replaced as a whole only when the run succeeds
   std::function<void(const Progress&)> progress;  ///< called a few times a second; may be empty
 };
 

@@ -10,14 +10,14 @@
 namespace polyform {
 
 struct SimState {
-  long step = 0;      ///< control steps taken
-  double t = 0.0;     ///< s
-  CentreState centre;                   ///< the centre point (q_c, p_c)
+  long step = 0;                                   ///< control steps taken
+  double t = 0.0;                                  ///< s
+  CentreState centre;                              ///< the centre point (q_c, p_c)
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();  ///< q_g(t) (m)
-  std::vector<RobotState> robots;       ///< as sensed, by id (robots that have joined)
-  std::vector<RobotState> agents;       ///< what the law reads: = robots, or the virtual agents
-  std::vector<Eigen::Vector2d> u;       ///< last law output, by robot id (zero if inactive)
-  std::size_t next_event = 0;           ///< index into Experiment::events
+  std::vector<RobotState> robots;                  ///< as sensed, by id (robots that have joined)
+  std::vector<RobotState> agents;                  ///< what the law reads: = robots, or the virtual agents
+  std::vector<Eigen::Vector2d> u;                  ///< last law output, by robot id (zero if inactive)
+  std::size_t next_event = 0;                      ///< index into Experiment::events
 };
 
 }  // namespace polyform

@@ -15,12 +15,12 @@ namespace polyform {
 
 /// A failure while running (e.g. a non-finite state), naming the robot and the time.
 class RunError : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 
 class Simulation {
-public:
+ public:
   /// `plant` moves the robots. With the virtual feed, an ideal point-mass swarm runs beside it
   /// and the robots track it.
   Simulation(const Experiment& experiment, std::unique_ptr<Plant> plant);
@@ -39,7 +39,7 @@ public:
   [[nodiscard]] const Plant& plant() const { return *plant_; }
   [[nodiscard]] bool virtual_feed() const { return reference_ != nullptr; }
 
-private:
+ private:
   void apply_events();
   void sense();
   void collect_law_inputs();
