@@ -56,7 +56,8 @@ Eigen::Matrix4d orthographic(double left, double right, double bottom, double to
   return m;
 }
 
-/// The square region the following cameras frame: centred on the active robots.
+}  // namespace
+
 Box2 follow_region(const SceneFrame& frame, const CameraOptions& options) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   int n = 0;
@@ -91,8 +92,6 @@ Box2 follow_region(const SceneFrame& frame, const CameraOptions& options) {
   return {c - Eigen::Vector2d(half, half), c + Eigen::Vector2d(half, half)};
 }
 
-}  // namespace
-
 Box2 content_bounds(const SceneFrame& frame) {
   Box2 box;
   bool empty = true;
@@ -126,7 +125,7 @@ View make_view(const SceneFrame& frame, const CameraOptions& options, int width,
   const double aspect = static_cast<double>(v.width) / static_cast<double>(v.height);
 
   Box2 region;
-  if (options.framing && options.kind != CameraKind::Follow) {
+  if (options.framing) {
     region = *options.framing;
   } else if (options.kind == CameraKind::Fixed) {
     region = content_bounds(frame);

@@ -1,6 +1,8 @@
 #include "polyform/render/frame_pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -23,6 +25,8 @@ struct FramePipeline::Impl {
   std::chrono::steady_clock::time_point start;
   int frames = 0;
   bool pinned = false;
+  std::optional<Box2> followed;  // the following cameras' smoothed region
+  double followed_time = 0.0;    // s
   bool active = false;
 
   [[nodiscard]] double elapsed() const {
@@ -83,6 +87,8 @@ void FramePipeline::begin(const std::filesystem::path& out_dir, const FrameOptio
   impl_->start = std::chrono::steady_clock::now();
   impl_->frames = 0;
   impl_->pinned = false;
+  impl_->followed.reset();
+  impl_->followed_time = 0.0;
   impl_->active = true;
 }
 
@@ -90,14 +96,30 @@ void FramePipeline::add_frame(const SceneFrame& frame) {
   if (!impl_->active) {
     throw std::runtime_error("FramePipeline::add_frame() before begin()");
   }
-  if (!impl_->pinned) {
-    // A Fixed camera without a framing region keeps the first frame's view for the whole run.
-    CameraOptions cam = impl_->options.camera;
-    if (cam.kind == CameraKind::Fixed && !cam.framing) {
-      cam.framing = content_bounds(frame);
-      impl_->renderer->set_camera(cam);
+  const CameraOptions& cam = impl_->options.camera;
+  if (!cam.framing) {
+    if (cam.kind == CameraKind::Fixed && !impl_->pinned) {
+      // A Fixed camera without a framing region keeps the first frame's view for the whole run.
+      CameraOptions pinned = cam;
+      pinned.framing = content_bounds(frame);
+      impl_->renderer->set_camera(pinned);
+      impl_->pinned = true;
+    } else if (cam.kind != CameraKind::Fixed) {
+      // Following cameras glide towards the formation's region (first-order lag).
+      const Box2 target = follow_region(frame, cam);
+      if (!impl_->followed || cam.follow_smoothing <= 0.0) {
+        impl_->followed = target;
+      } else {
+        const double dt = std::max(0.0, frame.time - impl_->followed_time);
+        const double a = 1.0 - std::exp(-dt / cam.follow_smoothing);
+        impl_->followed->min += a * (target.min - impl_->followed->min);
+        impl_->followed->max += a * (target.max - impl_->followed->max);
+      }
+      impl_->followed_time = frame.time;
+      CameraOptions smoothed = cam;
+      smoothed.framing = impl_->followed;
+      impl_->renderer->set_camera(smoothed);
     }
-    impl_->pinned = true;
   }
   const Image& image = impl_->renderer->render(frame);
   std::optional<std::filesystem::path> png;

@@ -34,6 +34,21 @@ TEST(Camera, FollowLooksAtTheActiveRobotsCentroid) {
   EXPECT_GT(v.eye.z(), 0.0);
 }
 
+TEST(Camera, FollowRegionIsASquareAroundTheActiveRobots) {
+  CameraOptions o;
+  o.follow_min_size = 4.0;
+  o.follow_margin = 2.0;
+  const Box2 r = follow_region(two_robots(), o);
+  // Centroid (15, 0); radius 5 m plus the body's reach (default body: ~0.58 m).
+  EXPECT_NEAR(0.5 * (r.min.x() + r.max.x()), 15.0, 1e-9);
+  EXPECT_NEAR(r.max.x() - r.min.x(), r.max.y() - r.min.y(), 1e-9);
+  EXPECT_GT(r.max.x() - 15.0, 2.0 * 5.0);
+  EXPECT_LT(r.max.x() - 15.0, 2.0 * 6.0);
+  // A given framing replaces it.
+  o.framing = Box2{Eigen::Vector2d(100.0, 100.0), Eigen::Vector2d(110.0, 110.0)};
+  EXPECT_NEAR(make_view(two_robots(), o, 64, 64).target.x(), 105.0, 1e-9);
+}
+
 TEST(Camera, FixedFramesAllContentIncludingFailedRobots) {
   CameraOptions o;
   o.kind = CameraKind::Fixed;

@@ -23,14 +23,18 @@ struct Box2 {
 
 struct CameraOptions {
   CameraKind kind = CameraKind::Follow;
-  /// The region kept in view by Fixed and TopDown, m. TopDown maps it exactly (centred,
-  /// grown on one axis to the image's aspect). Unset: see CameraKind.
+  /// The region kept in view, m. TopDown maps it exactly (centred, grown on one axis to the
+  /// image's aspect); Fixed and Follow fit it in the view. Unset: see CameraKind.
+  /// FramePipeline sets it for the following cameras from a smoothed follow_region().
   std::optional<Box2> framing;
   double azimuth = -2.35619449;  ///< rad, direction from the target to the eye (-3pi/4: from the south-west)
   double elevation = 0.75;       ///< rad, the eye's angle above the ground (Follow, Fixed)
   double fov_y = 0.7853981634;   ///< rad, vertical field of view (Follow, Fixed)
   double follow_min_size = 14.0;  ///< m, the smallest region side the following cameras frame
   double follow_margin = 1.3;     ///< framed half-size over the formation's radius
+  /// s, time constant with which FramePipeline's following cameras catch up with the
+  /// formation (no jumps when a robot fails or joins); 0: no smoothing.
+  double follow_smoothing = 0.5;
 };
 
 /// A camera resolved for one frame and one image size.
@@ -44,6 +48,10 @@ struct View {
   int width = 1;   ///< px
   int height = 1;  ///< px
 };
+
+/// The square region the following cameras frame: centred on the active robots' centroid,
+/// half side max(follow_min_size / 2, follow_margin x the formation's radius), m.
+[[nodiscard]] Box2 follow_region(const SceneFrame& frame, const CameraOptions& options);
 
 /// The region holding everything in the frame: robots, obstacles, goal, centre, trails, m.
 [[nodiscard]] Box2 content_bounds(const SceneFrame& frame);
