@@ -6,8 +6,10 @@
 #include "polyform/experiment/config_error.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/models/point_mass_plant.hpp"
+#include "polyform/render/video_encoder.hpp"
 #include "polyform/sim/recorder.hpp"
 #include "polyform/sim/simulation.hpp"
+#include "polyform/sim/visual_output.hpp"
 
 namespace polyform {
 namespace fs = std::filesystem;
@@ -44,7 +46,15 @@ void preflight(const Experiment& experiment, const fs::path& out_dir) {
                               " exists and is not a polyform output folder (no config.resolved.json); "
                               "choose another with --out");
   }
-  (void)experiment;
+  const RenderSpec& r = experiment.render;
+  if (r.enabled && r.video) {
+    try {
+      render::check_ffmpeg();
+    } catch (const std::exception& e) {
+      throw ConfigError("/render/video",
+                        std::string(e.what()) + " (install ffmpeg, or run with --no-render or render.video = false)");
+    }
+  }
 }
 
 nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& options) {
@@ -61,31 +71,54 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
 
   Simulation sim(experiment, std::move(plant));
   Recorder recorder(staging, sim.plant());
+  double last_progress = -1.0;
+  auto report = [&](const char* stage, bool force) {
+    if (options.progress && (force || wall() - last_progress > 0.2)) {
+      last_progress = wall();
+      options.progress({sim.state().t, experiment.sim.duration, last_progress, stage});
+    }
+  };
+  VisualOutput visuals(experiment, sim.plant(), [&](const render::FrameProgress& p) {
+    if (p.stage == render::FrameProgress::Stage::Encoding) report("encoding", true);
+  });
+  try {
+    visuals.begin(staging);  // fails now, not after the simulation, if rendering cannot work
+  } catch (const std::exception& e) {
+    fs::remove_all(staging);
+    throw std::runtime_error(std::string("cannot render: ") + e.what() + " (run with --no-render to skip pictures)");
+  }
+
   std::vector<Contact> contacts;
   const double sample_period = experiment.sim.sample_period;
   long next_sample = 0;  // index k of the next sample time k * sample_period
   auto sample_due = [&] { return sim.state().t >= static_cast<double>(next_sample) * sample_period - 1e-9; };
-  double last_progress = -1.0;
-
-  while (true) {
-    if (sample_due()) {
-      recorder.record(sim, sim.sample());
-      while (sample_due()) ++next_sample;
-    }
-    if (sim.done()) break;
+  auto take_sample = [&] {
+    const Sample s = sim.sample();
+    recorder.record(sim, s);
+    visuals.on_sample(sim);
+    return s;
+  };
+  double polygon_error = take_sample().polygon_error;
+  ++next_sample;
+  visuals.on_state(sim, polygon_error);
+  while (!sim.done()) {
     sim.step();
     contacts.clear();
     sim.plant().drain_contacts(contacts);
     recorder.record_contacts(contacts);
-    if (options.progress && wall() - last_progress > 0.2) {
-      last_progress = wall();
-      options.progress({sim.state().t, experiment.sim.duration, last_progress, "simulating"});
+    if (sample_due() || sim.done()) {
+      polygon_error = take_sample().polygon_error;
+      while (sample_due()) ++next_sample;
     }
+    visuals.on_state(sim, polygon_error);
+    report(visuals.frames() > 0 ? "simulating + rendering" : "simulating", false);
   }
-  if (recorder.samples().back().t < sim.state().t) recorder.record(sim, sim.sample());  // always end on t = duration
   recorder.close();
+  report("figures", true);
+  visuals.finish(staging, recorder.samples());
 
   nlohmann::json metrics = recorder.metrics(sim, wall());
+  metrics["frames"] = visuals.frames();
   write_json(staging / "metrics.json", metrics);
 
   // Replace the old output only now that the new one is complete.

@@ -103,3 +103,22 @@ TEST(Cli, NonFiniteStateExitsWithOneNamingRobotAndTime) {
 
 }  // namespace
 }  // namespace polyform
+
+namespace polyform {
+namespace {
+
+TEST(Cli, ARenderedRunWritesFramesVideoAndFigures) {
+  const auto dir = testing::temp_dir("cli-render");
+  const Result r = run_cli("run --model point-mass --duration 2 --width 320 --height 180 --fps 10 --out out", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f :
+       {"video.mp4", "trajectories.png", "plots.png", "frames/frame_000000.png", "frames/frame_000020.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "frames" / "frame_000021.png"));  // 2 s at 10 fps: 21 frames
+  const auto m = read_json_file((dir / "out" / "metrics.json").string());
+  EXPECT_EQ(m["frames"], 21);
+}
+
+}  // namespace
+}  // namespace polyform
