@@ -2,6 +2,10 @@
 // sub-steps, contact bookkeeping) against stepping the same Bullet world with the same wheel
 // torques and nothing else. Robots stand on a 20 m grid, each tracking its own circle
 // (R 8 m, 4 m/s, virtual feed), so commands are nonzero and nobody touches.
+// Each repetition builds its world afresh, warms up for kWarmup control steps and times the
+// next kTimed. The baseline replays, in a fresh identical world, the torques a closed-loop run
+// produced for exactly those steps: Bullet does bit-identical work in both (checked: the final
+// poses must match exactly), so the difference is what the project adds.
 // Run: build-*/bench/step_bench [--benchmark_repetitions=N]; the table at the end gives
 // medians over repetitions, the spread (min..max) and the ratio.
 #include <benchmark/benchmark.h>
@@ -26,8 +30,8 @@ constexpr double kDt = 1.0 / 60.0;
 constexpr double kRadius = 8.0;   // m
 constexpr double kSpeed = 4.0;    // m/s
 constexpr double kSpacing = 20.0; // m
-constexpr int kWarmup = 120;      // control steps before timing
-constexpr int kRecorded = 240;    // control steps of torques recorded for the baseline
+constexpr int kWarmup = 60;       // control steps before timing (1 s: past the start from rest)
+constexpr int kTimed = 120;       // control steps timed per repetition (2 s)
 
 const RobotModel& robot_model() {
   static const RobotModel m = load_robot_model(robot_model_path("diff_drive"));
@@ -86,17 +90,18 @@ void BM_ControlStep(benchmark::State& state) {
   state.counters["robots"] = n;
 }
 
-// The same world (same model, same start poses, same physics options) stepped with the wheel
-// torques the closed loop produced, replayed from a recording: no sensing, no control, no
-// contact bookkeeping.
+// The same world (same model, start poses, physics options) stepped with the wheel torques
+// the closed loop produced, replayed from a recording: no sensing, no control, no contacts.
 void BM_PhysicsOnly(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  const auto nn = static_cast<std::size_t>(n);
   std::vector<double> torques;  // [step][robot][left, right]
+  std::vector<RobotState> expected;
   {
     auto plant = make_plant(n);
-    std::vector<Command> commands(static_cast<std::size_t>(n));
+    std::vector<Command> commands(nn);
     std::vector<double> values;
-    for (long step = 0; step < kWarmup + kRecorded; ++step) {
+    for (long step = 0; step < kWarmup + kTimed; ++step) {
       fill_commands(commands, n, step);
       plant->advance(commands, kDt);
       for (int i = 0; i < n; ++i) {
@@ -106,6 +111,7 @@ void BM_PhysicsOnly(benchmark::State& state) {
         torques.push_back(values[1]);
       }
     }
+    plant->sense(expected);
   }
   const Experiment experiment;
   BulletWorld world(experiment.physics);
@@ -114,39 +120,47 @@ void BM_PhysicsOnly(benchmark::State& state) {
   const int substeps = static_cast<int>(std::lround(kDt * experiment.physics.rate_hz));
   const double h = world.time_step();
   auto control_step = [&](long step) {
-    const std::size_t base = static_cast<std::size_t>(step) * 2u * static_cast<std::size_t>(n);
-    for (int i = 0; i < n; ++i) {
-      const std::size_t k = base + 2u * static_cast<std::size_t>(i);
-      bodies[static_cast<std::size_t>(i)]->set_wheel_torques(torques[k], torques[k + 1]);
-    }
+    const std::size_t base = static_cast<std::size_t>(step) * 2u * nn;
+    for (std::size_t i = 0; i < nn; ++i) bodies[i]->set_wheel_torques(torques[base + 2 * i], torques[base + 2 * i + 1]);
     for (int s = 0; s < substeps; ++s) {
       for (auto& b : bodies) b->apply_torques(h);
       world.step();
     }
   };
-  for (long step = 0; step < kWarmup; ++step) control_step(step);
-  long k = 0;
-  for (auto _ : state) {
-    control_step(kWarmup + (k++ % kRecorded));
+  long step = 0;
+  for (; step < kWarmup; ++step) control_step(step);
+  for (auto _ : state) control_step(step++);
+  bool same = true;
+  for (std::size_t i = 0; i < nn; ++i) {
+    const auto s = bodies[i]->state();
+    same = same && s.q == expected[i].q && s.theta == expected[i].theta;
   }
+  if (!same) state.SkipWithError("the replay did not reproduce the closed-loop run");
   state.counters["robots"] = n;
 }
 
-BENCHMARK(BM_ControlStep)->Arg(6)->Arg(50)->Arg(200)->Arg(1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_PhysicsOnly)->Arg(6)->Arg(50)->Arg(200)->Arg(1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_ControlStep)->Arg(6)->Arg(50)->Arg(200)->Arg(1000)->Iterations(kTimed)->Repetitions(5)
+    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_PhysicsOnly)->Arg(6)->Arg(50)->Arg(200)->Arg(1000)->Iterations(kTimed)->Repetitions(5)
+    ->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // Console output as usual, plus the per-repetition times kept for the summary.
 class Collector : public benchmark::ConsoleReporter {
 public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& r : runs) {
-      if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
+      if (r.run_type != Run::RT_Iteration || r.error_occurred) {
+        if (r.error_occurred) std::printf("%s: %s\n", r.benchmark_name().c_str(), r.error_message.c_str());
+        continue;
+      }
       const auto n = static_cast<int>(r.counters.at("robots").value);
       times[{r.run_name.function_name, n}].push_back(r.GetAdjustedRealTime());
+      cpu[{r.run_name.function_name, n}].push_back(r.GetAdjustedCPUTime());
     }
     ConsoleReporter::ReportRuns(runs);
   }
   std::map<std::pair<std::string, int>, std::vector<double>> times;
+  std::map<std::pair<std::string, int>, std::vector<double>> cpu;
 };
 
 double median(std::vector<double> v) {
@@ -163,21 +177,22 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   polyform::Collector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
-  std::printf("\n%8s  %28s  %28s  %8s  %10s\n", "robots", "control step us (min..max)", "physics only us (min..max)",
-              "ratio", "real time");
-  for (int n : {6, 50, 200, 1000}) {
-    const auto a = collector.times.find({"BM_ControlStep", n});
-    const auto b = collector.times.find({"BM_PhysicsOnly", n});
-    if (a == collector.times.end() || b == collector.times.end()) continue;
-    const double ma = polyform::median(a->second);
-    const double mb = polyform::median(b->second);
-    const auto [a_lo, a_hi] = std::minmax_element(a->second.begin(), a->second.end());
-    const auto [b_lo, b_hi] = std::minmax_element(b->second.begin(), b->second.end());
-    std::printf("%8d  %10.1f (%7.1f..%7.1f)  %10.1f (%7.1f..%7.1f)  %8.4f  %9.2fx\n", n, ma, *a_lo, *a_hi, mb, *b_lo,
-                *b_hi, ma / mb, polyform::kDt * 1e6 / ma);
+  for (const auto* table : {&collector.times, &collector.cpu}) {
+    std::printf("\n%s time per control step (us)\n%8s  %28s  %28s  %8s  %10s\n", table == &collector.times ? "wall" : "CPU",
+                "robots", "control step (min..max)", "physics only (min..max)", "ratio", "real time");
+    for (int n : {6, 50, 200, 1000}) {
+      const auto a = table->find({"BM_ControlStep", n});
+      const auto b = table->find({"BM_PhysicsOnly", n});
+      if (a == table->end() || b == table->end()) continue;
+      const double ma = polyform::median(a->second);
+      const double mb = polyform::median(b->second);
+      const auto [a_lo, a_hi] = std::minmax_element(a->second.begin(), a->second.end());
+      const auto [b_lo, b_hi] = std::minmax_element(b->second.begin(), b->second.end());
+      std::printf("%8d  %10.1f (%7.1f..%7.1f)  %10.1f (%7.1f..%7.1f)  %8.4f  %9.2fx\n", n, ma, *a_lo, *a_hi, mb, *b_lo,
+                  *b_hi, ma / mb, polyform::kDt * 1e6 / ma);
+    }
   }
-  std::printf("(medians over %zu repetitions; ratio = control step / physics only; real time = simulated / wall)\n",
-              collector.times.empty() ? std::size_t{0} : collector.times.begin()->second.size());
+  std::printf("(medians over repetitions; ratio = control step / physics only; real time = simulated / time)\n");
   benchmark::Shutdown();
   return 0;
 }

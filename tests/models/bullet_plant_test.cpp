@@ -195,6 +195,35 @@ TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStops) {
   expect_smooth(r);
 }
 
+// Measured feed with the paper's start-up demand (about 5 g) held for 6 s: the cap keeps the
+// robot's acceleration at what the model allows and xi never runs away from the real speed.
+TEST(BulletPlant, HugeCommandsAreCappedAndXiDoesNotWindUp) {
+  Experiment e;
+  BulletPlant plant(e, model());
+  plant.add_robot(0, pose(0.0, 0.0, 0.0));
+  const double cap = plant.limits().cap;
+  std::vector<Command> commands(1);
+  commands[0].u = 50.0 * Eigen::Vector2d(std::cos(0.6), std::sin(0.6));
+  std::vector<RobotState> states;
+  double max_lead = 0.0;
+  double max_accel = 0.0;
+  Eigen::Vector2d p_prev = Eigen::Vector2d::Zero();
+  for (int k = 0; k < 360; ++k) {
+    plant.advance(commands, kDt);
+    plant.sense(states);
+    ASSERT_TRUE(states[0].q.allFinite() && states[0].p.allFinite());
+    max_lead = std::max(max_lead, std::abs(plant.dfl(0).xi() - plant.body(0).state().v));
+    if (k > 0) max_accel = std::max(max_accel, (states[0].p - p_prev).norm() / kDt);
+    p_prev = states[0].p;
+  }
+  std::printf("5 g demand: max |xi - v| %.4f m/s, max acceleration %.3f m/s^2 (cap %.3f), speed %.2f m/s\n", max_lead,
+              max_accel, cap, states[0].p.norm());
+  // Measured: max |xi - v| 0.0056 m/s, max acceleration 3.934 m/s^2 against the cap 3.889.
+  EXPECT_LE(max_lead, 0.1);         // the anti-windup clamp (1 m/s) is never needed
+  EXPECT_LE(max_accel, 1.1 * cap);  // the point's acceleration follows the capped command
+  EXPECT_GT(states[0].p.norm(), 0.9 * cap * 6.0 - 3.0);  // and it does use the cap
+}
+
 TEST(BulletPlant, AdvanceRejectsAStepThatIsNotAWholeNumberOfPhysicsSteps) {
   Experiment e;
   BulletPlant plant(e, model());
