@@ -27,11 +27,11 @@ namespace polyform {
 namespace {
 
 constexpr double kDt = 1.0 / 60.0;
-constexpr double kRadius = 8.0;   // m
-constexpr double kSpeed = 4.0;    // m/s
-constexpr double kSpacing = 20.0; // m
-constexpr int kWarmup = 60;       // control steps before timing (1 s: past the start from rest)
-constexpr int kTimed = 120;       // control steps timed per repetition (2 s)
+constexpr double kRadius = 8.0;    // m
+constexpr double kSpeed = 4.0;     // m/s
+constexpr double kSpacing = 20.0;  // m
+constexpr int kWarmup = 60;        // control steps before timing (1 s: past the start from rest)
+constexpr int kTimed = 120;        // control steps timed per repetition (2 s)
 
 const RobotModel& robot_model() {
   static const RobotModel m = load_robot_model(robot_model_path("diff_drive"));
@@ -40,7 +40,9 @@ const RobotModel& robot_model() {
 
 Eigen::Vector2d centre(int i, int n) {
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-  return {kSpacing * (i % side), kSpacing * (i / side)};
+  const int row = i / side;  // integer grid coordinates
+  const int column = i % side;
+  return {kSpacing * column, kSpacing * row};
 }
 
 // Robot i starts at rest on its circle, heading along it.
@@ -116,6 +118,7 @@ void BM_PhysicsOnly(benchmark::State& state) {
   const Experiment experiment;
   BulletWorld world(experiment.physics);
   std::vector<std::unique_ptr<DiffDriveBody>> bodies;
+  bodies.reserve(nn);
   for (int i = 0; i < n; ++i) bodies.push_back(std::make_unique<DiffDriveBody>(world, robot_model(), i, start(i, n)));
   const int substeps = static_cast<int>(std::lround(kDt * experiment.physics.rate_hz));
   const double h = world.time_step();
@@ -139,14 +142,28 @@ void BM_PhysicsOnly(benchmark::State& state) {
   state.counters["robots"] = n;
 }
 
-BENCHMARK(BM_ControlStep)->Arg(6)->Arg(50)->Arg(200)->Arg(1000)->Iterations(kTimed)->Repetitions(5)
-    ->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_PhysicsOnly)->Arg(6)->Arg(50)->Arg(200)->Arg(1000)->Iterations(kTimed)->Repetitions(5)
-    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_ControlStep)
+    ->Arg(6)
+    ->Arg(50)
+    ->Arg(200)
+    ->Arg(1000)
+    ->Iterations(kTimed)
+    ->Repetitions(5)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+BENCHMARK(BM_PhysicsOnly)
+    ->Arg(6)
+    ->Arg(50)
+    ->Arg(200)
+    ->Arg(1000)
+    ->Iterations(kTimed)
+    ->Repetitions(5)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 // Console output as usual, plus the per-repetition times kept for the summary.
 class Collector : public benchmark::ConsoleReporter {
-public:
+ public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& r : runs) {
       if (r.run_type != Run::RT_Iteration || r.error_occurred) {
@@ -178,8 +195,9 @@ int main(int argc, char** argv) {
   polyform::Collector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
   for (const auto* table : {&collector.times, &collector.cpu}) {
-    std::printf("\n%s time per control step (us)\n%8s  %28s  %28s  %8s  %10s\n", table == &collector.times ? "wall" : "CPU",
-                "robots", "control step (min..max)", "physics only (min..max)", "ratio", "real time");
+    std::printf("\n%s time per control step (us)\n%8s  %28s  %28s  %8s  %10s\n",
+                table == &collector.times ? "wall" : "CPU", "robots", "control step (min..max)",
+                "physics only (min..max)", "ratio", "real time");
     for (int n : {6, 50, 200, 1000}) {
       const auto a = table->find({"BM_ControlStep", n});
       const auto b = table->find({"BM_PhysicsOnly", n});

@@ -37,7 +37,7 @@ Eigen::Vector2d cap_acceleration(const Eigen::Vector2d& u, double cap) {
 
 Eigen::Vector2d cap_tracking_acceleration(const Eigen::Vector2d& feedforward, const Eigen::Vector2d& feedback,
                                           double cap) {
-  const Eigen::Vector2d sum = feedforward + feedback;
+  Eigen::Vector2d sum = feedforward + feedback;
   if (sum.norm() <= cap) return sum;
   const double ff2 = feedforward.squaredNorm();
   if (ff2 >= cap * cap) return cap_acceleration(feedforward, cap);

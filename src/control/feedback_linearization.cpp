@@ -15,9 +15,9 @@ UnicycleCommand FeedbackLinearization::command(const Eigen::Vector2d& u, double 
   const double eps = params_.xi_epsilon;
   const double c = std::cos(theta);
   const double s = std::sin(theta);
-  const double u_par = u.x() * c + u.y() * s;    // along the heading
-  const double u_perp = u.y() * c - u.x() * s;   // to the left of it
-  const double u_norm = u.norm();  // for the stop zone
+  const double u_par = u.x() * c + u.y() * s;   // along the heading
+  const double u_perp = u.y() * c - u.x() * s;  // to the left of it
+  const double u_norm = u.norm();               // for the stop zone
   const bool singular = std::abs(xi_) < eps;
 
   // Stop zone (the goal): enter at rest-ish with a small command, leave with hysteresis.

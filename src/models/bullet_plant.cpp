@@ -26,8 +26,8 @@ BulletPlant::~BulletPlant() { robots_.clear(); }
 
 void BulletPlant::add_robot(int id, const Pose2& pose) {
   if (id != static_cast<int>(robots_.size())) throw std::invalid_argument("robots must be added in id order");
-  robots_.push_back({std::make_unique<DiffDriveBody>(*world_, model_, id, pose), FeedbackLinearization(dfl_params(model_)),
-                     false});
+  robots_.push_back(
+      {std::make_unique<DiffDriveBody>(*world_, model_, id, pose), FeedbackLinearization(dfl_params(model_)), false});
 }
 
 void BulletPlant::fail_robot(int id) {

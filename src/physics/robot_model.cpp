@@ -98,12 +98,9 @@ nlohmann::json to_json(const RobotModel& m) {
   nlohmann::json j;
   j["name"] = m.name;
   j["description"] = m.description;
-  j["chassis"] = {{"length", m.chassis.length},
-                  {"width", m.chassis.width},
-                  {"height", m.chassis.height},
-                  {"mass", m.chassis.mass},
-                  {"offset", m.chassis.offset},
-                  {"ground_clearance", m.chassis.ground_clearance},
+  j["chassis"] = {{"length", m.chassis.length},    {"width", m.chassis.width},
+                  {"height", m.chassis.height},    {"mass", m.chassis.mass},
+                  {"offset", m.chassis.offset},    {"ground_clearance", m.chassis.ground_clearance},
                   {"friction", m.chassis.friction}};
   j["wheels"] = {{"radius", m.wheels.radius},
                  {"width", m.wheels.width},

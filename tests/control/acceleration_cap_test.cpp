@@ -8,7 +8,7 @@ namespace polyform {
 namespace {
 
 TEST(AccelerationCap, LimitsByHandForTheDefaultVehicle) {
-  const DriveModel drive;      // r 0.35, b 0.65, M_e 360, m_d 90, tau_max 350
+  const DriveModel drive;        // r 0.35, b 0.65, M_e 360, m_d 90, tau_max 350
   const TractionModel traction;  // mu 0.9, h 0.35, d 0.26, c 1.1, b 0.65
   const auto lim = acceleration_limits(drive, traction, 0.75);
   // 2 * 350 / (0.35 * sqrt(360^2 + (90/0.65)^2)) = 700 / (0.35 * 385.71) = 5.185

@@ -112,17 +112,17 @@ TEST(FeedbackLinearization, StopZoneHoldsWithHysteresis) {
   auto cmd = dfl.command({0.1, 0.05}, 1.0);  // |u| 0.11 < a_stop 0.2, |xi| < eps
   EXPECT_TRUE(cmd.holding);
   EXPECT_EQ(cmd.omega, 0.0);
-  EXPECT_DOUBLE_EQ(cmd.v_dot, -0.4 / 0.5);  // xi decays with stop_time
-  EXPECT_TRUE(dfl.command({0.3, 0.0}, 1.0).holding);    // 0.3 < 2 a_stop: still holding
-  EXPECT_FALSE(dfl.command({0.5, 0.0}, 1.0).holding);   // released
-  EXPECT_FALSE(dfl.command({0.3, 0.0}, 1.0).holding);   // not re-entered above a_stop
+  EXPECT_DOUBLE_EQ(cmd.v_dot, -0.4 / 0.5);             // xi decays with stop_time
+  EXPECT_TRUE(dfl.command({0.3, 0.0}, 1.0).holding);   // 0.3 < 2 a_stop: still holding
+  EXPECT_FALSE(dfl.command({0.5, 0.0}, 1.0).holding);  // released
+  EXPECT_FALSE(dfl.command({0.3, 0.0}, 1.0).holding);  // not re-entered above a_stop
   FeedbackLinearization moving(DflParams{}, 3.0);
   EXPECT_FALSE(moving.command({0.1, 0.0}, 0.0).holding);  // small u at speed is not a stop
 }
 
 TEST(FeedbackLinearization, AdvanceKeepsXiNearTheMeasuredSpeed) {
   FeedbackLinearization dfl(DflParams{}, 2.0);
-  dfl.advance(100.0, 2.0, 0.1);  // would be 12 m/s
+  dfl.advance(100.0, 2.0, 0.1);     // would be 12 m/s
   EXPECT_DOUBLE_EQ(dfl.xi(), 3.0);  // max_lead 1 m/s above the measured 2 m/s
   dfl.advance(-100.0, 2.0, 0.1);
   EXPECT_DOUBLE_EQ(dfl.xi(), 1.0);

@@ -8,8 +8,7 @@ namespace polyform {
 namespace {
 
 // Forward model of DriveModel: what accelerations a torque pair produces.
-void forward(const DriveModel& m, double left, double right, double v, double omega, double& v_dot,
-             double& omega_dot) {
+void forward(const DriveModel& m, double left, double right, double v, double omega, double& v_dot, double& omega_dot) {
   v_dot = ((left + right) / m.r + m.m_d * omega * omega) / m.M_e;
   omega_dot = (m.b * (right - left) / m.r - m.m_d * v * omega) / m.J_e;
 }

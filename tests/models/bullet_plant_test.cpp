@@ -32,9 +32,9 @@ using ReferenceFn = std::function<Reference(double)>;
 
 // What one robot did while tracking a reference with the virtual feed.
 struct Run {
-  double rms_after = 0.0;       // m, RMS position error for t >= transient
-  double max_after = 0.0;       // m
-  double max_torque_step = 0.0; // N m, largest change of a wheel torque between control steps
+  double rms_after = 0.0;        // m, RMS position error for t >= transient
+  double max_after = 0.0;        // m
+  double max_torque_step = 0.0;  // N m, largest change of a wheel torque between control steps
   double max_torque_step_after_first = 0.0;
   double max_abs_omega_slow = 0.0;  // rad/s, largest |yaw rate| while |v| < 0.5 m/s
   double max_abs_omega = 0.0;
@@ -112,10 +112,11 @@ void expect_smooth(const Run& r) {
 }
 
 void print(const char* what, const Run& r) {
-  std::printf("%s: RMS %.4f m, max %.4f m after transient; max torque step %.1f N m (%.1f after the first); "
-              "max |omega| %.3f rad/s (%.3f below 0.5 m/s); joint error %.2e m\n",
-              what, r.rms_after, r.max_after, r.max_torque_step, r.max_torque_step_after_first, r.max_abs_omega,
-              r.max_abs_omega_slow, r.max_joint_error);
+  std::printf(
+      "%s: RMS %.4f m, max %.4f m after transient; max torque step %.1f N m (%.1f after the first); "
+      "max |omega| %.3f rad/s (%.3f below 0.5 m/s); joint error %.2e m\n",
+      what, r.rms_after, r.max_after, r.max_torque_step, r.max_torque_step_after_first, r.max_abs_omega,
+      r.max_abs_omega_slow, r.max_joint_error);
 }
 
 // R 30 m at 8 m/s needs 2.1 m/s^2 of the 3.9 m/s^2 cap for the circle itself. (R 20 m at
@@ -156,7 +157,7 @@ TEST(BulletPlant, TracksAFigureEight) {
 }
 
 // A smooth (quintic) rest-to-rest move of `length` along `direction`, over `T` seconds.
-ReferenceFn rest_to_rest(Eigen::Vector2d from, Eigen::Vector2d direction, double length, double T) {
+ReferenceFn rest_to_rest(const Eigen::Vector2d& from, Eigen::Vector2d direction, double length, double T) {
   direction.normalize();
   return [=](double t) {
     const double s = std::clamp(t / T, 0.0, 1.0);
@@ -219,8 +220,8 @@ TEST(BulletPlant, HugeCommandsAreCappedAndXiDoesNotWindUp) {
   std::printf("5 g demand: max |xi - v| %.4f m/s, max acceleration %.3f m/s^2 (cap %.3f), speed %.2f m/s\n", max_lead,
               max_accel, cap, states[0].p.norm());
   // Measured: max |xi - v| 0.0056 m/s, max acceleration 3.934 m/s^2 against the cap 3.889.
-  EXPECT_LE(max_lead, 0.1);         // the anti-windup clamp (1 m/s) is never needed
-  EXPECT_LE(max_accel, 1.1 * cap);  // the point's acceleration follows the capped command
+  EXPECT_LE(max_lead, 0.1);                              // the anti-windup clamp (1 m/s) is never needed
+  EXPECT_LE(max_accel, 1.1 * cap);                       // the point's acceleration follows the capped command
   EXPECT_GT(states[0].p.norm(), 0.9 * cap * 6.0 - 3.0);  // and it does use the cap
 }
 
@@ -276,8 +277,8 @@ TEST(BulletPlant, RecordsRobotAndObstacleContacts) {
   int robot = 0;
   int obstacle = 0;
   for (const auto& c : contacts) {
-    std::printf("contact t=%.3f robot %d %s %d\n", c.time, c.robot, c.with == Contact::With::Robot ? "robot" : "obstacle",
-                c.other);
+    std::printf("contact t=%.3f robot %d %s %d\n", c.time, c.robot,
+                c.with == Contact::With::Robot ? "robot" : "obstacle", c.other);
     if (c.with == Contact::With::Robot) {
       ++robot;
       EXPECT_EQ(c.robot, 0);

@@ -22,7 +22,8 @@ Pose2 pose(double x, double y, double theta) {
 }
 
 // Runs `seconds` of physics with the torques held.
-void run(BulletWorld& world, std::vector<DiffDriveBody*> bodies, double seconds, ContactTracker* tracker = nullptr) {
+void run(BulletWorld& world, const std::vector<DiffDriveBody*>& bodies, double seconds,
+         ContactTracker* tracker = nullptr) {
   const int n = static_cast<int>(std::lround(seconds / world.time_step()));
   for (int k = 0; k < n; ++k) {
     for (auto* b : bodies) b->apply_torques(world.time_step());

@@ -8,12 +8,12 @@
 namespace polyform {
 
 struct AccelerationLimits {
-  double torque = 0.0;         ///< m/s^2, worst direction of u, motor torque limit
-  double traction = 0.0;       ///< m/s^2, braking with load transfer to the caster
-  double tip_forward = 0.0;    ///< m/s^2, accelerating until the caster unloads
-  double tip_sideways = 0.0;   ///< m/s^2, turning until the inner wheel unloads
-  double margin = 0.75;        ///< fraction of the smallest limit kept as the cap
-  double cap = 0.0;            ///< m/s^2, margin * min(torque, traction, tip_forward, tip_sideways)
+  double torque = 0.0;        ///< m/s^2, worst direction of u, motor torque limit
+  double traction = 0.0;      ///< m/s^2, braking with load transfer to the caster
+  double tip_forward = 0.0;   ///< m/s^2, accelerating until the caster unloads
+  double tip_sideways = 0.0;  ///< m/s^2, turning until the inner wheel unloads
+  double margin = 0.75;       ///< fraction of the smallest limit kept as the cap
+  double cap = 0.0;           ///< m/s^2, margin * min(torque, traction, tip_forward, tip_sideways)
 };
 
 /// Derives the limits (see docs/physics.md, "Acceleration cap"). `margin` in (0, 1] leaves

@@ -9,12 +9,12 @@ namespace polyform {
 ///   M_e v' - m_d omega^2 = (tau_R + tau_L) / r
 ///   J_e omega' + m_d v omega = b (tau_R - tau_L) / r
 struct DriveModel {
-  double r = 0.35;        ///< m, wheel radius
-  double b = 0.65;        ///< m, half the track width (wheel centre to axle midpoint)
-  double M_e = 360.0;     ///< kg, total mass plus 2 I_w / r^2 (wheel spin inertia)
-  double J_e = 178.0;     ///< kg m^2, yaw inertia about the axle midpoint plus 2 I_w b^2 / r^2
-  double m_d = 90.0;      ///< kg m, chassis mass times its centre-of-mass offset d ahead of the axle
-  double tau_max = 350.0; ///< N m, motor torque limit per wheel
+  double r = 0.35;         ///< m, wheel radius
+  double b = 0.65;         ///< m, half the track width (wheel centre to axle midpoint)
+  double M_e = 360.0;      ///< kg, total mass plus 2 I_w / r^2 (wheel spin inertia)
+  double J_e = 178.0;      ///< kg m^2, yaw inertia about the axle midpoint plus 2 I_w b^2 / r^2
+  double m_d = 90.0;       ///< kg m, chassis mass times its centre-of-mass offset d ahead of the axle
+  double tau_max = 350.0;  ///< N m, motor torque limit per wheel
 };
 
 /// What limits the acceleration besides the motors: friction at the driven wheels (the caster

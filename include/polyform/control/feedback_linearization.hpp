@@ -32,7 +32,7 @@ struct UnicycleCommand {
 };
 
 class FeedbackLinearization {
-public:
+ public:
   explicit FeedbackLinearization(DflParams params = {}, double xi0 = 0.0);
 
   /// The unicycle command for acceleration `u` (m/s^2) at heading `theta` (rad). Outside the
@@ -53,7 +53,7 @@ public:
   [[nodiscard]] bool holding() const { return holding_; }
   [[nodiscard]] const DflParams& params() const { return params_; }
 
-private:
+ private:
   DflParams params_;
   double xi_ = 0.0;
   bool holding_ = false;

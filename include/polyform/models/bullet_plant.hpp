@@ -19,7 +19,7 @@
 namespace polyform {
 
 class BulletPlant final : public Plant {
-public:
+ public:
   /// Builds the world with the experiment's physics options and obstacles; robots come with
   /// add_robot(). Uses physics.{rate_hz, gravity, ground_friction, solver_iterations, k_p, k_d}.
   BulletPlant(const Experiment& experiment, const RobotModel& model);
@@ -48,7 +48,7 @@ public:
   [[nodiscard]] const BulletWorld& world() const { return *world_; }
   [[nodiscard]] double time() const { return world_->time(); }
 
-private:
+ private:
   struct Robot {
     std::unique_ptr<DiffDriveBody> body;
     FeedbackLinearization dfl;

@@ -18,7 +18,7 @@ class btSequentialImpulseConstraintSolver;
 namespace polyform {
 
 class BulletWorld {
-public:
+ public:
   /// Uses rate_hz, gravity, ground_friction and solver_iterations of `spec`.
   explicit BulletWorld(const PhysicsSpec& spec);
   ~BulletWorld();
@@ -40,7 +40,7 @@ public:
   [[nodiscard]] const btDiscreteDynamicsWorld& dynamics() const { return *world_; }
   [[nodiscard]] const btCollisionDispatcher& dispatcher() const { return *dispatcher_; }
 
-private:
+ private:
   double time_step_;
   double ground_friction_;
   double gravity_;

@@ -13,14 +13,14 @@ class btCollisionDispatcher;
 namespace polyform {
 
 struct ContactOnset {
-  double time = 0.0;        ///< s, end of the physics step where it was first seen
-  int robot = 0;            ///< robot id (the lower one for robot-robot contacts)
-  bool with_robot = true;   ///< false: with an obstacle
-  int other = 0;            ///< the other robot's id, or the obstacle index
+  double time = 0.0;       ///< s, end of the physics step where it was first seen
+  int robot = 0;           ///< robot id (the lower one for robot-robot contacts)
+  bool with_robot = true;  ///< false: with an obstacle
+  int other = 0;           ///< the other robot's id, or the obstacle index
 };
 
 class ContactTracker {
-public:
+ public:
   explicit ContactTracker(double release = 0.1) : release_(release) {}
 
   /// Scans the manifolds after a step that ended at `time`.
@@ -29,7 +29,7 @@ public:
   void drain(std::vector<ContactOnset>& out);
   [[nodiscard]] std::size_t active() const { return last_seen_.size(); }
 
-private:
+ private:
   using Key = std::tuple<int, bool, int>;  // robot, with_robot, other
   double release_;
   std::map<Key, double> last_seen_;

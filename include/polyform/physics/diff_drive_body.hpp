@@ -32,7 +32,7 @@ struct DiffDriveState {
 };
 
 class DiffDriveBody {
-public:
+ public:
   /// Adds the robot to `world` at `pose`, at rest, its wheels on the ground.
   DiffDriveBody(BulletWorld& world, const RobotModel& model, int id, const Pose2& pose);
   ~DiffDriveBody();
@@ -57,12 +57,12 @@ public:
 
   [[nodiscard]] const btRigidBody& chassis() const { return *chassis_; }
 
-private:
+ private:
   BulletWorld& world_;
-  double axle_to_com_ = 0.0;   // m, chassis centre of mass ahead of the axle midpoint
+  double axle_to_com_ = 0.0;     // m, chassis centre of mass ahead of the axle midpoint
   double axle_below_com_ = 0.0;  // m, axle below the chassis centre of mass
   double brake_torque_ = 0.0;
-  double brake_gain_ = 0.0;    // N m s/rad
+  double brake_gain_ = 0.0;  // N m s/rad
   double tau_left_ = 0.0;
   double tau_right_ = 0.0;
   bool braking_ = false;

@@ -30,11 +30,11 @@ struct RobotModel {
 
   /// Two driven wheels (spheres for contact, solid-cylinder inertia).
   struct Wheels {
-    double radius = 0.35;       ///< m
-    double width = 0.2;         ///< m
-    double mass = 20.0;         ///< kg, each
-    double track_width = 1.3;   ///< m, between wheel centres (2 b)
-    double friction = 0.9;      ///< Coulomb coefficient (multiplied by the ground's)
+    double radius = 0.35;      ///< m
+    double width = 0.2;        ///< m
+    double mass = 20.0;        ///< kg, each
+    double track_width = 1.3;  ///< m, between wheel centres (2 b)
+    double friction = 0.9;     ///< Coulomb coefficient (multiplied by the ground's)
   } wheels;
 
   /// One passive caster under the chassis, ahead of the axle, modelled as a frictionless ball.
@@ -50,14 +50,14 @@ struct RobotModel {
 
   /// The controller tuned to this vehicle.
   struct Controller {
-    double k_v = 8.0;                  ///< 1/s, speed loop
-    double k_omega = 8.0;              ///< 1/s, yaw-rate loop
-    double xi_epsilon = 1.0;           ///< m/s, DFL singular zone
-    double stop_acceleration = 0.2;    ///< m/s^2, DFL stop zone
-    double stop_time = 0.5;            ///< s
-    double max_lead = 1.0;             ///< m/s, anti-windup bound on xi - v
-    double min_turn_radius = 1.0;      ///< m, |omega| <= |xi| / min_turn_radius
-    double acceleration_margin = 0.75; ///< fraction of the derived limit used as the cap
+    double k_v = 8.0;                   ///< 1/s, speed loop
+    double k_omega = 8.0;               ///< 1/s, yaw-rate loop
+    double xi_epsilon = 1.0;            ///< m/s, DFL singular zone
+    double stop_acceleration = 0.2;     ///< m/s^2, DFL stop zone
+    double stop_time = 0.5;             ///< s
+    double max_lead = 1.0;              ///< m/s, anti-windup bound on xi - v
+    double min_turn_radius = 1.0;       ///< m, |omega| <= |xi| / min_turn_radius
+    double acceleration_margin = 0.75;  ///< fraction of the derived limit used as the cap
   } controller;
 };
 
@@ -73,12 +73,12 @@ struct RobotModel {
 
 /// Mass properties of the whole robot.
 struct MassProperties {
-  double mass = 0.0;            ///< kg, chassis + wheels
-  double com_ahead = 0.0;       ///< m, whole centre of mass ahead of the axle midpoint
-  double com_height = 0.0;      ///< m, above the ground
+  double mass = 0.0;                ///< kg, chassis + wheels
+  double com_ahead = 0.0;           ///< m, whole centre of mass ahead of the axle midpoint
+  double com_height = 0.0;          ///< m, above the ground
   double wheel_spin_inertia = 0.0;  ///< kg m^2, one wheel about its axle (m r^2 / 2)
   double wheel_tilt_inertia = 0.0;  ///< kg m^2, one wheel about a diameter (m (3 r^2 + w^2) / 12)
-  double yaw_inertia = 0.0;     ///< kg m^2, whole robot about the vertical through the axle midpoint
+  double yaw_inertia = 0.0;         ///< kg m^2, whole robot about the vertical through the axle midpoint
 };
 [[nodiscard]] MassProperties mass_properties(const RobotModel& model);
 [[nodiscard]] DriveModel drive_model(const RobotModel& model);
