@@ -96,6 +96,28 @@ TEST(Renderer, FailedRobotIsGrey) {
   EXPECT_GT(c.r, 90);
 }
 
+TEST(Renderer, PerspectiveProjectionMatchesTheDrawing) {
+  RenderOptions o = top_down_options();
+  o.camera = CameraOptions{};  // Follow: perspective from the south-west
+  o.camera.follow_min_size = 4.0;
+  Renderer renderer(o);
+  SceneFrame f = known_scene(0.0, true);
+  f.obstacles.clear();
+  const Image& image = renderer.render(f);
+  const RobotView& r = f.robots[0];
+  // The top of the chassis, behind the nose plate.
+  const double top = r.body.wheel_radius + 0.5 * r.body.chassis_height - 0.35 * r.body.wheel_radius +
+                     0.5 * r.body.chassis_height;
+  const auto p = project(renderer.last_view(), Eigen::Vector3d(r.x - 0.2, r.y, top));
+  ASSERT_TRUE(p.has_value());
+  const Rgba c = image.at(static_cast<int>(p->x()), static_cast<int>(p->y()));
+  EXPECT_LT(colour_distance(c, robot_colour(0)), 60) << int(c.r) << " " << int(c.g) << " " << int(c.b);
+  // Far from the robot: ground.
+  const auto q = project(renderer.last_view(), Eigen::Vector3d(r.x + 1.27, r.y - 1.37, 0.0));
+  ASSERT_TRUE(q.has_value());
+  EXPECT_LT(colour_distance(image.at(static_cast<int>(q->x()), static_cast<int>(q->y())), Rgba{230, 232, 222, 255}), 60);
+}
+
 TEST(Renderer, ProjectMatchesTheTopDownMapping) {
   Renderer renderer(top_down_options());
   (void)renderer.render(known_scene(0.0, true));
