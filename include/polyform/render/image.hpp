@@ -17,7 +17,11 @@ struct Image {
   std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes, top row first
 
   Image() = default;
-  Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4U, 0) {}
+  /// A w x h image of transparent black (negative sizes give an empty image).
+  Image(int w, int h)
+      : width(w > 0 ? w : 0),
+        height(h > 0 ? h : 0),
+        rgba(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4U, 0) {}
 
   [[nodiscard]] Rgba at(int x, int y) const {
     const std::size_t i = index(x, y);

@@ -2,7 +2,7 @@
 // Text drawn with FreeType into an Image (anti-aliased, blended on the CPU), used by the
 // heads-up overlay and the figures.
 #include <filesystem>
-#include <map>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
