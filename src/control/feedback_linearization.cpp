@@ -24,7 +24,7 @@ UnicycleCommand FeedbackLinearization::command(const Eigen::Vector2d& u, double 
   if (holding_) {
     holding_ = u_norm <= 2.0 * params_.a_stop;
   } else {
-    holding_ = singular && u_norm < params_.a_stop;
+    holding_ = std::abs(xi_) < params_.v_stop && u_norm < params_.a_stop;
   }
 
   UnicycleCommand out;

@@ -70,6 +70,7 @@ RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file) {
   m.controller.k_omega = co.number("k_omega", m.controller.k_omega, pos, "1/s");
   m.controller.xi_epsilon = co.number("xi_epsilon", m.controller.xi_epsilon, pos, "m/s");
   m.controller.stop_acceleration = co.number("stop_acceleration", m.controller.stop_acceleration, nonneg, "m/s^2");
+  m.controller.stop_speed = co.number("stop_speed", m.controller.stop_speed, pos, "m/s");
   m.controller.stop_time = co.number("stop_time", m.controller.stop_time, pos, "s");
   m.controller.max_lead = co.number("max_lead", m.controller.max_lead, pos, "m/s");
   m.controller.min_turn_radius = co.number("min_turn_radius", m.controller.min_turn_radius, pos, "m");
@@ -113,6 +114,7 @@ nlohmann::json to_json(const RobotModel& m) {
                      {"k_omega", m.controller.k_omega},
                      {"xi_epsilon", m.controller.xi_epsilon},
                      {"stop_acceleration", m.controller.stop_acceleration},
+                     {"stop_speed", m.controller.stop_speed},
                      {"stop_time", m.controller.stop_time},
                      {"max_lead", m.controller.max_lead},
                      {"min_turn_radius", m.controller.min_turn_radius},
@@ -168,6 +170,7 @@ DflParams dfl_params(const RobotModel& m) {
   DflParams d;
   d.xi_epsilon = m.controller.xi_epsilon;
   d.a_stop = m.controller.stop_acceleration;
+  d.v_stop = m.controller.stop_speed;
   d.stop_time = m.controller.stop_time;
   d.max_lead = m.controller.max_lead;
   d.min_turn_radius = m.controller.min_turn_radius;

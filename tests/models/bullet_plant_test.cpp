@@ -101,7 +101,7 @@ Run track(const ReferenceFn& ref, const Pose2& start, double duration, double tr
 
 // Shared by every run that starts from rest: no torque spikes after the first control step
 // (the first one steps from 0 to the command), no pivoting at low speed, no joint drift.
-// Measured: torque steps 29 to 47 N m per control step after the first, yaw rate below
+// Measured: torque steps 8 to 47 N m per control step after the first, yaw rate below
 // 0.5 m/s at most 0.49 rad/s (the DFL bound |xi| / min_turn_radius), joint error under 0.5 mm.
 void expect_smooth(const Run& r) {
   EXPECT_TRUE(r.finite);
@@ -175,13 +175,14 @@ TEST(BulletPlant, StartsFromRestAndStopsAtAPointSmoothly) {
   print("rest-to-rest 40 m", r);
   std::printf("  final error %.4f m, speed %.2e m/s\n", (r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), r.last_v);
   ASSERT_TRUE(r.finite);
-  // Measured: 1.1 mm RMS after 12 s; it comes to rest and holds (stop zone).
+  // Measured: 4.5 mm RMS after 12 s, at rest 4.7 mm from the point, holding (stop zone).
   EXPECT_LT((r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), 0.01);
   EXPECT_LT(std::abs(r.last_v), 1e-3);
   EXPECT_TRUE(r.holding);
   expect_smooth(r);
 }
 
+// Measured: at rest 4.3 mm from the point; yaw rate below 0.5 m/s at most 0.48 rad/s.
 TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStops) {
   // The goal lies 90 degrees to the left of the heading: the exact law would demand an
   // infinite yaw rate at t = 0. The robot must drive off forward and curve round.
@@ -353,6 +354,75 @@ TEST(BulletPlant, SameScenarioTwiceIsBitIdentical) {
   ASSERT_EQ(a.size(), b.size());
   EXPECT_GT(a.size(), 3u * 8u);  // at least one contact happened
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+}
+
+}  // namespace
+}  // namespace polyform
+
+namespace polyform {
+namespace {
+
+// Measured feed with a law like the paper's centre-point term, u = k_1 (g - q) - k_2 q' with
+// k_1 = 0.2302 1/s^2, k_2 = 4.0155 1/s, from rest with the goal 45 degrees off the heading:
+// it must come to rest near the goal, finite and smooth all the way. The stop zone holds once
+// |u| < 0.05 m/s^2 at |xi| < 0.02 m/s and releases above 0.1 m/s^2, so at rest the robot may stay
+// up to 0.1 / k_1 = 0.43 m from the goal: with this weak law that is the position tolerance.
+// The law is overdamped (it creeps in with a time constant k_2 / k_1 = 17 s): 90 s are run.
+TEST(BulletPlant, MeasuredFeedComesToRestAtTheGoal) {
+  Experiment e;
+  BulletPlant plant(e, model());
+  plant.add_robot(0, pose(0.0, 0.0, 0.0));
+  const Eigen::Vector2d goal(30.0, 30.0);
+  std::vector<RobotState> states;
+  std::vector<Command> commands(1);
+  std::vector<double> extra;
+  double prev_l = 0.0;
+  double prev_r = 0.0;
+  double max_step = 0.0;
+  double max_omega_slow = 0.0;
+  for (int k = 0; k < 60 * 90; ++k) {
+    plant.sense(states);
+    ASSERT_TRUE(states[0].q.allFinite() && states[0].p.allFinite());
+    commands[0].u = 0.2302 * (goal - states[0].q) - 4.0155 * states[0].p;
+    plant.advance(commands, kDt);
+    extra.clear();
+    plant.extra_values(0, extra);
+    if (k > 0) max_step = std::max({max_step, std::abs(extra[0] - prev_l), std::abs(extra[1] - prev_r)});
+    prev_l = extra[0];
+    prev_r = extra[1];
+    const auto s = plant.body(0).state();
+    if (std::abs(s.v) < 0.5) max_omega_slow = std::max(max_omega_slow, std::abs(s.omega));
+  }
+  plant.sense(states);
+  const double err = (states[0].q - goal).norm();
+  std::printf(
+      "measured feed to a goal: final error %.3f m, speed %.2e m/s, holding %d, max torque step %.1f N m, "
+      "max |omega| below 0.5 m/s %.3f rad/s\n",
+      err, states[0].p.norm(), int(plant.dfl(0).holding()), max_step, max_omega_slow);
+  EXPECT_LT(err, 0.1 / 0.2302);
+  EXPECT_LT(states[0].p.norm(), 1e-3);
+  EXPECT_TRUE(plant.dfl(0).holding());
+  EXPECT_LE(max_step, 0.25 * model().motor.torque_limit);
+  EXPECT_LE(max_omega_slow, 0.55);
+}
+
+// A robot that joins later enters at rest and is driven like the others.
+TEST(BulletPlant, JoiningRobotEntersAtRestAndMoves) {
+  Experiment e;
+  BulletPlant plant(e, model());
+  plant.add_robot(0, pose(0.0, 0.0, 0.0));
+  drive_towards(plant, {{50.0, 0.0}}, 1.0);
+  plant.add_robot(1, pose(0.0, 20.0, 0.0));
+  std::vector<RobotState> states;
+  plant.sense(states);
+  ASSERT_EQ(states.size(), 2u);
+  EXPECT_NEAR(states[1].q.y(), 20.0, 1e-9);
+  EXPECT_LT(states[1].p.norm(), 1e-9);
+  EXPECT_THROW(plant.add_robot(3, pose(0.0, 40.0, 0.0)), std::invalid_argument);
+  drive_towards(plant, {{50.0, 0.0}, {50.0, 20.0}}, 3.0);
+  plant.sense(states);
+  EXPECT_GT(states[1].q.x(), 5.0);
+  EXPECT_NEAR(states[1].q.y(), 20.0, 0.05);
 }
 
 }  // namespace

@@ -53,7 +53,8 @@ struct RobotModel {
     double k_v = 8.0;                   ///< 1/s, speed loop
     double k_omega = 8.0;               ///< 1/s, yaw-rate loop
     double xi_epsilon = 1.0;            ///< m/s, DFL singular zone
-    double stop_acceleration = 0.2;     ///< m/s^2, DFL stop zone
+    double stop_acceleration = 0.05;    ///< m/s^2, DFL stop zone: |u| below this ...
+    double stop_speed = 0.02;           ///< m/s, ... and |xi| below this: hold at rest
     double stop_time = 0.5;             ///< s
     double max_lead = 1.0;              ///< m/s, anti-windup bound on xi - v
     double min_turn_radius = 1.0;       ///< m, |omega| <= |xi| / min_turn_radius
