@@ -21,7 +21,10 @@ struct FramePipeline::Impl {
   ProgressCallback progress;
   std::unique_ptr<Renderer> renderer;
   std::unique_ptr<VideoEncoder> video;
-  std::unique_ptr<FrameWriter> writer;  // declared after video: destroyed before it
+  // Declared after video: destroyed before it. Two threads, so that PNG compression goes on
+  // while the ffmpeg pipe is full.
+  std::unique_ptr<FrameWriter> png_writer;
+  std::unique_ptr<FrameWriter> video_writer;
   std::chrono::steady_clock::time_point start;
   int frames = 0;
   bool pinned = false;
@@ -83,7 +86,12 @@ void FramePipeline::begin(const std::filesystem::path& out_dir, const FrameOptio
   impl_->progress = std::move(progress);
   impl_->renderer = std::move(renderer);
   impl_->video = std::move(video);
-  impl_->writer = std::make_unique<FrameWriter>(impl_->video.get(), PngOptions{options.png_compression});
+  if (options.png_frames) {
+    impl_->png_writer = std::make_unique<FrameWriter>(nullptr, PngOptions{options.png_compression});
+  }
+  if (impl_->video) {
+    impl_->video_writer = std::make_unique<FrameWriter>(impl_->video.get(), PngOptions{});
+  }
   impl_->start = std::chrono::steady_clock::now();
   impl_->frames = 0;
   impl_->pinned = false;
@@ -127,7 +135,12 @@ void FramePipeline::add_frame(const SceneFrame& frame) {
     png = frame_path(impl_->frames);
   }
   try {
-    impl_->writer->push(image, std::move(png));
+    if (impl_->png_writer) {
+      impl_->png_writer->push(image, std::move(png));
+    }
+    if (impl_->video_writer) {
+      impl_->video_writer->push(image, std::nullopt);
+    }
   } catch (...) {
     abandon();
     throw;
@@ -144,8 +157,12 @@ void FramePipeline::finish() {
   std::filesystem::path out = impl_->out_dir / "frames";
   try {
     impl_->report(FrameProgress::Stage::Encoding);
-    impl_->writer->finish();
-    impl_->writer.reset();
+    for (std::unique_ptr<FrameWriter>* w : {&impl_->png_writer, &impl_->video_writer}) {
+      if (*w) {
+        (*w)->finish();
+        w->reset();
+      }
+    }
     if (impl_->video) {
       impl_->video->finish();
       out = impl_->out_dir / "video.mp4";
@@ -161,7 +178,8 @@ void FramePipeline::finish() {
 
 void FramePipeline::abandon() {
   impl_->active = false;
-  impl_->writer.reset();
+  impl_->png_writer.reset();
+  impl_->video_writer.reset();
   impl_->video.reset();
   impl_->renderer.reset();
 }

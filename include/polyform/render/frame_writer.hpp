@@ -1,5 +1,5 @@
 #pragma once
-// Writes rendered frames on a background thread (PNG file and/or video stream, in order),
+// Writes rendered frames on a background thread (PNG files and/or a video stream, in order),
 // so that rendering the next frame overlaps compressing and encoding this one.
 #include <condition_variable>
 #include <deque>
