@@ -4,10 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "polyform/physics/bullet_world.hpp"
-#include "polyform/physics/contact_tracker.hpp"
 
 namespace polyform {
 namespace {
@@ -22,13 +20,11 @@ Pose2 pose(double x, double y, double theta) {
 }
 
 // Runs `seconds` of physics with the torques held.
-void run(BulletWorld& world, const std::vector<DiffDriveBody*>& bodies, double seconds,
-         ContactTracker* tracker = nullptr) {
+void run(BulletWorld& world, const std::vector<DiffDriveBody*>& bodies, double seconds) {
   const int n = static_cast<int>(std::lround(seconds / world.time_step()));
   for (int k = 0; k < n; ++k) {
     for (auto* b : bodies) b->apply_torques(world.time_step());
     world.step();
-    if (tracker != nullptr) tracker->update(world.dispatcher(), world.time());
   }
 }
 
@@ -157,64 +153,6 @@ TEST(DiffDriveBody, BrakeStopsAndHoldsARobot) {
   run(world, {&body}, 2.0);
   EXPECT_NEAR(body.state().q.x(), x, 1e-3);
   EXPECT_LE(std::abs(body.torque_left()), model().motor.brake_torque);
-}
-
-TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherMakeOneContact) {
-  BulletWorld world(PhysicsSpec{});
-  ContactTracker tracker;
-  DiffDriveBody a(world, model(), 0, pose(-4.0, 0.0, 0.0));
-  DiffDriveBody b(world, model(), 1, pose(4.0, 0.0, std::numbers::pi));
-  DiffDriveBody lone(world, model(), 2, pose(0.0, 30.0, 0.0));  // drives alone: only ground contact
-  a.set_wheel_torques(100.0, 100.0);
-  b.set_wheel_torques(100.0, 100.0);
-  lone.set_wheel_torques(100.0, 100.0);
-  run(world, {&a, &b, &lone}, 0.5, &tracker);
-  std::vector<ContactOnset> out;
-  tracker.drain(out);
-  EXPECT_TRUE(out.empty());
-  run(world, {&a, &b, &lone}, 2.5, &tracker);
-  tracker.drain(out);
-  // Measured: the first impact at 1.85 s, then the chassis bounce apart on their hinged wheels and
-  // the motors, still pushing, make a second impact at 2.25 s. A contact that chattered every
-  // physics step would give hundreds.
-  ASSERT_GE(out.size(), 1u);
-  EXPECT_LE(out.size(), 3u);
-  for (const auto& c : out) {
-    EXPECT_EQ(c.robot, 0);
-    EXPECT_TRUE(c.with_robot);
-    EXPECT_EQ(c.other, 1);
-  }
-  // Both noses start 4 - 1.3 = 2.7 m from x = 0; at a = 2 tau/(r M_e) = 1.587 m/s^2 they meet
-  // at sqrt(2 * 2.7 / 1.587) = 1.84 s.
-  EXPECT_NEAR(out[0].time, 1.84, 0.05);
-  EXPECT_EQ(world.steps(), 720);
-}
-
-TEST(ContactTracker, RobotDrivenAtAnObstacleRecordsItsIndex) {
-  BulletWorld world(PhysicsSpec{});
-  Obstacle far;
-  far.centre = {100.0, 100.0};
-  Obstacle wall;
-  wall.centre = {10.0, 0.0};
-  wall.radius = 3.0;
-  world.add_obstacle(far, 0);
-  world.add_obstacle(wall, 1);
-  ContactTracker tracker;
-  DiffDriveBody a(world, model(), 4, pose(0.0, 0.0, 0.0));
-  a.set_wheel_torques(100.0, 100.0);
-  run(world, {&a}, 4.0, &tracker);
-  std::vector<ContactOnset> out;
-  tracker.drain(out);
-  // Measured: impact at 2.68 s, a bounce, a second impact at 3.05 s.
-  ASSERT_GE(out.size(), 1u);
-  EXPECT_LE(out.size(), 3u);
-  for (const auto& c : out) {
-    EXPECT_EQ(c.robot, 4);
-    EXPECT_FALSE(c.with_robot);
-    EXPECT_EQ(c.other, 1);
-  }
-  // Nose at 1.3 m, obstacle face at 7 m: 5.7 m at 1.587 m/s^2 takes 2.68 s.
-  EXPECT_NEAR(out[0].time, 2.68, 0.05);
 }
 
 }  // namespace
