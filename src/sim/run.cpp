@@ -5,7 +5,9 @@
 
 #include "polyform/experiment/config_error.hpp"
 #include "polyform/experiment/load.hpp"
+#include "polyform/models/bullet_plant.hpp"
 #include "polyform/models/point_mass_plant.hpp"
+#include "polyform/physics/robot_model.hpp"
 #include "polyform/render/video_encoder.hpp"
 #include "polyform/sim/recorder.hpp"
 #include "polyform/sim/simulation.hpp"
@@ -35,9 +37,13 @@ void write_json(const fs::path& path, const nlohmann::json& j) {
 std::unique_ptr<Plant> make_plant(const Experiment& experiment) {
   switch (experiment.sim.model) {
     case ModelKind::PointMass: return std::make_unique<PointMassPlant>();
-    case ModelKind::Bullet: break;
+    case ModelKind::Bullet: {
+      const RobotModel model = load_robot_model(robot_model_path(experiment.robots.model));
+      check_footprint(experiment, footprint_radius(model));
+      return std::make_unique<BulletPlant>(experiment, model);
+    }
   }
-  throw ConfigError("/sim/model", "the bullet model is not available in this build");
+  throw ConfigError("/sim/model", "unknown model");
 }
 
 void preflight(const Experiment& experiment, const fs::path& out_dir) {

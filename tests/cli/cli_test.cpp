@@ -42,12 +42,14 @@ TEST(Cli, HelpAndVersion) {
 
 TEST(Cli, RunWithoutArgumentsRunsTheDefaultExperiment) {
   const auto dir = testing::temp_dir("cli-default");
-  const Result r = run_cli("run --model point-mass --no-render --duration 20", dir);
+  const Result r = run_cli("run --no-render --duration 20", dir);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"trajectory.csv", "timeseries.csv", "metrics.json", "config.resolved.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "renders" / "hexagon" / f)) << f;
   }
   EXPECT_NE(r.output.find("shape"), std::string::npos);
+  const auto m = read_json_file((dir / "renders" / "hexagon" / "metrics.json").string());
+  EXPECT_EQ(m["model"], "bullet");  // physical robots by default
 }
 
 TEST(Cli, BadInputExitsWithTwoAndLeavesTheOutputFolderAlone) {
@@ -69,6 +71,11 @@ TEST(Cli, BadInputExitsWithTwoAndLeavesTheOutputFolderAlone) {
     EXPECT_EQ(testing::read_file(dir / "out" / "config.resolved.json"), "previous run");
     EXPECT_FALSE(std::filesystem::exists(dir / "out.partial"));
   }
+  write(dir / "model.json", R"({"robots": {"model": "no_such_robot"}})");
+  const Result model = run_cli("run model.json --out out", dir);
+  EXPECT_EQ(model.code, 2) << model.output;
+  EXPECT_NE(model.output.find("no_such_robot"), std::string::npos) << model.output;
+  EXPECT_EQ(run_cli("validate model.json", dir).code, 2);
   EXPECT_EQ(run_cli("run --bogus", dir).code, 2);
   EXPECT_EQ(run_cli("run --duration abc", dir).code, 2);
   EXPECT_EQ(run_cli("run missing.json", dir).code, 2);

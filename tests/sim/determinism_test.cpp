@@ -24,6 +24,20 @@ TEST(Determinism, SameConfigAndSeedGiveByteIdenticalOutputs) {
   EXPECT_NE(testing::read_file(a / "out" / "trajectory.csv"), testing::read_file(b / "out" / "trajectory.csv"));
 }
 
+TEST(Determinism, BulletRunsAreByteIdenticalToo) {
+  const auto doc = testing::scenario_doc(
+      "obstacle", {{"sim", {{"model", "bullet"}, {"duration", 30}}}, {"render", {{"enabled", false}}}});
+  const auto a = testing::temp_dir("det-bullet-a");
+  const auto b = testing::temp_dir("det-bullet-b");
+  testing::run_doc(doc, a / "out");
+  testing::run_doc(doc, b / "out");
+  for (const char* file : {"trajectory.csv", "timeseries.csv", "contacts.csv"}) {
+    EXPECT_EQ(testing::read_file(a / "out" / file), testing::read_file(b / "out" / file)) << file;
+  }
+  const std::string traj = testing::read_file(a / "out" / "trajectory.csv");
+  EXPECT_EQ(traj.substr(0, traj.find('\n')), "t,robot,x,y,theta,vx,vy,active,ux,uy,tau_left,tau_right,xi");
+}
+
 TEST(Outputs, ColumnsAndMetricsContract) {
   const auto doc = testing::scenario_doc(
       "hexagon", {{"sim", {{"model", "point-mass"}, {"duration", 5}}}, {"render", {{"enabled", false}}}});

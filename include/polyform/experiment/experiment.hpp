@@ -77,7 +77,7 @@ struct Event {
 enum class ModelKind { PointMass, Bullet };
 
 struct SimSpec {
-  ModelKind model = ModelKind::PointMass;
+  ModelKind model = ModelKind::Bullet;
   double dt = 1.0 / 60.0;      ///< s, control step (and the point-mass integration step)
   double duration = 150.0;     ///< s
   double sample_period = 0.1;  ///< s, output rows
