@@ -71,13 +71,24 @@ void run_pipeline(benchmark::State& state, bool png, int compression, bool video
       benchmark::Counter(static_cast<double>(state.iterations()) * kFrames, benchmark::Counter::kIsRate);
 }
 
-void BM_PipelinePng(benchmark::State& state) {
-  run_pipeline(state, true, static_cast<int>(state.range(1)), false);
-}
-BENCHMARK(BM_PipelinePng)->ArgNames({"robots", "level"})->Args({50, 1})->Args({50, 6})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+void BM_PipelinePng(benchmark::State& state) { run_pipeline(state, true, static_cast<int>(state.range(1)), false); }
+BENCHMARK(BM_PipelinePng)
+    ->ArgNames({"robots", "level"})
+    ->Args({50, 1})
+    ->Args({50, 6})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 void BM_PipelineVideo(benchmark::State& state) { run_pipeline(state, false, 1, true); }
-BENCHMARK(BM_PipelineVideo)->ArgNames({"robots"})->Arg(6)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_PipelineVideo)
+    ->ArgNames({"robots"})
+    ->Arg(6)
+    ->Arg(50)
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 /// x264 presets faster than the default, for machines where video cannot keep up.
 void BM_PipelineVideoPreset(benchmark::State& state) {
@@ -85,19 +96,30 @@ void BM_PipelineVideoPreset(benchmark::State& state) {
   state.SetLabel(kPresets[state.range(1)]);
   run_pipeline(state, false, 1, true, kPresets[state.range(1)]);
 }
-BENCHMARK(BM_PipelineVideoPreset)->ArgNames({"robots", "preset"})->Args({50, 1})->Args({50, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_PipelineVideoPreset)
+    ->ArgNames({"robots", "preset"})
+    ->Args({50, 1})
+    ->Args({50, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 void BM_PipelinePngAndVideo(benchmark::State& state) { run_pipeline(state, true, 1, true); }
-BENCHMARK(BM_PipelinePngAndVideo)->ArgNames({"robots"})->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_PipelinePngAndVideo)
+    ->ArgNames({"robots"})
+    ->Arg(50)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const char* threads = std::getenv("LP_NUM_THREADS");
-  benchmark::AddCustomContext("LP_NUM_THREADS",
-                              threads != nullptr ? std::string(threads)
-                                                 : "unset (llvmpipe uses one per CPU: " +
-                                                       std::to_string(std::thread::hardware_concurrency()) + ")");
+  benchmark::AddCustomContext("LP_NUM_THREADS", threads != nullptr
+                                                    ? std::string(threads)
+                                                    : "unset (llvmpipe uses one per CPU: " +
+                                                          std::to_string(std::thread::hardware_concurrency()) + ")");
   benchmark::AddCustomContext("size", std::to_string(kWidth) + "x" + std::to_string(kHeight));
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) {

@@ -157,7 +157,8 @@ View make_view(const SceneFrame& frame, const CameraOptions& options, int width,
   const double distance = radius / std::sin(fov_min / 2.0);
   v.half_size = radius;
   const double ce = std::cos(options.elevation);
-  const Eigen::Vector3d dir(ce * std::cos(options.azimuth), ce * std::sin(options.azimuth), std::sin(options.elevation));
+  const Eigen::Vector3d dir(ce * std::cos(options.azimuth), ce * std::sin(options.azimuth),
+                            std::sin(options.elevation));
   const Eigen::Vector3d target(c.x(), c.y(), 0.0);
   v.eye = target + distance * dir;
   v.view = look_at(v.eye, target, Eigen::Vector3d::UnitZ());

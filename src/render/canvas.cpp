@@ -13,9 +13,7 @@
 namespace polyform::render {
 namespace {
 
-void colour(Rgba c) {
-  glColor4ub(c.r, c.g, c.b, c.a);
-}
+void colour(Rgba c) { glColor4ub(c.r, c.g, c.b, c.a); }
 
 /// A thick segment as a quad (GL wide lines are not anti-aliased in every implementation).
 void segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double width) {

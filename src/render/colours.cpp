@@ -16,12 +16,25 @@ Rgba from_hsv(double h, double s, double v) {
   const double hp = std::fmod(h, 1.0) * 6.0;
   const double x = c * (1.0 - std::fabs(std::fmod(hp, 2.0) - 1.0));
   double r = 0.0, g = 0.0, b = 0.0;
-  if (hp < 1.0) { r = c; g = x; }
-  else if (hp < 2.0) { r = x; g = c; }
-  else if (hp < 3.0) { g = c; b = x; }
-  else if (hp < 4.0) { g = x; b = c; }
-  else if (hp < 5.0) { r = x; b = c; }
-  else { r = c; b = x; }
+  if (hp < 1.0) {
+    r = c;
+    g = x;
+  } else if (hp < 2.0) {
+    r = x;
+    g = c;
+  } else if (hp < 3.0) {
+    g = c;
+    b = x;
+  } else if (hp < 4.0) {
+    g = x;
+    b = c;
+  } else if (hp < 5.0) {
+    r = x;
+    b = c;
+  } else {
+    r = c;
+    b = x;
+  }
   const double m = v - c;
   return {to_byte(r + m), to_byte(g + m), to_byte(b + m), 255};
 }

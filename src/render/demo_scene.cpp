@@ -19,7 +19,8 @@ SceneFrame make_demo_scene(int robots, double time) {
   int placed = 0;
   for (int ring = 0; placed < robots; ++ring) {
     const double radius = kSpacing * (ring + 1);
-    const int on_ring = std::min(robots - placed, static_cast<int>(std::floor(2.0 * std::numbers::pi * radius / kSpacing)));
+    const int on_ring =
+        std::min(robots - placed, static_cast<int>(std::floor(2.0 * std::numbers::pi * radius / kSpacing)));
     for (int k = 0; k < on_ring; ++k, ++placed) {
       const double a = 2.0 * std::numbers::pi * (static_cast<double>(k) + 0.5 * ring) / static_cast<double>(on_ring);
       RobotView r;

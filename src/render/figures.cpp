@@ -243,8 +243,8 @@ void write_time_plots(const std::filesystem::path& file, const TimePlots& plots,
   const double top = std::max(60.0, height * 0.05);
   const double bottom = std::max(70.0, height * 0.06);
   const double gap = font_px * 2.2;
-  const double panel_h = (height - top - bottom - gap * static_cast<double>(panels.size() - 1)) /
-                         static_cast<double>(panels.size());
+  const double panel_h =
+      (height - top - bottom - gap * static_cast<double>(panels.size() - 1)) / static_cast<double>(panels.size());
 
   double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
   for (const double t : plots.t) {

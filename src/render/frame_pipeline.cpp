@@ -45,7 +45,8 @@ struct FramePipeline::Impl {
 FramePipeline::FramePipeline() : impl_(std::make_unique<Impl>()) {}
 FramePipeline::~FramePipeline() = default;
 
-void FramePipeline::begin(const std::filesystem::path& out_dir, const FrameOptions& options, ProgressCallback progress) {
+void FramePipeline::begin(const std::filesystem::path& out_dir, const FrameOptions& options,
+                          ProgressCallback progress) {
   if (impl_->active) {
     throw std::runtime_error("FramePipeline::begin() called twice without finish()");
   }
@@ -187,9 +188,7 @@ void FramePipeline::abandon() {
 bool FramePipeline::active() const { return impl_->active; }
 int FramePipeline::frames() const { return impl_->frames; }
 
-double FramePipeline::next_frame_time() const {
-  return static_cast<double>(impl_->frames) / impl_->options.fps;
-}
+double FramePipeline::next_frame_time() const { return static_cast<double>(impl_->frames) / impl_->options.fps; }
 
 std::filesystem::path FramePipeline::frame_path(int index) const {
   char name[32];

@@ -5,7 +5,10 @@
 namespace polyform::render {
 
 FrameWriter::FrameWriter(VideoEncoder* video, PngOptions png, int queue_limit)
-    : video_(video), png_(png), limit_(static_cast<std::size_t>(std::max(1, queue_limit))), thread_([this] { run(); }) {}
+    : video_(video),
+      png_(png),
+      limit_(static_cast<std::size_t>(std::max(1, queue_limit))),
+      thread_([this] { run(); }) {}
 
 FrameWriter::~FrameWriter() {
   {

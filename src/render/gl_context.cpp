@@ -11,13 +11,18 @@ namespace polyform::render {
 namespace {
 
 class OsMesaContext final : public GlContext {
-public:
+ public:
   OsMesaContext() {
-    const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,   24,
-                           OSMESA_STENCIL_BITS, 0,
-                           OSMESA_ACCUM_BITS,   0,
-                           OSMESA_PROFILE,      OSMESA_COMPAT_PROFILE,
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_COMPAT_PROFILE,
                            0};
     context_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (context_ == nullptr) {
@@ -51,7 +56,7 @@ public:
   [[nodiscard]] int height() const override { return height_; }
   [[nodiscard]] const std::uint8_t* pixels() const override { return buffer_.data(); }
 
-private:
+ private:
   OSMesaContext context_ = nullptr;
   std::vector<std::uint8_t> buffer_;
   int width_ = 0;

@@ -54,10 +54,10 @@ struct Batch {
 
   void add(const Mesh& mesh, const Eigen::Affine3d& transform, Rgba c, double scale = 1.0, double alpha = 1.0) {
     const Eigen::Matrix3d normal_matrix = transform.linear().inverse().transpose();
-    const std::array<float, 4> colour{
-        static_cast<float>(std::min(1.0, static_cast<double>(c.r) / 255.0 * scale)),
-        static_cast<float>(std::min(1.0, static_cast<double>(c.g) / 255.0 * scale)),
-        static_cast<float>(std::min(1.0, static_cast<double>(c.b) / 255.0 * scale)), static_cast<float>(alpha)};
+    const std::array<float, 4> colour{static_cast<float>(std::min(1.0, static_cast<double>(c.r) / 255.0 * scale)),
+                                      static_cast<float>(std::min(1.0, static_cast<double>(c.g) / 255.0 * scale)),
+                                      static_cast<float>(std::min(1.0, static_cast<double>(c.b) / 255.0 * scale)),
+                                      static_cast<float>(alpha)};
     for (std::size_t i = 0; i + 5 < mesh.vertices.size(); i += 6) {
       const Eigen::Vector3d p(mesh.vertices[i], mesh.vertices[i + 1], mesh.vertices[i + 2]);
       const Eigen::Vector3d n(mesh.vertices[i + 3], mesh.vertices[i + 4], mesh.vertices[i + 5]);
@@ -89,6 +89,11 @@ struct Batch {
 };
 
 constexpr int kBatchStride = 10;  // floats per batched vertex
+
+/// A byte offset into the bound vertex buffer, in the pointer form the GL API asks for.
+const void* buffer_offset(std::size_t bytes) {
+  return reinterpret_cast<const void*>(bytes);  // NOLINT(performance-no-int-to-ptr): GL's convention
+}
 
 }  // namespace
 
@@ -186,8 +191,8 @@ struct Renderer::Impl {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(batch.data.size() * sizeof(float)), batch.data.data(),
                  GL_STREAM_DRAW);
     glVertexPointer(3, GL_FLOAT, stride, nullptr);
-    glNormalPointer(GL_FLOAT, stride, reinterpret_cast<const void*>(3 * sizeof(float)));
-    glColorPointer(4, GL_FLOAT, stride, reinterpret_cast<const void*>(6 * sizeof(float)));
+    glNormalPointer(GL_FLOAT, stride, buffer_offset(3 * sizeof(float)));
+    glColorPointer(4, GL_FLOAT, stride, buffer_offset(6 * sizeof(float)));
     glEnableClientState(GL_COLOR_ARRAY);
     glDrawArrays(mode, 0, static_cast<GLsizei>(batch.data.size() / kBatchStride));
     glDisableClientState(GL_COLOR_ARRAY);
@@ -229,7 +234,7 @@ struct Renderer::Impl {
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     glVertexPointer(3, GL_FLOAT, 6 * sizeof(float), nullptr);
-    glNormalPointer(GL_FLOAT, 6 * sizeof(float), reinterpret_cast<const void*>(3 * sizeof(float)));
+    glNormalPointer(GL_FLOAT, 6 * sizeof(float), buffer_offset(3 * sizeof(float)));
   }
 
   void end_meshes() const {
@@ -353,7 +358,8 @@ struct Renderer::Impl {
     glEnable(GL_BLEND);
     glDepthMask(GL_FALSE);
     for (const RobotView& r : frame.robots) {
-      const Eigen::Affine3d t = Eigen::Translation3d(r.x, r.y, 0.005) * Eigen::AngleAxisd(r.theta, Eigen::Vector3d::UnitZ()) *
+      const Eigen::Affine3d t = Eigen::Translation3d(r.x, r.y, 0.005) *
+                                Eigen::AngleAxisd(r.theta, Eigen::Vector3d::UnitZ()) *
                                 Eigen::Translation3d(r.body.chassis_offset, 0.0, 0.0) *
                                 Eigen::Scaling(0.62 * std::max(r.body.chassis_length, 2.0 * r.body.wheel_radius),
                                                0.55 * (r.body.track_width + r.body.wheel_width), 1.0);
@@ -487,18 +493,21 @@ struct Renderer::Impl {
     for (const RobotView& r : frame.robots) {
       const RobotBody& b = r.body;
       const Rgba c = r.active ? robot_colour(r.id) : failed_colour();
-      const Eigen::Affine3d pose = Eigen::Translation3d(r.x, r.y, 0.0) * Eigen::AngleAxisd(r.theta, Eigen::Vector3d::UnitZ());
+      const Eigen::Affine3d pose =
+          Eigen::Translation3d(r.x, r.y, 0.0) * Eigen::AngleAxisd(r.theta, Eigen::Vector3d::UnitZ());
       // Chassis, slightly below the top of the wheels.
-      const double zc = std::max(b.wheel_radius + 0.5 * b.chassis_height - 0.35 * b.wheel_radius, 0.5 * b.chassis_height);
+      const double zc =
+          std::max(b.wheel_radius + 0.5 * b.chassis_height - 0.35 * b.wheel_radius, 0.5 * b.chassis_height);
       batch.add(box_mesh,
                 pose * Eigen::Translation3d(b.chassis_offset, 0.0, zc) *
                     Eigen::Scaling(b.chassis_length, b.chassis_width, b.chassis_height),
                 c);
       // A white plate on top at the front shows the heading.
-      batch.add(box_mesh,
-                pose * Eigen::Translation3d(b.chassis_offset + 0.32 * b.chassis_length, 0.0, zc + 0.52 * b.chassis_height) *
-                    Eigen::Scaling(0.28 * b.chassis_length, 0.6 * b.chassis_width, 0.06 * b.chassis_height),
-                Rgba{245, 245, 245, 255});
+      batch.add(
+          box_mesh,
+          pose * Eigen::Translation3d(b.chassis_offset + 0.32 * b.chassis_length, 0.0, zc + 0.52 * b.chassis_height) *
+              Eigen::Scaling(0.28 * b.chassis_length, 0.6 * b.chassis_width, 0.06 * b.chassis_height),
+          Rgba{245, 245, 245, 255});
       // Wheels: axis along the body's y, in a dark shade of the robot's colour.
       for (const double side : {-1.0, 1.0}) {
         batch.add(wheel_mesh,

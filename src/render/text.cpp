@@ -52,7 +52,8 @@ std::vector<char32_t> decode_utf8(std::string_view s) {
 }
 
 std::uint8_t blend(std::uint8_t dst, std::uint8_t src, unsigned alpha) {
-  return static_cast<std::uint8_t>((static_cast<unsigned>(src) * alpha + static_cast<unsigned>(dst) * (255U - alpha) + 127U) / 255U);
+  return static_cast<std::uint8_t>(
+      (static_cast<unsigned>(src) * alpha + static_cast<unsigned>(dst) * (255U - alpha) + 127U) / 255U);
 }
 
 void blend_pixel(Image& image, int x, int y, Rgba c, unsigned alpha) {

@@ -12,8 +12,6 @@
 #include <stdexcept>
 #include <vector>
 
-extern char** environ;
-
 namespace polyform::render {
 namespace {
 
@@ -121,7 +119,8 @@ void check_ffmpeg(const std::string& ffmpeg) {
   close(out[0]);
   const int status = wait_child(pid);
   if (status < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw std::runtime_error(ffmpeg + " -encoders failed (" + describe_status(status) + "): is ffmpeg installed correctly?");
+    throw std::runtime_error(ffmpeg + " -encoders failed (" + describe_status(status) +
+                             "): is ffmpeg installed correctly?");
   }
   if (text.find("libx264") == std::string::npos) {
     throw std::runtime_error(ffmpeg + " has no libx264 encoder: install Debian's ffmpeg package (built with libx264)");

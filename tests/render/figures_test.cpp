@@ -36,7 +36,8 @@ TrajectoryFigure hexagon_run() {
       }
       const Eigen::Vector2d start(-90.0 + 8.0 * std::cos(3.0 * a), -90.0 + 8.0 * std::sin(2.0 * a));
       const Eigen::Vector2d end = *fig.goal + 20.0 * Eigen::Vector2d(std::cos(a), std::sin(a));
-      last = start + s * (end - start) + 15.0 * std::sin(std::numbers::pi * s) * Eigen::Vector2d(1.0, -1.0).normalized();
+      last =
+          start + s * (end - start) + 15.0 * std::sin(std::numbers::pi * s) * Eigen::Vector2d(1.0, -1.0).normalized();
       track.samples.push_back({t, last.x(), last.y(), true});
     }
     if (id != 3) {

@@ -17,9 +17,10 @@ namespace {
 
 /// ffprobe's key=value report of the first video stream, frames counted by decoding.
 std::map<std::string, std::string> probe(const std::filesystem::path& video) {
-  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                          "stream=codec_name,width,height,pix_fmt,nb_read_frames -of default=noprint_wrappers=1 '" +
-                          video.string() + "' 2>&1";
+  const std::string cmd =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,width,height,pix_fmt,nb_read_frames -of default=noprint_wrappers=1 '" +
+      video.string() + "' 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   std::map<std::string, std::string> out;
   if (!pipe) {

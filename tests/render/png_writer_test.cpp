@@ -12,8 +12,9 @@ Image pattern(int w, int h) {
   Image image(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      image.set(x, y, Rgba{static_cast<std::uint8_t>(x * 7), static_cast<std::uint8_t>(y * 3),
-                           static_cast<std::uint8_t>((x ^ y) & 0xFF), static_cast<std::uint8_t>(255 - x)});
+      image.set(x, y,
+                Rgba{static_cast<std::uint8_t>(x * 7), static_cast<std::uint8_t>(y * 3),
+                     static_cast<std::uint8_t>((x ^ y) & 0xFF), static_cast<std::uint8_t>(255 - x)});
     }
   }
   return image;

@@ -13,9 +13,7 @@
 namespace polyform::render {
 namespace {
 
-int colour_distance(Rgba a, Rgba b) {
-  return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
-}
+int colour_distance(Rgba a, Rgba b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b); }
 
 // 200 x 200 px looking straight down on [-5, 5] m x [-5, 5] m: 20 px per metre, +y up the image.
 RenderOptions top_down_options() {
@@ -106,8 +104,8 @@ TEST(Renderer, PerspectiveProjectionMatchesTheDrawing) {
   const Image& image = renderer.render(f);
   const RobotView& r = f.robots[0];
   // The top of the chassis, behind the nose plate.
-  const double top = r.body.wheel_radius + 0.5 * r.body.chassis_height - 0.35 * r.body.wheel_radius +
-                     0.5 * r.body.chassis_height;
+  const double top =
+      r.body.wheel_radius + 0.5 * r.body.chassis_height - 0.35 * r.body.wheel_radius + 0.5 * r.body.chassis_height;
   const auto p = project(renderer.last_view(), Eigen::Vector3d(r.x - 0.2, r.y, top));
   ASSERT_TRUE(p.has_value());
   const Rgba c = image.at(static_cast<int>(p->x()), static_cast<int>(p->y()));
@@ -115,7 +113,8 @@ TEST(Renderer, PerspectiveProjectionMatchesTheDrawing) {
   // Far from the robot: ground.
   const auto q = project(renderer.last_view(), Eigen::Vector3d(r.x + 1.27, r.y - 1.37, 0.0));
   ASSERT_TRUE(q.has_value());
-  EXPECT_LT(colour_distance(image.at(static_cast<int>(q->x()), static_cast<int>(q->y())), Rgba{230, 232, 222, 255}), 60);
+  EXPECT_LT(colour_distance(image.at(static_cast<int>(q->x()), static_cast<int>(q->y())), Rgba{230, 232, 222, 255}),
+            60);
 }
 
 TEST(Renderer, ProjectMatchesTheTopDownMapping) {

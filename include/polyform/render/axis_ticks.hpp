@@ -6,7 +6,7 @@
 namespace polyform::render {
 
 struct Ticks {
-  double lo = 0.0;    ///< the axis range (expanded to whole steps if asked)
+  double lo = 0.0;  ///< the axis range (expanded to whole steps if asked)
   double hi = 1.0;
   double step = 0.1;
   std::vector<double> values;  ///< ticks within [lo, hi], ascending

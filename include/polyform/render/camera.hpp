@@ -27,9 +27,9 @@ struct CameraOptions {
   /// image's aspect); Fixed and Follow fit it in the view. Unset: see CameraKind.
   /// FramePipeline sets it for the following cameras from a smoothed follow_region().
   std::optional<Box2> framing;
-  double azimuth = -2.35619449;  ///< rad, direction from the target to the eye (-3pi/4: from the south-west)
-  double elevation = 0.75;       ///< rad, the eye's angle above the ground (Follow, Fixed)
-  double fov_y = 0.7853981634;   ///< rad, vertical field of view (Follow, Fixed)
+  double azimuth = -2.35619449;   ///< rad, direction from the target to the eye (-3pi/4: from the south-west)
+  double elevation = 0.75;        ///< rad, the eye's angle above the ground (Follow, Fixed)
+  double fov_y = 0.7853981634;    ///< rad, vertical field of view (Follow, Fixed)
   double follow_min_size = 14.0;  ///< m, the smallest region side the following cameras frame
   double follow_margin = 1.3;     ///< framed half-size over the formation's radius
   /// s, time constant with which FramePipeline's following cameras catch up with the
@@ -43,7 +43,7 @@ struct View {
   Eigen::Matrix4d projection = Eigen::Matrix4d::Identity();  ///< eye to clip
   Eigen::Vector3d eye = Eigen::Vector3d::Zero();             ///< m
   Eigen::Vector2d target = Eigen::Vector2d::Zero();          ///< m, the ground point looked at
-  double half_size = 1.0;  ///< m, half the framed region's side
+  double half_size = 1.0;                                    ///< m, half the framed region's side
   bool orthographic = false;
   int width = 1;   ///< px
   int height = 1;  ///< px

@@ -18,7 +18,7 @@ namespace polyform::render {
 enum class Align { Start, Centre, End };
 
 class Canvas {
-public:
+ public:
   /// Throws std::runtime_error if the context or the font cannot be had.
   Canvas(int width, int height, const std::filesystem::path& font);
   ~Canvas();
@@ -45,7 +45,7 @@ public:
   /// Draws the queued text over the GL drawing and returns the picture.
   [[nodiscard]] Image finish();
 
-private:
+ private:
   struct TextItem {
     double x, y;
     std::string text;

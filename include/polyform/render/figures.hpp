@@ -21,15 +21,15 @@ struct TrackSample {
 };
 
 struct RobotTrack {
-  int id = 0;  ///< selects the colour, as in the frames
+  int id = 0;                        ///< selects the colour, as in the frames
   std::vector<TrackSample> samples;  ///< in time order
 };
 
 struct TrajectoryFigure {
   std::string title = "Robot trajectories";
   std::vector<RobotTrack> robots;
-  std::vector<ObstacleView> obstacles;     ///< drawn as circles
-  std::optional<Eigen::Vector2d> goal;     ///< m
+  std::vector<ObstacleView> obstacles;         ///< drawn as circles
+  std::optional<Eigen::Vector2d> goal;         ///< m
   std::vector<Eigen::Vector2d> final_polygon;  ///< the active robots' ring at the end, closed, m
 };
 
@@ -43,10 +43,10 @@ struct TimePlots {
 };
 
 struct FigureOptions {
-  int width = 1200;          ///< px
-  int height = 1000;         ///< px (plots.png uses plot_height)
-  int plot_height = 1400;    ///< px of plots.png
-  int png_compression = 6;   ///< zlib level 0..9
+  int width = 1200;            ///< px
+  int height = 1000;           ///< px (plots.png uses plot_height)
+  int plot_height = 1400;      ///< px of plots.png
+  int png_compression = 6;     ///< zlib level 0..9
   std::filesystem::path font;  ///< empty: DejaVu Sans (fonts-dejavu-core)
 };
 

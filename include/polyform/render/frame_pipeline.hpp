@@ -12,17 +12,17 @@
 namespace polyform::render {
 
 struct FrameOptions {
-  int width = 1280;   ///< px
-  int height = 720;   ///< px
-  double fps = 30.0;  ///< frames per simulated second: the video plays in real time
-  CameraOptions camera;     ///< Fixed without framing: pinned to the first frame's content
-  bool png_frames = true;   ///< DIR/frames/frame_000000.png, ...
-  bool video = true;        ///< DIR/video.mp4 (H.264, yuv420p, even size), ffmpeg log in DIR/ffmpeg.log
-  int png_compression = 1;  ///< zlib level 0..9
-  int msaa_samples = 0;     ///< anti-aliasing samples per pixel; 0: off (4 costs 2.5-4x the frame time)
-  int video_crf = 23;       ///< x264 quality (lower is better, larger)
+  int width = 1280;                       ///< px
+  int height = 720;                       ///< px
+  double fps = 30.0;                      ///< frames per simulated second: the video plays in real time
+  CameraOptions camera;                   ///< Fixed without framing: pinned to the first frame's content
+  bool png_frames = true;                 ///< DIR/frames/frame_000000.png, ...
+  bool video = true;                      ///< DIR/video.mp4 (H.264, yuv420p, even size), ffmpeg log in DIR/ffmpeg.log
+  int png_compression = 1;                ///< zlib level 0..9
+  int msaa_samples = 0;                   ///< anti-aliasing samples per pixel; 0: off (4 costs 2.5-4x the frame time)
+  int video_crf = 23;                     ///< x264 quality (lower is better, larger)
   std::string video_preset = "veryfast";  ///< x264 speed preset (ultrafast ... veryslow)
-  std::filesystem::path font;  ///< empty: DejaVu Sans from fonts-dejavu-core
+  std::filesystem::path font;             ///< empty: DejaVu Sans from fonts-dejavu-core
   std::string ffmpeg = "ffmpeg";
 };
 
@@ -37,7 +37,7 @@ struct FrameProgress {
 using ProgressCallback = std::function<void(const FrameProgress&)>;
 
 class FramePipeline {
-public:
+ public:
   FramePipeline();
   ~FramePipeline();
   FramePipeline(const FramePipeline&) = delete;
@@ -63,7 +63,7 @@ public:
   /// out_dir/frames/frame_NNNNNN.png
   [[nodiscard]] std::filesystem::path frame_path(int index) const;
 
-private:
+ private:
   void abandon();  // after an error: stop the writer and ffmpeg, release the context
 
   struct Impl;

@@ -16,7 +16,7 @@
 namespace polyform::render {
 
 class FrameWriter {
-public:
+ public:
   /// `video` may be null (no video); it must outlive the writer. At most `queue_limit`
   /// frames wait (each width x height x 4 bytes); push() blocks beyond that.
   FrameWriter(VideoEncoder* video, PngOptions png, int queue_limit = 2);
@@ -33,7 +33,7 @@ public:
   /// Waits until every queued frame is written; rethrows the thread's error if any.
   void finish();
 
-private:
+ private:
   struct Job {
     Image image;
     std::optional<std::filesystem::path> png_file;

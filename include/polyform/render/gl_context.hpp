@@ -9,7 +9,7 @@
 namespace polyform::render {
 
 class GlContext {
-public:
+ public:
   GlContext() = default;
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;

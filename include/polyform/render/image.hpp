@@ -12,8 +12,8 @@ struct Rgba {
 };
 
 struct Image {
-  int width = 0;   ///< px
-  int height = 0;  ///< px
+  int width = 0;                   ///< px
+  int height = 0;                  ///< px
   std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes, top row first
 
   Image() = default;

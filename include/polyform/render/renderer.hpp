@@ -14,16 +14,16 @@ struct RenderOptions {
   int width = 1280;  ///< px
   int height = 720;  ///< px
   CameraOptions camera;
-  int msaa_samples = 0;       ///< anti-aliasing samples per pixel; 0 or 1: off (4 costs 2.5-4x the frame time)
-  bool smooth_lines = true;   ///< anti-aliased grid, trails and polygon lines (cheap, unlike MSAA)
-  bool grid = true;           ///< metric grid on the ground (spacing 1, 2, 5, 10, ... m by zoom)
-  bool robot_labels = true;   ///< each robot's id next to it
-  bool hud = true;            ///< the heads-up overlay (time, polygon error, hud_lines)
-  std::filesystem::path font; ///< TrueType font; empty: kDefaultFontPath (fonts-dejavu-core)
+  int msaa_samples = 0;        ///< anti-aliasing samples per pixel; 0 or 1: off (4 costs 2.5-4x the frame time)
+  bool smooth_lines = true;    ///< anti-aliased grid, trails and polygon lines (cheap, unlike MSAA)
+  bool grid = true;            ///< metric grid on the ground (spacing 1, 2, 5, 10, ... m by zoom)
+  bool robot_labels = true;    ///< each robot's id next to it
+  bool hud = true;             ///< the heads-up overlay (time, polygon error, hud_lines)
+  std::filesystem::path font;  ///< TrueType font; empty: kDefaultFontPath (fonts-dejavu-core)
 };
 
 class Renderer {
-public:
+ public:
   /// Creates an off-screen context (make_offscreen_context()). Throws std::runtime_error if
   /// the context or the font cannot be had, or the size is not positive.
   explicit Renderer(const RenderOptions& options);
@@ -46,7 +46,7 @@ public:
   /// Changes the camera for the next frames (the pipeline pins Fixed framing this way).
   void set_camera(const CameraOptions& camera);
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -22,11 +22,11 @@ struct RobotBody {
 };
 
 struct RobotView {
-  int id = 0;           ///< selects the robot's colour (robot_colour(id)) and its label
-  double x = 0.0;       ///< m, axle midpoint
-  double y = 0.0;       ///< m
-  double theta = 0.0;   ///< rad, heading from +x
-  bool active = true;   ///< false: failed, drawn grey
+  int id = 0;          ///< selects the robot's colour (robot_colour(id)) and its label
+  double x = 0.0;      ///< m, axle midpoint
+  double y = 0.0;      ///< m
+  double theta = 0.0;  ///< rad, heading from +x
+  bool active = true;  ///< false: failed, drawn grey
   RobotBody body;
 };
 
@@ -44,7 +44,7 @@ struct Trail {
 };
 
 struct SceneFrame {
-  double time = 0.0;  ///< s, simulated
+  double time = 0.0;                                                ///< s, simulated
   double polygon_error = std::numeric_limits<double>::quiet_NaN();  ///< NaN: undefined, shown as "-"
   std::vector<RobotView> robots;
   std::vector<ObstacleView> obstacles;

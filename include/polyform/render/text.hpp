@@ -1,8 +1,8 @@
 #pragma once
 // Text drawn with FreeType into an Image (anti-aliased, blended on the CPU), used by the
 // heads-up overlay and the figures.
-#include <filesystem>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -26,7 +26,7 @@ struct TextMask {
 enum class Rotation { None, Ccw90 };  ///< Ccw90: reads bottom to top (a y-axis label)
 
 class Font {
-public:
+ public:
   /// Loads a TrueType font at a pixel size (the em height). An empty path means
   /// kDefaultFontPath. Throws std::runtime_error naming the path and the package if the file
   /// is missing or cannot be read.
@@ -49,7 +49,7 @@ public:
   /// Draws a UTF-8 line with its baseline starting at (x, baseline_y), image pixels.
   void draw(Image& image, int x, int baseline_y, std::string_view utf8, Rgba colour);
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

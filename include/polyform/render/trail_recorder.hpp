@@ -12,7 +12,7 @@
 namespace polyform::render {
 
 class TrailRecorder {
-public:
+ public:
   /// seconds: how much history a trail shows (RenderSpec::trail_seconds); min_step: positions
   /// closer than this (m) to the last kept one are not kept (keeps trails cheap when slow).
   explicit TrailRecorder(double seconds = 20.0, double min_step = 0.05);
@@ -23,7 +23,7 @@ public:
   /// `now`'s position if it was added. Older positions are dropped for good.
   [[nodiscard]] std::vector<Trail> trails(double now);
 
-private:
+ private:
   struct Point {
     double t;
     Eigen::Vector2d p;

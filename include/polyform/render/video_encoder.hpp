@@ -1,9 +1,9 @@
 #pragma once
 // H.264 video by streaming raw RGBA frames into ffmpeg (Debian's package, libx264).
+#include <sys/types.h>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <sys/types.h>
 
 #include "polyform/render/image.hpp"
 
@@ -14,16 +14,16 @@ namespace polyform::render {
 void check_ffmpeg(const std::string& ffmpeg = "ffmpeg");
 
 struct VideoOptions {
-  int width = 1280;   ///< px of the frames given; odd sizes are padded by one pixel to even
-  int height = 720;   ///< px
-  double fps = 30.0;  ///< frames per second of the video
-  int crf = 23;       ///< x264 quality, 0 (lossless) .. 51 (worst); 23 is x264's default
+  int width = 1280;                 ///< px of the frames given; odd sizes are padded by one pixel to even
+  int height = 720;                 ///< px
+  double fps = 30.0;                ///< frames per second of the video
+  int crf = 23;                     ///< x264 quality, 0 (lossless) .. 51 (worst); 23 is x264's default
   std::string preset = "veryfast";  ///< x264 speed preset
   std::string ffmpeg = "ffmpeg";    ///< program name or path
 };
 
 class VideoEncoder {
-public:
+ public:
   /// Starts ffmpeg writing `file` (H.264, yuv420p, +faststart); its stderr goes to `log`.
   /// Throws std::runtime_error if ffmpeg cannot be started.
   VideoEncoder(const std::filesystem::path& file, const std::filesystem::path& log, const VideoOptions& options);
@@ -46,7 +46,7 @@ public:
   [[nodiscard]] int video_width() const { return options_.width + (options_.width % 2); }
   [[nodiscard]] int video_height() const { return options_.height + (options_.height % 2); }
 
-private:
+ private:
   [[noreturn]] void fail(const std::string& what);
 
   std::filesystem::path file_;
