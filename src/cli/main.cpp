@@ -12,6 +12,7 @@
 #include "polyform/experiment/config_error.hpp"
 #include "polyform/experiment/json_reader.hpp"
 #include "polyform/experiment/load.hpp"
+#include "polyform/sim/compare.hpp"
 #include "polyform/sim/run.hpp"
 #include "polyform/sim/simulation.hpp"
 
@@ -29,6 +30,8 @@ constexpr const char* kHelp = R"(polyform - collision-free polygon formation of 
 Usage:
   polyform run [CONFIG] [options]   run an experiment and write its outputs
   polyform validate CONFIG          check an experiment file; print the resolved experiment
+  polyform compare DIR_A DIR_B      how far the robots' paths of two runs deviate (m), e.g.
+                                    the same experiment with --model bullet and point-mass
   polyform --help | --version
 
 CONFIG is an experiment JSON file (see configs/ and docs/experiment-format.md).
@@ -95,6 +98,12 @@ Args parse_args(const std::vector<std::string>& argv) {
   Args a;
   if (argv.empty()) throw UsageError("missing command (run, validate); see polyform --help");
   a.command = argv[0];
+  if (a.command == "compare") {
+    if (argv.size() != 3) throw UsageError("compare expects two output folders: polyform compare DIR_A DIR_B");
+    a.config = argv[1];
+    a.out = argv[2];
+    return a;
+  }
   if (a.command != "run" && a.command != "validate")
     throw UsageError("unknown command \"" + a.command + "\"; see polyform --help");
   for (std::size_t i = 1; i < argv.size(); ++i) {
@@ -178,6 +187,16 @@ void print_summary(const nlohmann::json& m, const fs::path& out) {
 }
 
 int run(const Args& a) {
+  if (a.command == "compare") {
+    const fs::path dir_a = *a.config;
+    const fs::path dir_b = *a.out;
+    for (const auto& d : {dir_a, dir_b}) {
+      if (!fs::exists(d / "trajectory.csv"))
+        throw UsageError(d.string() + " holds no trajectory.csv (not a run's output folder)");
+    }
+    std::cout << polyform::compare_trajectories(dir_a / "trajectory.csv", dir_b / "trajectory.csv").dump(2) << '\n';
+    return kExitOk;
+  }
   const std::string config = a.config ? *a.config : default_config();
   nlohmann::json doc = polyform::read_json_file(config);
   apply_overrides(doc, a);

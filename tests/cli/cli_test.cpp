@@ -129,3 +129,27 @@ TEST(Cli, ARenderedRunWritesFramesVideoAndFigures) {
 
 }  // namespace
 }  // namespace polyform
+
+namespace polyform {
+namespace {
+
+TEST(Cli, CompareGivesThePathDeviationBetweenTwoRuns) {
+  const auto dir = testing::temp_dir("cli-compare");
+  ASSERT_EQ(run_cli("run --no-render --duration 10 --out bullet --quiet", dir).code, 0);
+  ASSERT_EQ(run_cli("run --no-render --duration 10 --model point-mass --out ideal --quiet", dir).code, 0);
+  const Result same = run_cli("compare ideal ideal", dir);
+  ASSERT_EQ(same.code, 0) << same.output;
+  EXPECT_EQ(nlohmann::json::parse(same.output)["max_m"], 0.0);
+  const Result r = run_cli("compare bullet ideal", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["robots"].size(), 6U);
+  EXPECT_EQ(j["rows_compared"], 101 * 6);
+  // Virtual feed: the robots track the ideal agents, lagging by up to 18.6 m at t = 3.3 s.
+  EXPECT_NEAR(j["max_m"].get<double>(), 18.6, 0.5);
+  EXPECT_EQ(run_cli("compare bullet", dir).code, 2);
+  EXPECT_EQ(run_cli("compare bullet nowhere", dir).code, 2);
+}
+
+}  // namespace
+}  // namespace polyform
