@@ -33,8 +33,8 @@ SceneFrame make_demo_scene(int robots, double time) {
       f.robots.push_back(r);
       Trail t;
       t.robot_id = r.id;
-      for (int i = 40; i >= 0; --i) {
-        const double back = 0.5 * static_cast<double>(i);
+      for (int i = 200; i >= 0; --i) {  // dense, like positions kept at every frame
+        const double back = 0.1 * static_cast<double>(i);
         const double wiggle = 0.8 * std::sin(0.3 * back + a);
         t.points.emplace_back(r.x - back * dir.x() - wiggle * dir.y(), r.y - back * dir.y() + wiggle * dir.x());
       }

@@ -398,7 +398,13 @@ struct Renderer::Impl {
                        colour(i), colour(i + 1));
       }
     }
+    // Trails are many short segments: smoothed segment ends overlap and, translucent, show as
+    // beads; plain wide segments abut cleanly.
+    glDisable(GL_LINE_SMOOTH);
     flush(GL_LINES);
+    if (options.smooth_lines) {
+      glEnable(GL_LINE_SMOOTH);
+    }
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
   }
