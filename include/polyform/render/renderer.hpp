@@ -15,7 +15,7 @@ struct RenderOptions {
   int height = 720;  ///< px
   CameraOptions camera;
   int msaa_samples = 0;        ///< anti-aliasing samples per pixel; 0 or 1: off (4 costs 2.5-4x the frame time)
-  bool smooth_lines = true;    ///< anti-aliased grid, trails and polygon lines (cheap, unlike MSAA)
+  bool smooth_lines = true;    ///< anti-aliased grid and polygon lines (cheap, unlike MSAA; trails stay plain)
   bool grid = true;            ///< metric grid on the ground (spacing 1, 2, 5, 10, ... m by zoom)
   bool robot_labels = true;    ///< each robot's id next to it
   bool hud = true;             ///< the heads-up overlay (time, polygon error, hud_lines)
