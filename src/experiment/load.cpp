@@ -351,13 +351,20 @@ void check_footprint(const Experiment& e, double radius) {
                                                    std::to_string(radius) + " m) overlap");
       }
     }
+  }
+  auto check_obstacles = [&](const Eigen::Vector2d& x, const std::string& path, const std::string& who) {
     for (std::size_t k = 0; k < e.obstacles.size(); ++k) {
-      if ((poses[i].position - e.obstacles[k].centre).norm() < e.obstacles[k].radius + radius) {
-        throw ConfigError("/robots/placement", "robot " + std::to_string(i) + "'s body (footprint radius " +
-                                                   std::to_string(radius) + " m) overlaps obstacle " +
-                                                   std::to_string(k));
+      if ((x - e.obstacles[k].centre).norm() < e.obstacles[k].radius + radius) {
+        throw ConfigError(path, who + "'s body (footprint radius " + std::to_string(radius) + " m) overlaps obstacle " +
+                                    std::to_string(k));
       }
     }
+  };
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    check_obstacles(poses[i].position, "/robots/placement", "robot " + std::to_string(i));
+  for (const auto& ev : e.events) {
+    if (ev.kind == Event::Kind::Join)
+      check_obstacles(ev.pose.position, "/events", "joining robot " + std::to_string(ev.robot));
   }
 }
 

@@ -151,3 +151,24 @@ TEST(LoadExperimentErrors, EventsNamingMissingRobots) {
 
 }  // namespace
 }  // namespace polyform
+
+namespace polyform {
+namespace {
+
+TEST(CheckFootprint, BodiesOverlappingEachOtherOrObstaclesAreRejected) {
+  const Experiment e = load_experiment(json::parse(R"({"robots": {"placement": {"kind": "explicit",
+      "poses": [[0, 0], [10, 0], [20, 0]]}}, "obstacles": [{"centre": [5, 6], "radius": 6.5}],
+      "events": [{"time": 1, "type": "join", "position": [40, 0]}]})"));
+  EXPECT_NO_THROW(check_footprint(e, 0.0));  // point masses: 7.8 m from the centre, radius 6.5 m
+  try {
+    check_footprint(e, 1.4);
+    ADD_FAILURE();
+  } catch (const ConfigError& err) {
+    EXPECT_EQ(err.path(), "/robots/placement");
+    EXPECT_NE(std::string(err.what()).find("overlaps obstacle 0"), std::string::npos);
+  }
+  EXPECT_THROW(check_footprint(e, 5.5), ConfigError);  // robots 10 m apart, bodies 11 m wide
+}
+
+}  // namespace
+}  // namespace polyform
