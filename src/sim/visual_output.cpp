@@ -1,6 +1,5 @@
 #include "polyform/sim/visual_output.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace polyform {
@@ -37,24 +36,12 @@ render::Box2 arena(const Experiment& e) {
 
 }  // namespace
 
-std::vector<Eigen::Vector2d> polygon_ring(const std::vector<RobotState>& robots) {
-  std::vector<Eigen::Vector2d> ring;
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (const auto& r : robots) {
-    if (r.active) ring.push_back(r.q);
-  }
-  if (ring.size() < 3) return {};
-  for (const auto& p : ring) c += p;
-  c /= static_cast<double>(ring.size());
-  std::sort(ring.begin(), ring.end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return std::atan2(a.y() - c.y(), a.x() - c.x()) < std::atan2(b.y() - c.y(), b.x() - c.x());
-  });
-  return ring;
-}
-
 VisualOutput::VisualOutput(const Experiment& experiment, const Plant& plant,
                            std::function<void(const render::FrameProgress&)> progress)
-    : experiment_(experiment), enabled_(experiment.render.enabled), progress_(std::move(progress)) {
+    : experiment_(experiment),
+      enabled_(experiment.render.enabled),
+      progress_(std::move(progress)),
+      trails_(experiment.render.trail_seconds) {
   const RobotGeometry g = plant.geometry();
   body_ = {g.chassis_length, g.chassis_width, g.chassis_height, g.chassis_offset,
            g.wheel_radius,   g.wheel_width,   g.track_width};
@@ -79,7 +66,7 @@ void VisualOutput::begin(const std::filesystem::path& dir) {
 
 int VisualOutput::frames() const { return pipeline_ ? pipeline_->frames() : 0; }
 
-render::SceneFrame VisualOutput::scene(const Simulation& sim, double polygon_error) const {
+render::SceneFrame VisualOutput::scene(const Simulation& sim, double polygon_error) {
   const SimState& st = sim.state();
   render::SceneFrame f;
   f.time = st.t;
@@ -91,8 +78,8 @@ render::SceneFrame VisualOutput::scene(const Simulation& sim, double polygon_err
   for (const auto& o : experiment_.obstacles) f.obstacles.push_back({o.centre.x(), o.centre.y(), o.radius, o.height});
   f.goal = st.goal;
   f.centre = st.centre.q_c;
-  for (std::size_t id = 0; id < trails_.size(); ++id) f.trails.push_back({static_cast<int>(id), trails_[id]});
-  f.polygon = polygon_ring(st.robots);
+  f.trails = trails_.trails(st.t);
+  f.polygon = render::polygon_ring(f.robots);
   int active = 0;
   for (const auto& r : st.robots) active += r.active ? 1 : 0;
   f.hud_lines.push_back(std::to_string(active) + " of " + std::to_string(st.robots.size()) + " robots active, " +
@@ -102,15 +89,8 @@ render::SceneFrame VisualOutput::scene(const Simulation& sim, double polygon_err
 
 void VisualOutput::on_state(const Simulation& sim, double polygon_error) {
   if (!pipeline_ || sim.state().t + 1e-9 < pipeline_->next_frame_time()) return;
-  // Trails: positions at frame times, trail_seconds long.
   const auto& robots = sim.state().robots;
-  const auto keep = static_cast<std::size_t>(std::ceil(experiment_.render.trail_seconds * experiment_.render.fps));
-  trails_.resize(robots.size());
-  for (std::size_t id = 0; id < robots.size(); ++id) {
-    auto& trail = trails_[id];
-    if (robots[id].active || trail.empty() || trail.back() != robots[id].q) trail.push_back(robots[id].q);
-    if (trail.size() > keep) trail.erase(trail.begin(), trail.begin() + static_cast<long>(trail.size() - keep));
-  }
+  for (std::size_t id = 0; id < robots.size(); ++id) trails_.add(static_cast<int>(id), sim.state().t, robots[id].q);
   pipeline_->add_frame(scene(sim, polygon_error));
 }
 
@@ -132,14 +112,12 @@ void VisualOutput::finish(const std::filesystem::path& dir, const std::vector<Sa
   for (const auto& o : experiment_.obstacles) fig.obstacles.push_back({o.centre.x(), o.centre.y(), o.radius, o.height});
   fig.goal = samples.back().goal;
   // Final ring from the last track positions of the active robots.
-  std::vector<RobotState> last;
+  std::vector<render::RobotView> last;
   for (const auto& track : tracks_) {
-    RobotState s;
-    s.q = {track.samples.back().x, track.samples.back().y};
-    s.active = track.samples.back().active;
-    last.push_back(s);
+    const render::TrackSample& end = track.samples.back();
+    last.push_back({track.id, end.x, end.y, 0.0, end.active, body_});
   }
-  fig.final_polygon = polygon_ring(last);
+  fig.final_polygon = render::polygon_ring(last);
   render::write_trajectory_figure(dir / "trajectories.png", fig);
 
   render::TimePlots plots;

@@ -9,6 +9,7 @@
 #include "polyform/render/figures.hpp"
 #include "polyform/render/frame_pipeline.hpp"
 #include "polyform/render/scene.hpp"
+#include "polyform/render/trail_recorder.hpp"
 #include "polyform/sim/sample.hpp"
 #include "polyform/sim/simulation.hpp"
 
@@ -32,8 +33,8 @@ class VisualOutput {
   [[nodiscard]] bool enabled() const { return enabled_; }
   [[nodiscard]] int frames() const;
 
-  /// The scene of the current state (exposed for tests).
-  [[nodiscard]] render::SceneFrame scene(const Simulation& sim, double polygon_error) const;
+  /// The scene of the current state (drops trail points older than trail_seconds).
+  [[nodiscard]] render::SceneFrame scene(const Simulation& sim, double polygon_error);
 
  private:
   const Experiment& experiment_;
@@ -42,11 +43,8 @@ class VisualOutput {
   bool frames_enabled_ = false;
   std::function<void(const render::FrameProgress&)> progress_;
   std::unique_ptr<render::FramePipeline> pipeline_;
-  std::vector<std::vector<Eigen::Vector2d>> trails_;  // per robot, positions at recent frames
+  render::TrailRecorder trails_;
   std::vector<render::RobotTrack> tracks_;
 };
-
-/// The active robots' positions in angular order about their centroid (the drawn polygon).
-std::vector<Eigen::Vector2d> polygon_ring(const std::vector<RobotState>& robots);
 
 }  // namespace polyform
