@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "polyform/formation/formation_law.hpp"
 #include "polyform/models/bullet_plant.hpp"
 #include "polyform/physics/bullet_world.hpp"
 #include "polyform/physics/diff_drive_body.hpp"
@@ -142,6 +143,36 @@ void BM_PhysicsOnly(benchmark::State& state) {
   state.counters["robots"] = n;
 }
 
+// The formation law (u_alpha + u_beta + u_gamma with the grid neighbour search) for the same
+// robots, which the simulation loop evaluates once per control step on top of BM_ControlStep.
+void BM_FormationLaw(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::vector<Agent> agents(static_cast<std::size_t>(n));
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (int i = 0; i < n; ++i) {
+    agents[static_cast<std::size_t>(i)].q = start(i, n).position;
+    agents[static_cast<std::size_t>(i)].p = {0.0, kSpeed};
+    mean += agents[static_cast<std::size_t>(i)].q / n;
+  }
+  FormationLaw law(LawParams{});
+  const std::vector<Circle> obstacles = {{mean + Eigen::Vector2d(3.0, 3.0), 5.0}};
+  std::vector<Eigen::Vector2d> u;
+  for (auto _ : state) {
+    law.compute(agents, CentreState{mean, Eigen::Vector2d::Zero()}, obstacles, u);
+    benchmark::DoNotOptimize(u.data());
+  }
+  state.counters["robots"] = n;
+}
+
+BENCHMARK(BM_FormationLaw)
+    ->Arg(6)
+    ->Arg(50)
+    ->Arg(200)
+    ->Arg(1000)
+    ->Iterations(kTimed)
+    ->Repetitions(5)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 BENCHMARK(BM_ControlStep)
     ->Arg(6)
     ->Arg(50)
@@ -211,6 +242,18 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("(medians over repetitions; ratio = control step / physics only; real time = simulated / time)\n");
+  std::printf("\nformation law per control step (wall, us)\n%8s  %28s  %22s\n", "robots", "law (min..max)",
+              "(law + control) / physics");
+  for (int n : {6, 50, 200, 1000}) {
+    const auto l = collector.times.find({"BM_FormationLaw", n});
+    const auto a = collector.times.find({"BM_ControlStep", n});
+    const auto b = collector.times.find({"BM_PhysicsOnly", n});
+    if (l == collector.times.end() || a == collector.times.end() || b == collector.times.end()) continue;
+    const auto [lo, hi] = std::minmax_element(l->second.begin(), l->second.end());
+    const double ml = polyform::median(l->second);
+    std::printf("%8d  %10.1f (%7.1f..%7.1f)  %22.4f\n", n, ml, *lo, *hi,
+                (ml + polyform::median(a->second)) / polyform::median(b->second));
+  }
   benchmark::Shutdown();
   return 0;
 }
