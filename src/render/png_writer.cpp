@@ -8,15 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "png_support.hpp"
+
 namespace polyform::render {
 namespace {
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
-[[noreturn]] void on_png_error(png_structp, png_const_charp message) { throw std::runtime_error(message); }
-void on_png_warning(png_structp, png_const_charp) {}
+using detail::FileCloser;
+using detail::on_png_error;
+using detail::on_png_warning;
 
 }  // namespace
 

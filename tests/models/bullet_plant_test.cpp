@@ -2,6 +2,7 @@
 // contacts, failures and determinism. Figures quoted in comments were measured on this build
 // (240 Hz physics, 60 Hz control, assets/robots/diff_drive.json, K_p = K_d = 4).
 #include "polyform/models/bullet_plant.hpp"
+#include "support/robots.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,14 +17,8 @@ namespace {
 
 constexpr double kDt = 1.0 / 60.0;
 
-RobotModel model() { return load_robot_model(robot_model_path("diff_drive")); }
-
-Pose2 pose(double x, double y, double theta) {
-  Pose2 p;
-  p.position = {x, y};
-  p.theta = theta;
-  return p;
-}
+using testing::model;
+using testing::pose;
 
 struct Reference {
   Eigen::Vector2d q, p, a;

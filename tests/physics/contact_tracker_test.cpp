@@ -8,18 +8,13 @@
 
 #include "polyform/physics/bullet_world.hpp"
 #include "polyform/physics/diff_drive_body.hpp"
+#include "support/robots.hpp"
 
 namespace polyform {
 namespace {
 
-RobotModel model() { return load_robot_model(robot_model_path("diff_drive")); }
-
-Pose2 pose(double x, double y, double theta) {
-  Pose2 p;
-  p.position = {x, y};
-  p.theta = theta;
-  return p;
-}
+using testing::model;
+using testing::pose;
 
 void run(BulletWorld& world, const std::vector<DiffDriveBody*>& bodies, double seconds, ContactTracker& tracker) {
   const int n = static_cast<int>(std::lround(seconds / world.time_step()));

@@ -6,18 +6,13 @@
 #include <cmath>
 
 #include "polyform/physics/bullet_world.hpp"
+#include "support/robots.hpp"
 
 namespace polyform {
 namespace {
 
-RobotModel model() { return load_robot_model(robot_model_path("diff_drive")); }
-
-Pose2 pose(double x, double y, double theta) {
-  Pose2 p;
-  p.position = {x, y};
-  p.theta = theta;
-  return p;
-}
+using testing::model;
+using testing::pose;
 
 // Runs `seconds` of physics with the torques held.
 void run(BulletWorld& world, const std::vector<DiffDriveBody*>& bodies, double seconds) {
