@@ -57,8 +57,7 @@ void preflight(const Experiment& experiment, const fs::path& out_dir) {
     try {
       render::check_ffmpeg();
     } catch (const std::exception& e) {
-      throw ConfigError("/render/video",
-                        std::string(e.what()) + " (install ffmpeg, or run with --no-render or render.video = false)");
+      throw ConfigError("/render/video", std::string(e.what()) + "; or run with --no-render");
     }
   }
 }
