@@ -40,7 +40,7 @@ Without CONFIG, `run` uses the default experiment: the paper's hexagon
 
 Options for run:
   --out DIR         output folder (default: renders/<experiment name>)
-  --model NAME      point-mass | bullet (overrides sim.model)
+  --model NAME      bullet (physical robots, the default) | point-mass (ideal)
   --duration S      simulated seconds (overrides sim.duration)
   --seed N          random-placement seed (overrides robots.placement.seed)
   --no-render       no frames, video or figures (render.enabled = false)
@@ -49,7 +49,9 @@ Options for run:
   --quiet           no progress and no summary on the terminal
 
 Outputs in DIR: trajectory.csv, timeseries.csv, contacts.csv, metrics.json,
-config.resolved.json (docs/outputs.md describes every column and field).
+config.resolved.json (docs/outputs.md describes every column and field), and
+unless --no-render: frames/frame_NNNNNN.png, video.mp4, trajectories.png,
+plots.png (docs/rendering.md). DIR is replaced only when the run succeeds.
 
 Exit codes: 0 ok; 2 bad input (experiment, model file, options), nothing written;
 1 failure while running (e.g. a non-finite state, naming the robot and the time).

@@ -119,8 +119,9 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
     report(visuals.frames() > 0 ? "simulating + rendering" : "simulating", false);
   }
   recorder.close();
+  visuals.finish_frames();
   report("figures", true);
-  visuals.finish(staging, recorder.samples());
+  visuals.write_figures(staging, recorder.samples());
 
   nlohmann::json metrics = recorder.metrics(sim, wall());
   metrics["frames"] = visuals.frames();

@@ -103,8 +103,11 @@ void VisualOutput::on_sample(const Simulation& sim) {
   }
 }
 
-void VisualOutput::finish(const std::filesystem::path& dir, const std::vector<Sample>& samples) {
+void VisualOutput::finish_frames() {
   if (pipeline_) pipeline_->finish();
+}
+
+void VisualOutput::write_figures(const std::filesystem::path& dir, const std::vector<Sample>& samples) {
   if (!enabled_ || !experiment_.render.figures || samples.empty()) return;
   render::TrajectoryFigure fig;
   fig.title = experiment_.name + ": robot trajectories";

@@ -153,3 +153,22 @@ TEST(Cli, CompareGivesThePathDeviationBetweenTwoRuns) {
 
 }  // namespace
 }  // namespace polyform
+
+namespace polyform {
+namespace {
+
+TEST(Cli, TwoProcessesGiveByteIdenticalBulletOutputs) {
+  const auto dir = testing::temp_dir("cli-det");
+  const std::string config = (testing::source_dir() / "configs" / "obstacle.json").string();
+  for (const char* out : {"a", "b"}) {
+    ASSERT_EQ(run_cli("run " + config + " --no-render --duration 25 --quiet --out " + out, dir).code, 0);
+  }
+  for (const char* f : {"trajectory.csv", "timeseries.csv", "contacts.csv"}) {
+    const std::string a = testing::read_file(dir / "a" / f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, testing::read_file(dir / "b" / f)) << f;
+  }
+}
+
+}  // namespace
+}  // namespace polyform

@@ -27,8 +27,10 @@ class VisualOutput {
   void on_state(const Simulation& sim, double polygon_error);
   /// Called at every output sample: keeps the tracks for the trajectory figure.
   void on_sample(const Simulation& sim);
-  /// Closes the video and writes trajectories.png and plots.png.
-  void finish(const std::filesystem::path& dir, const std::vector<Sample>& samples);
+  /// Writes the queued frames and closes the video (waits for ffmpeg).
+  void finish_frames();
+  /// Writes trajectories.png and plots.png.
+  void write_figures(const std::filesystem::path& dir, const std::vector<Sample>& samples);
 
   [[nodiscard]] bool enabled() const { return enabled_; }
   [[nodiscard]] int frames() const;
