@@ -126,10 +126,16 @@ void write_trajectory_figure(const std::filesystem::path& file, const Trajectory
   const Scale sx{cx - frame.width / (2.0 * s), cx + frame.width / (2.0 * s), frame.left, frame.right()};
   const Scale sy{cy - frame.height / (2.0 * s), cy + frame.height / (2.0 * s), frame.bottom(), frame.top};
   const double target_x = std::max(4.0, frame.width / 110.0);
-  const double step = nice_ticks(sx.d0, sx.d1, static_cast<int>(target_x), false).step;
-  // The same step on both axes, as equal aspect asks.
-  const Ticks xt = nice_ticks(sx.d0, sx.d1, static_cast<int>(std::lround((sx.d1 - sx.d0) / step)), false);
-  const Ticks yt = nice_ticks(sy.d0, sy.d1, static_cast<int>(std::lround((sy.d1 - sy.d0) / xt.step)), false);
+  const Ticks xt = nice_ticks(sx.d0, sx.d1, static_cast<int>(target_x), false);
+  // The same step on both axes, as equal aspect asks (asking nice_ticks for a count could
+  // round to another step).
+  Ticks yt;
+  yt.lo = sy.d0;
+  yt.hi = sy.d1;
+  yt.step = xt.step;
+  for (double v = std::ceil(sy.d0 / xt.step) * xt.step; v <= sy.d1 + 1e-9 * xt.step; v += xt.step) {
+    yt.values.push_back(std::abs(v) < 1e-9 * xt.step ? 0.0 : v);
+  }
   auto px = [&](double x, double y) { return Eigen::Vector2d(sx(x), sy(y)); };
 
   draw_ticks(c, frame, xt, sx, yt, sy, true, font_px);
