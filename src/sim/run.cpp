@@ -97,13 +97,13 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   const double sample_period = experiment.sim.sample_period;
   long next_sample = 0;  // index k of the next sample time k * sample_period
   auto sample_due = [&] { return sim.state().t >= static_cast<double>(next_sample) * sample_period - 1e-9; };
-  auto take_sample = [&] {
+  auto take_sample = [&] {  // returns the polygon error, which the frames' HUD shows
     const Sample s = sim.sample();
     recorder.record(sim, s);
     visuals.on_sample(sim);
-    return s;
+    return s.polygon_error;
   };
-  double polygon_error = take_sample().polygon_error;
+  double polygon_error = take_sample();
   ++next_sample;
   visuals.on_state(sim, polygon_error);
   while (!sim.done()) {
@@ -112,7 +112,7 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
     sim.plant().drain_contacts(contacts);
     recorder.record_contacts(contacts);
     if (sample_due() || sim.done()) {
-      polygon_error = take_sample().polygon_error;
+      polygon_error = take_sample();
       while (sample_due()) ++next_sample;
     }
     visuals.on_state(sim, polygon_error);
