@@ -6,7 +6,7 @@
 
 namespace polyform {
 
-FeedbackLinearization::FeedbackLinearization(DflParams params, double xi0) : params_(params), xi_(xi0) {
+FeedbackLinearization::FeedbackLinearization(const DflParams& params, double xi0) : params_(params), xi_(xi0) {
   assert(params_.xi_epsilon > 0.0 && params_.stop_time > 0.0 && params_.max_lead > 0.0 &&
          params_.min_turn_radius > 0.0);
 }

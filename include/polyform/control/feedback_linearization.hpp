@@ -35,7 +35,7 @@ struct UnicycleCommand {
 
 class FeedbackLinearization {
  public:
-  explicit FeedbackLinearization(DflParams params = {}, double xi0 = 0.0);
+  explicit FeedbackLinearization(const DflParams& params = {}, double xi0 = 0.0);
 
   /// The unicycle command for acceleration `u` (m/s^2) at heading `theta` (rad). Outside the
   /// singular zone this is the exact law. Inside (|xi| < xi_epsilon):
