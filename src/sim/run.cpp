@@ -1,5 +1,6 @@
 #include "polyform/sim/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 
@@ -78,7 +79,8 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   Recorder recorder(staging, sim.plant());
   double last_progress = -1.0;
   auto report = [&](const char* stage, bool force) {
-    if (options.progress && (force || wall() - last_progress > 0.2)) {
+    // The first report waits 0.2 s, so the real-time factor is not dominated by start-up.
+    if (options.progress && (force || wall() - std::max(last_progress, 0.0) > 0.2)) {
       last_progress = wall();
       options.progress({sim.state().t, experiment.sim.duration, last_progress, stage});
     }
