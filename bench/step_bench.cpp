@@ -164,33 +164,15 @@ void BM_FormationLaw(benchmark::State& state) {
   state.counters["robots"] = n;
 }
 
-BENCHMARK(BM_FormationLaw)
-    ->Arg(6)
-    ->Arg(50)
-    ->Arg(200)
-    ->Arg(1000)
-    ->Iterations(kTimed)
-    ->Repetitions(5)
-    ->Unit(benchmark::kMicrosecond)
-    ->UseRealTime();
-BENCHMARK(BM_ControlStep)
-    ->Arg(6)
-    ->Arg(50)
-    ->Arg(200)
-    ->Arg(1000)
-    ->Iterations(kTimed)
-    ->Repetitions(5)
-    ->Unit(benchmark::kMicrosecond)
-    ->UseRealTime();
-BENCHMARK(BM_PhysicsOnly)
-    ->Arg(6)
-    ->Arg(50)
-    ->Arg(200)
-    ->Arg(1000)
-    ->Iterations(kTimed)
-    ->Repetitions(5)
-    ->Unit(benchmark::kMicrosecond)
-    ->UseRealTime();
+// The robot counts, repetitions and units every benchmark here shares.
+void sizes(benchmark::internal::Benchmark* b) {
+  for (int n : {6, 50, 200, 1000}) b->Arg(n);
+  b->Iterations(kTimed)->Repetitions(5)->Unit(benchmark::kMicrosecond)->UseRealTime();
+}
+
+BENCHMARK(BM_FormationLaw)->Apply(sizes);
+BENCHMARK(BM_ControlStep)->Apply(sizes);
+BENCHMARK(BM_PhysicsOnly)->Apply(sizes);
 
 // Console output as usual, plus the per-repetition times kept for the summary.
 class Collector : public benchmark::ConsoleReporter {
