@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -220,29 +221,49 @@ void read_render(JsonObject o, RenderSpec& r) {
 
 std::string two(double a, double b) { return "(" + std::to_string(a) + ", " + std::to_string(b) + ")"; }
 
+// The first pair of poses closer than `min_distance` (or coincident), if any.
+std::optional<std::pair<std::size_t, std::size_t>> first_close_pair(const std::vector<Pose2>& poses,
+                                                                    double min_distance) {
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    for (std::size_t j = i + 1; j < poses.size(); ++j) {
+      const double dist = (poses[i].position - poses[j].position).norm();
+      if (dist < min_distance || dist == 0.0) return std::pair{i, j};
+    }
+  }
+  return std::nullopt;
+}
+
+// The first obstacle that a disc of radius `radius` at `x` overlaps, if any.
+std::optional<std::size_t> first_obstacle_hit(const Eigen::Vector2d& x, double radius,
+                                              const std::vector<Obstacle>& obstacles) {
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    if ((x - obstacles[k].centre).norm() < obstacles[k].radius + radius) return k;
+  }
+  return std::nullopt;
+}
+
+double distance(const std::vector<Pose2>& poses, std::pair<std::size_t, std::size_t> ij) {
+  return (poses[ij.first].position - poses[ij.second].position).norm();
+}
+
 void check_placement(const Experiment& e, const std::string& file) {
   const auto& poses = e.robots.initial_poses;
   const std::string where =
       e.robots.placement.kind == Placement::Kind::Explicit ? "/robots/placement/poses" : "/robots/placement";
+  if (const auto ij = first_close_pair(poses, e.robots.min_spacing)) {
+    const auto [i, j] = *ij;
+    throw ConfigError(index_path(where, j),
+                      "robots " + std::to_string(i) + " and " + std::to_string(j) +
+                          " overlap: " + std::to_string(distance(poses, *ij)) +
+                          " m apart, closer than robots.min_spacing = " + std::to_string(e.robots.min_spacing) + " m",
+                      file);
+  }
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    for (std::size_t j = i + 1; j < poses.size(); ++j) {
-      const double dist = (poses[i].position - poses[j].position).norm();
-      if (dist < e.robots.min_spacing || dist == 0.0) {
-        throw ConfigError(index_path(where, j),
-                          "robots " + std::to_string(i) + " and " + std::to_string(j) +
-                              " overlap: " + std::to_string(dist) + " m apart, closer than " +
-                              "robots.min_spacing = " + std::to_string(e.robots.min_spacing) + " m",
-                          file);
-      }
-    }
-    for (std::size_t k = 0; k < e.obstacles.size(); ++k) {
-      const auto& o = e.obstacles[k];
-      if ((poses[i].position - o.centre).norm() < o.radius) {
-        throw ConfigError(index_path(where, i),
-                          "robot " + std::to_string(i) + " at " + two(poses[i].position.x(), poses[i].position.y()) +
-                              " is inside obstacle " + std::to_string(k),
-                          file);
-      }
+    if (const auto k = first_obstacle_hit(poses[i].position, 0.0, e.obstacles)) {
+      throw ConfigError(index_path(where, i),
+                        "robot " + std::to_string(i) + " at " + two(poses[i].position.x(), poses[i].position.y()) +
+                            " is inside obstacle " + std::to_string(*k),
+                        file);
     }
   }
 }
@@ -293,10 +314,8 @@ Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
       const std::string path = index_path("/events", i);
       Event ev = read_event(JsonObject((*events)[i], path, file), next_join_id);
       if (ev.kind == Event::Kind::Join) {
-        for (std::size_t k = 0; k < e.obstacles.size(); ++k) {
-          if ((ev.pose.position - e.obstacles[k].centre).norm() < e.obstacles[k].radius) {
-            throw ConfigError(path + "/position", "the joining robot is inside obstacle " + std::to_string(k), file);
-          }
+        if (const auto k = first_obstacle_hit(ev.pose.position, 0.0, e.obstacles)) {
+          throw ConfigError(path + "/position", "the joining robot is inside obstacle " + std::to_string(*k), file);
         }
       }
       e.events.push_back(ev);
@@ -342,29 +361,25 @@ Experiment load_experiment_file(const std::string& path) { return load_experimen
 
 void check_footprint(const Experiment& e, double radius) {
   const auto& poses = e.robots.initial_poses;
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    for (std::size_t j = i + 1; j < poses.size(); ++j) {
-      const double dist = (poses[i].position - poses[j].position).norm();
-      if (dist < 2.0 * radius) {
-        throw ConfigError("/robots/placement", "robots " + std::to_string(i) + " and " + std::to_string(j) + " are " +
-                                                   std::to_string(dist) + " m apart: their bodies (footprint radius " +
-                                                   std::to_string(radius) + " m) overlap");
-      }
-    }
+  if (const auto ij = first_close_pair(poses, 2.0 * radius)) {
+    throw ConfigError("/robots/placement",
+                      "robots " + std::to_string(ij->first) + " and " + std::to_string(ij->second) + " are " +
+                          std::to_string(distance(poses, *ij)) + " m apart: their bodies (footprint radius " +
+                          std::to_string(radius) + " m) overlap");
   }
   auto check_obstacles = [&](const Eigen::Vector2d& x, const std::string& path, const std::string& who) {
-    for (std::size_t k = 0; k < e.obstacles.size(); ++k) {
-      if ((x - e.obstacles[k].centre).norm() < e.obstacles[k].radius + radius) {
-        throw ConfigError(path, who + "'s body (footprint radius " + std::to_string(radius) + " m) overlaps obstacle " +
-                                    std::to_string(k));
-      }
+    if (const auto k = first_obstacle_hit(x, radius, e.obstacles)) {
+      throw ConfigError(path, who + "'s body (footprint radius " + std::to_string(radius) + " m) overlaps obstacle " +
+                                  std::to_string(*k));
     }
   };
-  for (std::size_t i = 0; i < poses.size(); ++i)
+  for (std::size_t i = 0; i < poses.size(); ++i) {
     check_obstacles(poses[i].position, "/robots/placement", "robot " + std::to_string(i));
+  }
   for (const auto& ev : e.events) {
-    if (ev.kind == Event::Kind::Join)
+    if (ev.kind == Event::Kind::Join) {
       check_obstacles(ev.pose.position, "/events", "joining robot " + std::to_string(ev.robot));
+    }
   }
 }
 

@@ -135,8 +135,7 @@ nlohmann::json Recorder::metrics(const Simulation& sim, double wall_time_s) cons
   m["wall_time_s"] = wall_time_s;
   m["steps"] = sim.state().step;
   m["samples"] = samples_.size();
-  const bool physical = sim.plant().name() != "point-mass";
-  if (physical) {
+  if (!sim.plant().ideal()) {
     long robot_contacts = 0;
     long obstacle_contacts = 0;
     for (const auto& c : contacts_seen_) (c.with == Contact::With::Robot ? robot_contacts : obstacle_contacts)++;

@@ -11,8 +11,7 @@ namespace polyform {
 
 Simulation::Simulation(const Experiment& experiment, std::unique_ptr<Plant> plant)
     : experiment_(experiment), plant_(std::move(plant)), law_(experiment.law) {
-  const bool is_point_mass = plant_->name() == "point-mass";
-  if (experiment_.physics.feed == PhysicsSpec::Feed::Virtual && !is_point_mass) {
+  if (experiment_.physics.feed == PhysicsSpec::Feed::Virtual && !plant_->ideal()) {
     reference_ = std::make_unique<PointMassPlant>();
   }
   const auto& poses = experiment_.robots.initial_poses;

@@ -60,6 +60,8 @@ class Plant {
   virtual ~Plant() = default;
 
   [[nodiscard]] virtual std::string_view name() const = 0;
+  /// True for ideal agents (no bodies): nothing to track, no contacts to count.
+  [[nodiscard]] virtual bool ideal() const { return false; }
   /// Adds robot `id` (ids are added in order 0, 1, 2, ...) at `pose`, at rest.
   virtual void add_robot(int id, const Pose2& pose) = 0;
   /// The robot's motors stop for good; it stays where it comes to rest, a body the others avoid.

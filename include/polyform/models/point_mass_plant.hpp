@@ -8,6 +8,7 @@ namespace polyform {
 class PointMassPlant final : public Plant {
  public:
   [[nodiscard]] std::string_view name() const override { return "point-mass"; }
+  [[nodiscard]] bool ideal() const override { return true; }
   void add_robot(int id, const Pose2& pose) override;
   void fail_robot(int id) override;
   void sense(std::vector<RobotState>& out) const override;
