@@ -68,8 +68,7 @@ std::optional<fs::path> find_on_path(const std::string& program) {
   std::stringstream dirs(path_env != nullptr ? path_env : "");
   std::string dir;
   while (std::getline(dirs, dir, ':')) {
-    if (dir.empty()) dir = ".";
-    const fs::path candidate = fs::path(dir) / program;
+    const fs::path candidate = (dir.empty() ? fs::path(".") : fs::path(dir)) / program;
     std::error_code ec;
     if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
   }
