@@ -9,6 +9,7 @@
 
 #include "polyform/experiment/json_reader.hpp"
 #include "polyform/experiment/placement.hpp"
+#include "polyform/formation/potentials.hpp"
 
 namespace polyform {
 namespace {
@@ -36,6 +37,7 @@ const Names<LawParams::Adjacency> kAdj{{{LawParams::Adjacency::Binary, "binary"}
                                         {LawParams::Adjacency::Complete, "complete"}}};
 const Names<LawParams::ObstacleInterior> kInterior{
     {{LawParams::ObstacleInterior::PushOut, "push_out"}, {LawParams::ObstacleInterior::Literal, "literal"}}};
+const Names<LawParams::Gamma> kGamma{{{LawParams::Gamma::Centre, "centre"}, {LawParams::Gamma::Ring, "ring"}}};
 const Names<LawParams::FailedRobots> kFailed{
     {{LawParams::FailedRobots::Obstacle, "obstacle"}, {LawParams::FailedRobots::Ignore, "ignore"}}};
 const Names<ModelKind> kModel{{{ModelKind::PointMass, "point-mass"}, {ModelKind::Bullet, "bullet"}}};
@@ -95,6 +97,20 @@ LawParams read_law(JsonObject o) {
   p.adjacency = read_choice(o, "adjacency", p.adjacency, kAdj);
   p.obstacle_interior = read_choice(o, "obstacle_interior", p.obstacle_interior, kInterior);
   p.failed_robots = read_choice(o, "failed_robots", p.failed_robots, kFailed);
+  p.gamma = read_choice(o, "gamma", p.gamma, kGamma);
+  p.side = o.number("side", p.side, pos, "m");
+  if (p.gamma == LawParams::Gamma::Ring) {
+    // The ring's radius and its balance R_ref = R - F_out/k_c1 need a side and k_c1 > 0, and
+    // only in-range ring neighbours space the robots along the ring.
+    if (!o.has("side")) throw o.error("side", "missing: gamma \"ring\" needs the polygon side (m)");
+    if (p.k_c1 <= 0.0) throw o.error("k_c1", "expected a number > 0 with gamma \"ring\", got 0");
+    const double r_m = law_distances(p).r_m;
+    if (r_m <= p.side) {
+      throw o.error("r", "with gamma \"ring\" the sensing range (" + std::to_string(r_m) +
+                             " m) must exceed the side (" + std::to_string(p.side) +
+                             " m): otherwise no robot senses its ring neighbours and nothing spaces them");
+    }
+  }
   o.finish();
   return p;
 }
@@ -429,7 +445,9 @@ nlohmann::json to_json(const Experiment& e) {
               {"n_ij", kPair.name(l.n_ij)},
               {"adjacency", kAdj.name(l.adjacency)},
               {"obstacle_interior", kInterior.name(l.obstacle_interior)},
-              {"failed_robots", kFailed.name(l.failed_robots)}};
+              {"failed_robots", kFailed.name(l.failed_robots)},
+              {"gamma", kGamma.name(l.gamma)}};
+  if (l.side > 0.0) j["law"]["side"] = l.side;
   j["goal"] = {{"position", vec(e.goal.position)}, {"velocity", vec(e.goal.velocity)}};
   j["centre"] = {{"init", kCentre.name(e.centre.init)}};
   if (e.centre.init == CentreSpec::Init::Explicit) {

@@ -1,10 +1,23 @@
 #include "polyform/formation/formation_law.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
+#include "polyform/formation/polygon.hpp"
 #include "polyform/formation/sigma.hpp"
 
 namespace polyform {
+namespace {
+// Closer than this to q_c the ring term's direction e_i is undefined: its force term is zero.
+constexpr double kRingCentreRadius = 1e-9;  // m
+}  // namespace
 
-FormationLaw::FormationLaw(const LawParams& params) : params_(params), potentials_(params) {}
+FormationLaw::FormationLaw(const LawParams& params) : params_(params), potentials_(params) {
+  if (params_.gamma == LawParams::Gamma::Ring) {
+    if (!(params_.side > 0.0)) throw std::invalid_argument("law: gamma \"ring\" needs side > 0 (m)");
+    if (!(params_.k_c1 > 0.0)) throw std::invalid_argument("law: gamma \"ring\" needs k_c1 > 0");
+  }
+}
 
 void FormationLaw::update_neighbours(std::span<const Agent> agents) {
   positions_.resize(agents.size());
@@ -16,6 +29,35 @@ Eigen::Vector2d FormationLaw::n_ij(const Eigen::Vector2d& q_ij) const {
   if (params_.n_ij == LawParams::PairDirection::SigmaGradient) return sigma_grad(q_ij, params_.epsilon);
   const double norm = q_ij.norm();
   return norm > 0.0 ? Eigen::Vector2d(q_ij / norm) : Eigen::Vector2d::Zero();
+}
+
+Eigen::Vector2d FormationLaw::pair_gradient(const Eigen::Vector2d& q_ij) const {
+  return potentials_.phi_alpha(sigma_norm(q_ij, params_.epsilon)) * n_ij(q_ij);
+}
+
+double FormationLaw::outward_force(int n, double radius) const {
+  const std::vector<Agent> polygon = regular_polygon(n, radius);
+  const double r_m = potentials_.distances().r_m;
+  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
+  for (int j = 1; j < n; ++j) {
+    const Eigen::Vector2d q_ij = polygon[j].q - polygon[0].q;
+    if (q_ij.squaredNorm() < r_m * r_m) gradient += pair_gradient(q_ij);  // the neighbour search's test
+  }
+  return params_.k_f1 * gradient.x();  // vertex 0 is at (R, 0): its outward direction is +x
+}
+
+const RingReference& FormationLaw::ring_reference(int n) {
+  auto it = rings_.find(n);
+  if (it != rings_.end()) return it->second;
+  RingReference ring;
+  ring.n = n;
+  if (n >= 2) {
+    ring.R = polygon_radius(n, params_.side);
+    ring.F_out = outward_force(n, ring.R);
+    // Radial balance on a vertex: F_out - k_c1 (R - R_ref) = 0.
+    ring.R_ref = ring.R - ring.F_out / params_.k_c1;
+  }
+  return rings_.emplace(n, ring).first->second;
 }
 
 void FormationLaw::compute(std::span<const Agent> agents, const CentreState& centre, std::span<const Circle> obstacles,
@@ -39,6 +81,8 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
     for (const auto& a : agents) p_sum += a.p;
   }
   const double d_beta_m = potentials_.distances().d_beta_m;
+  const bool ring = params_.gamma == LawParams::Gamma::Ring;
+  const double R_ref = ring ? ring_reference(static_cast<int>(n)).R_ref : 0.0;
 
   for (std::size_t i = 0; i < n; ++i) {
     const Agent& ai = agents[i];
@@ -47,9 +91,8 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
     Eigen::Vector2d consensus = Eigen::Vector2d::Zero();
     for (int j : lists_.of(static_cast<int>(i))) {
       const Eigen::Vector2d q_ij = agents[j].q - ai.q;
-      const double z = sigma_norm(q_ij, eps);
-      gradient += potentials_.phi_alpha(z) * n_ij(q_ij);
-      if (!complete) consensus += potentials_.a_ij(z) * (agents[j].p - ai.p);
+      gradient += pair_gradient(q_ij);
+      if (!complete) consensus += potentials_.a_ij(sigma_norm(q_ij, eps)) * (agents[j].p - ai.p);
     }
     if (complete) consensus = p_sum - static_cast<double>(n) * ai.p;
     terms.u_alpha[i] = params_.k_f1 * gradient + params_.k_f2 * consensus;
@@ -68,8 +111,17 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
           params_.k_o1 * potentials_.phi_beta(z) * n_ik + params_.k_o2 * potentials_.b_ik(z) * (beta.p_hat - ai.p);
     }
 
-    // u_gamma = -k_c1 (q_i - q_c) - k_c2 (p_i - p_c)   (14)
-    terms.u_gamma[i] = -params_.k_c1 * (ai.q - centre.q_c) - params_.k_c2 * (ai.p - centre.p_c);
+    const Eigen::Vector2d from_centre = ai.q - centre.q_c;
+    const Eigen::Vector2d damping = -params_.k_c2 * (ai.p - centre.p_c);
+    if (!ring) {
+      // u_gamma = -k_c1 (q_i - q_c) - k_c2 (p_i - p_c)   (14)
+      terms.u_gamma[i] = -params_.k_c1 * from_centre + damping;
+    } else {
+      // u_gamma = -k_c1 (rho_i - R_ref) e_i - k_c2 (p_i - p_c)   (14), ring option
+      const double rho = from_centre.norm();
+      terms.u_gamma[i] = damping;
+      if (rho >= kRingCentreRadius) terms.u_gamma[i] -= params_.k_c1 * (rho - R_ref) / rho * from_centre;
+    }
   }
 }
 
@@ -79,6 +131,8 @@ Energy FormationLaw::energy(std::span<const Agent> agents, const CentreState& ce
   Energy e;
   const double eps = params_.epsilon;
   const double d_beta_m = potentials_.distances().d_beta_m;
+  const bool ring = params_.gamma == LawParams::Gamma::Ring;
+  const double R_ref = ring ? ring_reference(static_cast<int>(agents.size())).R_ref : 0.0;
   for (std::size_t i = 0; i < agents.size(); ++i) {
     for (int j : lists_.of(static_cast<int>(i))) {
       if (static_cast<std::size_t>(j) > i)
@@ -93,7 +147,12 @@ Energy FormationLaw::energy(std::span<const Agent> agents, const CentreState& ce
         e.V_beta += potentials_.psi_beta(sigma_norm(dist, eps));
       }
     }
-    e.V_gamma += 0.5 * (agents[i].q - centre.q_c).squaredNorm();
+    if (!ring) {
+      e.V_gamma += 0.5 * (agents[i].q - centre.q_c).squaredNorm();  // (17)
+    } else {
+      const double off_ring = (agents[i].q - centre.q_c).norm() - R_ref;  // (17), ring option
+      e.V_gamma += 0.5 * off_ring * off_ring;
+    }
     e.kinetic += 0.5 * agents[i].p.squaredNorm();
   }
   e.H = params_.k_f1 * e.V_alpha + params_.k_o1 * e.V_beta + params_.k_c1 * e.V_gamma + e.kinetic;

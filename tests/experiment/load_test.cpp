@@ -70,6 +70,33 @@ TEST(LoadExperiment, RandomPlacementIsSeededAndSpaced) {
   }
 }
 
+TEST(LoadExperiment, RingOptionRoundTripsAndIsChecked) {
+  json doc = minimal();
+  doc["law"] = {{"gamma", "ring"}, {"side", 20}, {"r", 21}, {"d", 21}};
+  const Experiment e = load_experiment(doc);
+  EXPECT_EQ(e.law.gamma, LawParams::Gamma::Ring);
+  EXPECT_DOUBLE_EQ(e.law.side, 20.0);
+  const json resolved = to_json(e);
+  EXPECT_EQ(resolved["law"]["gamma"], "ring");
+  EXPECT_EQ(to_json(load_experiment(resolved)), resolved);
+  // The default is the paper's printed law, with no side written.
+  EXPECT_EQ(to_json(load_experiment(minimal()))["law"]["gamma"], "centre");
+  EXPECT_FALSE(to_json(load_experiment(minimal()))["law"].contains("side"));
+
+  doc["law"].erase("side");
+  expect_error(doc, "/law/side", "needs the polygon side");
+  doc["law"]["side"] = -1;
+  expect_error(doc, "/law/side", "expected a number > 0");
+  doc["law"]["side"] = 20;
+  doc["law"]["k_c1"] = 0;
+  expect_error(doc, "/law/k_c1", "with gamma \"ring\"");
+  doc["law"].erase("k_c1");
+  doc["law"]["r"] = 20;  // ring neighbours at the edge of the range: nothing spaces them
+  expect_error(doc, "/law/r", "must exceed the side");
+  doc["law"]["gamma"] = "circle";
+  expect_error(doc, "/law/gamma", "expected one of \"centre\", \"ring\"");
+}
+
 TEST(LoadExperimentErrors, MalformedJsonGivesLineAndColumn) {
   try {
     (void)parse_json_text("{\n  \"robots\": {\n    \"count\": 6,\n  }\n}", "bad.json");

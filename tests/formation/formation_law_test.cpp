@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "polyform/formation/sigma.hpp"
 
@@ -114,6 +116,65 @@ TEST(FormationLaw, UGammaIsTheQuadraticAttraction) {
   law.compute_terms(agents, c, {}, terms);
   const Eigen::Vector2d expected = -p.k_c1 * (agents[0].q - c.q_c) - p.k_c2 * (agents[0].p - c.p_c);
   EXPECT_LT((terms.u_gamma[0] - expected).norm(), 1e-12);
+}
+
+TEST(FormationLaw, RingOptionIsMinusGradOfItsEnergy) {
+  // At rest and without obstacles u = -grad(k_f1 V_alpha + k_c1 V_gamma) with the ring's V_gamma.
+  LawParams p;
+  p.gamma = LawParams::Gamma::Ring;
+  p.side = 20.0;
+  p.r = p.d = 21.0;
+  p.k_c1 = 0.8;
+  FormationLaw law(p);
+  auto agents = random_agents(8, 40.0, 11);
+  for (auto& a : agents) a.p.setZero();
+  const CentreState c{{3.0, -2.0}, {0.0, 0.0}};
+  std::vector<Eigen::Vector2d> u;
+  law.compute(agents, c, {}, u);
+  FormationLaw probe(p);
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const Eigen::Vector2d grad = numeric_gradient(agents, i, [&](const std::vector<Agent>& a) {
+      const Energy e = probe.energy(a, c, {});
+      return e.H - e.kinetic;
+    });
+    EXPECT_LT((u[i] + grad).norm(), 1e-5 * (1.0 + u[i].norm())) << "agent " << i;
+  }
+  // V_gamma is 1/2 sum (rho_i - R_ref)^2 with R_ref from the active count.
+  const double R_ref = law.ring_reference(8).R_ref;
+  double V = 0.0;
+  for (const auto& a : agents) V += 0.5 * std::pow((a.q - c.q_c).norm() - R_ref, 2);
+  EXPECT_NEAR(law.energy(agents, c, {}).V_gamma, V, 1e-9 * V);
+}
+
+TEST(FormationLaw, RingTermPullsToTheRingAndMatchesTheCentreVelocity) {
+  LawParams p;
+  p.gamma = LawParams::Gamma::Ring;
+  p.side = 20.0;
+  p.r = p.d = 21.0;
+  FormationLaw law(p);
+  std::vector<Agent> agents = {{{5.0, 0.0}, {1.0, 0.0}}, {{-30.0, 0.0}, {0.0, 0.0}}, {{0.0, 0.0}, {0.0, 0.0}}};
+  const CentreState c{{0.0, 0.0}, {0.0, 2.0}};
+  FormationTerms terms;
+  law.compute_terms(agents, c, {}, terms);
+  const RingReference& ring = law.ring_reference(3);
+  EXPECT_NEAR(ring.R, 20.0 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(ring.R_ref, ring.R - ring.F_out / p.k_c1, 1e-12);
+  EXPECT_GT(ring.F_out, 0.0);  // ring neighbours at 20 m < d repel the vertex outward
+  const Eigen::Vector2d damping0 = -p.k_c2 * (agents[0].p - c.p_c);
+  EXPECT_LT((terms.u_gamma[0] - (p.k_c1 * (ring.R_ref - 5.0) * Eigen::Vector2d(1, 0) + damping0)).norm(), 1e-12);
+  const Eigen::Vector2d damping1 = -p.k_c2 * (agents[1].p - c.p_c);
+  EXPECT_LT((terms.u_gamma[1] - (p.k_c1 * (30.0 - ring.R_ref) * Eigen::Vector2d(1, 0) + damping1)).norm(), 1e-12);
+  // At the centre point itself the direction is undefined: only the velocity term.
+  EXPECT_LT((terms.u_gamma[2] + p.k_c2 * (agents[2].p - c.p_c)).norm(), 1e-12);
+}
+
+TEST(FormationLaw, RingOptionNeedsASideAndKc1) {
+  LawParams p;
+  p.gamma = LawParams::Gamma::Ring;
+  EXPECT_THROW(FormationLaw{p}, std::invalid_argument);
+  p.side = 20.0;
+  p.k_c1 = 0.0;
+  EXPECT_THROW(FormationLaw{p}, std::invalid_argument);
 }
 
 TEST(FormationLaw, CompleteAdjacencyEqualsExplicitSum) {

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "polyform/formation/agents.hpp"
@@ -17,20 +18,29 @@ namespace polyform {
 struct FormationTerms {
   std::vector<Eigen::Vector2d> u_alpha;  ///< inter-agent gradient + velocity consensus (12)
   std::vector<Eigen::Vector2d> u_beta;   ///< obstacle repulsion (26)
-  std::vector<Eigen::Vector2d> u_gamma;  ///< attraction to the centre point (14)
+  std::vector<Eigen::Vector2d> u_gamma;  ///< attraction to the centre point (14), or to the ring
+};
+
+/// The ring option's circle for N active robots (LawParams::Gamma::Ring).
+struct RingReference {
+  int n = 0;
+  double R = 0.0;      ///< circumradius of the regular N-gon of side S: S / (2 sin(pi/N)) (m)
+  double F_out = 0.0;  ///< outward radial component of u_alpha on its vertex, at rest (m/s^2)
+  double R_ref = 0.0;  ///< radius the ring term pulls to: R - F_out / k_c1 (m)
 };
 
 /// The parts of H(q, p)   (paper (28); (15) without obstacles)
 struct Energy {
   double V_alpha = 0.0;  ///< sum over pairs of psi_alpha(||q_j - q_i||_sigma)
   double V_beta = 0.0;   ///< sum over agents and obstacles of psi_beta(||q_hat - q_i||_sigma)
-  double V_gamma = 0.0;  ///< 1/2 sum ||q_i - q_c||^2
+  double V_gamma = 0.0;  ///< 1/2 sum ||q_i - q_c||^2 (centre), 1/2 sum (rho_i - R_ref)^2 (ring)
   double kinetic = 0.0;  ///< 1/2 sum ||p_i||^2
   double H = 0.0;        ///< k_f1 V_alpha + k_o1 V_beta + k_c1 V_gamma + kinetic
 };
 
 class FormationLaw {
  public:
+  /// Throws std::invalid_argument if the ring option lacks side > 0 or k_c1 > 0.
   explicit FormationLaw(const LawParams& params);
 
   /// u_i for every agent   (paper (9)).
@@ -41,6 +51,17 @@ class FormationLaw {
                      FormationTerms& terms);
   [[nodiscard]] Energy energy(std::span<const Agent> agents, const CentreState& centre,
                               std::span<const Circle> obstacles);
+
+  /// Outward radial component of the gradient part of u_alpha, k_f1 sum phi_alpha n_ij over the
+  /// neighbours within sensing range, on a vertex of the regular N-gon of circumradius `radius`
+  /// (m) at rest (by symmetry the same for every vertex, and radial). m/s^2; > 0 outward.
+  [[nodiscard]] double outward_force(int n, double radius) const;
+  /// The ring option's circle for N robots, derived once per N and cached. N = 1: R = R_ref = 0
+  /// (the ring term is then the paper's centre attraction).
+  const RingReference& ring_reference(int n);
+
+  /// phi_alpha(||q_ij||_sigma) n_ij, the pair term of u_alpha before k_f1, q_ij = q_j - q_i   (12)
+  [[nodiscard]] Eigen::Vector2d pair_gradient(const Eigen::Vector2d& q_ij) const;
 
   [[nodiscard]] const LawParams& params() const { return params_; }
   [[nodiscard]] const Potentials& potentials() const { return potentials_; }
@@ -56,6 +77,7 @@ class FormationLaw {
   NeighbourLists lists_;
   std::vector<Eigen::Vector2d> positions_;
   FormationTerms terms_;
+  std::unordered_map<int, RingReference> rings_;
 };
 
 }  // namespace polyform

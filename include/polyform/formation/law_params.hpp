@@ -42,6 +42,19 @@ struct LawParams {
   enum class ObstacleInterior { PushOut, Literal };
   ObstacleInterior obstacle_interior = ObstacleInterior::PushOut;
 
+  /// The attraction term u_gamma (paper (14)). Centre: the paper's printed law
+  /// u_gamma = -k_c1 (q_i - q_c) - k_c2 (p_i - p_c), potential 1/2 sum ||q_i - q_c||^2.
+  /// Ring: attraction to the circle of radius R_ref(N) around q_c,
+  /// u_gamma = -k_c1 (rho_i - R_ref) e_i - k_c2 (p_i - p_c), rho_i = ||q_i - q_c||,
+  /// e_i = (q_i - q_c)/rho_i, potential 1/2 sum (rho_i - R_ref)^2; R_ref(N) is derived from
+  /// the active count N so that the regular N-gon of side `side` is an equilibrium
+  /// (docs/formation.md, "The ring option and the gain rule").
+  enum class Gamma { Centre, Ring };
+  Gamma gamma = Gamma::Centre;
+  /// Requested polygon side S (m) of the ring option; 0 = unset (required with Gamma::Ring).
+  /// The circumradius for N active robots is R(N) = S / (2 sin(pi/N)).
+  double side = 0.0;
+
   /// What the others do about a failed robot. Obstacle: it becomes a circular obstacle
   /// (beta-agent) of the robot's footprint radius. Ignore: it is left out of the law.
   enum class FailedRobots { Obstacle, Ignore };
