@@ -19,6 +19,7 @@ polyform_module(models PUBLIC polyform_experiment polyform_physics)
 polyform_module(sim PUBLIC polyform_models polyform_metrics polyform_render)
 
 add_executable(polyform cli/main.cpp)
+target_sources(polyform PRIVATE cli/gains_command.cpp)
 target_link_libraries(polyform PRIVATE polyform_sim polyform_warnings)
 target_compile_definitions(polyform PRIVATE POLYFORM_VERSION="${PROJECT_VERSION}" POLYFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(polyform PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gains_command.hpp"
 #include "polyform/experiment/config_error.hpp"
 #include "polyform/experiment/json_reader.hpp"
 #include "polyform/experiment/load.hpp"
@@ -32,6 +33,9 @@ Usage:
   polyform validate CONFIG          check an experiment file; print the resolved experiment
   polyform compare DIR_A DIR_B      how far the robots' paths of two runs deviate (m), e.g.
                                     the same experiment with --model bullet and point-mass
+  polyform gains --robots N --side S | --radius R [--law ring|centre] [--check-sim]
+                                    a law section for which the regular N-gon is a
+                                    stable equilibrium (see below)
   polyform --help | --version
 
 CONFIG is an experiment JSON file (see configs/ and docs/experiment-format.md).
@@ -229,9 +233,10 @@ int run(const Args& a) {
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
-    std::cout << kHelp;
+    std::cout << kHelp << '\n' << polyform::cli::kGainsHelp;
     return kExitOk;
   }
+  if (!args.empty() && args[0] == "gains") return polyform::cli::gains_command({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "--version") {
     std::cout << "polyform " << POLYFORM_VERSION << '\n';
     return kExitOk;
