@@ -1,5 +1,5 @@
 # One library per concept folder; the dependency arrows point one way:
-#   formation, control (pure math) <- experiment <- physics, render, models <- sim <- cli
+#   formation, control (pure math) <- experiment <- physics, render, models <- sim <- sweep <- cli
 function(polyform_module name)
   cmake_parse_arguments(ARG "" "" "PUBLIC;PRIVATE" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
@@ -17,9 +17,10 @@ polyform_module(physics PUBLIC polyform_experiment polyform_control PkgConfig::B
 polyform_module(render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::PNG PkgConfig::FREETYPE)
 polyform_module(models PUBLIC polyform_experiment polyform_physics)
 polyform_module(sim PUBLIC polyform_models polyform_metrics polyform_render)
+polyform_module(sweep PUBLIC polyform_sim)
 
-add_executable(polyform cli/main.cpp)
+add_executable(polyform cli/main.cpp cli/sweep_command.cpp)
 target_sources(polyform PRIVATE cli/gains_command.cpp)
-target_link_libraries(polyform PRIVATE polyform_sim polyform_warnings)
+target_link_libraries(polyform PRIVATE polyform_sim polyform_sweep polyform_warnings)
 target_compile_definitions(polyform PRIVATE POLYFORM_VERSION="${PROJECT_VERSION}" POLYFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(polyform PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

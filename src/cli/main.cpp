@@ -16,6 +16,7 @@
 #include "polyform/sim/compare.hpp"
 #include "polyform/sim/run.hpp"
 #include "polyform/sim/simulation.hpp"
+#include "sweep_command.hpp"
 
 namespace {
 
@@ -33,6 +34,8 @@ Usage:
   polyform validate CONFIG          check an experiment file; print the resolved experiment
   polyform compare DIR_A DIR_B      how far the robots' paths of two runs deviate (m), e.g.
                                     the same experiment with --model bullet and point-mass
+  polyform sweep SWEEP [options]    many runs of one experiment (seeds, axes) in parallel
+                                    worker processes, resumable, with a summary
   polyform gains --robots N --side S | --radius R [--law ring|centre] [--check-sim]
                                     a law section for which the regular N-gon is a
                                     stable equilibrium (see below)
@@ -233,10 +236,11 @@ int run(const Args& a) {
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
-    std::cout << kHelp << '\n' << polyform::cli::kGainsHelp;
+    std::cout << kHelp << '\n' << polyform::cli::kSweepHelp << '\n' << polyform::cli::kGainsHelp;
     return kExitOk;
   }
   if (!args.empty() && args[0] == "gains") return polyform::cli::gains_command({args.begin() + 1, args.end()});
+  if (!args.empty() && args[0] == "sweep") return polyform::cli::sweep_command({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "--version") {
     std::cout << "polyform " << POLYFORM_VERSION << '\n';
     return kExitOk;

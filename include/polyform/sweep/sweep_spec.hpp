@@ -1,0 +1,78 @@
+#pragma once
+// A sweep file: a base experiment, overrides, and axes whose product is the list of runs.
+// Parsed, expanded and every run validated by load_sweep() before anything runs; the format
+// and the order of the runs are described in docs/sweeps.md.
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "polyform/experiment/experiment.hpp"
+
+namespace polyform::sweep {
+
+/// The experiment field the `seeds` axis sets.
+inline constexpr const char* kSeedPointer = "/robots/placement/seed";
+
+/// One axis: an experiment field (a JSON pointer into the experiment document) and its values.
+struct Axis {
+  std::string pointer;     ///< "/law/k_c1"; for the seeds axis kSeedPointer
+  std::string column;      ///< its column in summary.csv: the pointer, or "seed"
+  std::string sweep_path;  ///< where its values are in the sweep file: "/axes/~1law~1k_c1", "/seeds"
+  bool range = false;      ///< values came from {"from", "to"} (no element paths)
+  bool seed = false;       ///< the seeds axis (always the last axis)
+  std::vector<nlohmann::json> values;
+
+  /// The sweep file's JSON path of value `i` ("/axes/~1law~1k_c1/2"; for a range "/seeds").
+  [[nodiscard]] std::string value_path(std::size_t i) const;
+};
+
+/// One run: a point of the product of the axes.
+struct Run {
+  std::size_t index = 0;            ///< position in the fixed run order, 0-based
+  std::string id;                   ///< the zero-padded index ("0007"): its folder runs/<id>/
+  std::vector<std::size_t> values;  ///< index into each axis's values, in axis order
+  std::size_t group = 0;            ///< index of its combination of the non-seed axes
+  nlohmann::json document;          ///< the experiment document it runs (base + overrides + values)
+  Experiment experiment;            ///< document, loaded and validated
+};
+
+struct Sweep {
+  std::string name;          ///< "name", default: the sweep file's stem
+  std::string file;          ///< the sweep file ("" for an in-memory document)
+  nlohmann::json base;       ///< the base experiment document, as read
+  std::string base_label;    ///< where the base came from (file name or "inline")
+  nlohmann::json overrides;  ///< pointer -> value, applied to every run
+  bool render = false;       ///< "render": runs keep their render section when true
+  std::vector<Axis> axes;    ///< non-seed axes sorted by pointer, then the seeds axis
+  std::vector<Run> runs;     ///< the product, first axis outermost, seeds innermost
+  std::size_t groups = 1;    ///< number of combinations of the non-seed axes
+  std::string hash;          ///< identity of the resolved sweep (16 hex digits)
+
+  /// The non-seed axes (all but a trailing seeds axis).
+  [[nodiscard]] std::size_t group_axes() const;
+  /// What identifies the sweep: each run's id, axis values and resolved experiment.
+  /// `hash` is computed from it; sweep.json in the output folder stores it.
+  [[nodiscard]] nlohmann::json identity() const;
+  /// "seed = 3, /law/k_c1 = 0.5" for a run.
+  [[nodiscard]] std::string describe(const Run& run) const;
+};
+
+/// Reads, expands and validates a sweep file. Throws ConfigError naming the sweep file's JSON
+/// path (for an axis value that makes a bad experiment: that value's path, and the experiment's
+/// message). A relative "base" path is relative to the sweep file's folder.
+Sweep load_sweep_file(const std::string& file);
+/// The same for a document already read; `file` labels errors and anchors a relative base.
+Sweep load_sweep(const nlohmann::json& doc, const std::string& file);
+
+/// The runs of share `task` of `of` (0 <= task < of): the indices i with i % of == task, in order.
+std::vector<std::size_t> share(std::size_t runs, std::size_t task, std::size_t of);
+
+/// An axis or override value as a summary cell: strings as they are, everything else as JSON.
+std::string value_text(const nlohmann::json& value);
+
+/// 64-bit FNV-1a of `text`, as 16 lowercase hex digits.
+std::string fnv1a_hex(const std::string& text);
+
+}  // namespace polyform::sweep

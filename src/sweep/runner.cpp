@@ -1,0 +1,170 @@
+#include "polyform/sweep/runner.hpp"
+
+#include <fcntl.h>
+#include <sched.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+
+#include "polyform/sim/run.hpp"
+#include "polyform/sim/simulation.hpp"
+
+namespace polyform::sweep {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Worker {
+  std::size_t index = 0;
+  int message_fd = -1;  // read end of a pipe the worker writes its error message into
+  Clock::time_point start;
+};
+
+std::string read_all(int fd) {
+  std::string out;
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n > 0) {
+      out.append(buf, static_cast<std::size_t>(n));
+    } else if (n < 0 && errno == EINTR) {
+      continue;
+    } else {
+      break;
+    }
+  }
+  return out;
+}
+
+// Short (below the pipe's capacity): the sweep process reads it only after the worker exits.
+void write_all(int fd, const std::string& message) {
+  const std::string text = message.substr(0, 4000);
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+// The child side: never returns.
+[[noreturn]] void worker_main(const Sweep& sweep, const SweepDir& dir, std::size_t index, pid_t parent, int fd) {
+  // Die with the sweep process, so that a killed sweep leaves no run being written behind it
+  // (a rerun would otherwise race it for the same folder).
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(1);
+  int code = 1;
+  try {
+    code = execute_run(sweep, dir, index);
+  } catch (const std::exception& e) {
+    write_all(fd, e.what());
+  } catch (...) {
+    write_all(fd, "unknown exception");
+  }
+  ::_exit(code);  // no atexit handlers or static destructors of the sweep process
+}
+
+}  // namespace
+
+int execute_run(const Sweep& sweep, const SweepDir& dir, std::size_t index) {
+  const Run& run = sweep.runs.at(index);
+  const auto start = Clock::now();
+  RunOptions options;
+  options.out_dir = dir.run_dir(run.id);
+  try {
+    (void)run_experiment(run.experiment, options);
+    return 0;
+  } catch (const RunError& e) {
+    dir.record_failure(run.id, e.what(), std::chrono::duration<double>(Clock::now() - start).count());
+    return kWorkerFailed;
+  }
+}
+
+unsigned available_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) {
+    const int n = CPU_COUNT(&set);
+    if (n > 0) return static_cast<unsigned>(n);
+  }
+  const long n = ::sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? static_cast<unsigned>(n) : 1U;
+}
+
+std::vector<Outcome> run_pool(const Sweep& sweep, const SweepDir& dir, const std::vector<std::size_t>& todo,
+                              unsigned jobs, const std::function<void(const Outcome&)>& on_done) {
+  if (jobs == 0) jobs = 1;
+  std::vector<Outcome> outcomes;
+  outcomes.reserve(todo.size());
+  std::map<pid_t, Worker> running;
+  std::size_t next = 0;
+  const pid_t self = ::getpid();
+  while (next < todo.size() || !running.empty()) {
+    while (running.size() < jobs && next < todo.size()) {
+      int fds[2];
+      if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+      std::cout.flush();
+      std::cerr.flush();
+      std::fflush(nullptr);  // the child must not write the parent's buffered output again
+      const pid_t pid = ::fork();
+      if (pid < 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+      }
+      if (pid == 0) {
+        ::close(fds[0]);
+        worker_main(sweep, dir, todo[next], self, fds[1]);
+      }
+      ::close(fds[1]);
+      running[pid] = Worker{todo[next], fds[0], Clock::now()};
+      ++next;
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    }
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;  // not one of our workers
+    const Worker w = it->second;
+    running.erase(it);
+    Outcome o;
+    o.index = w.index;
+    o.wall_time_s = std::chrono::duration<double>(Clock::now() - w.start).count();
+    const std::string message = read_all(w.message_fd);
+    ::close(w.message_fd);
+    const std::string& id = sweep.runs[w.index].id;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+      o.kind = Outcome::Kind::Ok;
+    } else if (WIFEXITED(status) && WEXITSTATUS(status) == kWorkerFailed) {
+      o.kind = Outcome::Kind::Failed;
+      o.message = dir.read(id).message;
+    } else {
+      o.kind = Outcome::Kind::Error;
+      if (WIFSIGNALED(status)) {
+        o.message =
+            "worker killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+      } else {
+        o.message = message.empty() ? "worker exited with status " + std::to_string(WEXITSTATUS(status)) : message;
+      }
+    }
+    outcomes.push_back(o);
+    if (on_done) on_done(o);
+  }
+  return outcomes;
+}
+
+}  // namespace polyform::sweep

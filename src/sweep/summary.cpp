@@ -1,0 +1,298 @@
+#include "polyform/sweep/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+namespace polyform::sweep {
+using nlohmann::json;
+
+namespace {
+
+// Per-run timings live in timings.csv, not in the deterministic summary.
+const std::set<std::string> kTimingKeys = {"wall_time_s"};
+
+std::string cell(const json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) return csv_field(v.get<std::string>());
+  return csv_field(v.dump());
+}
+
+std::optional<double> number(const json& m, const char* key) {
+  if (m.contains(key) && m[key].is_number()) return m[key].get<double>();
+  return std::nullopt;
+}
+
+json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json opt(const std::optional<long long>& v) { return v ? json(*v) : json(nullptr); }
+
+std::string fixed(const std::optional<double>& v, int decimals) {
+  if (!v) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, *v);
+  return buf;
+}
+
+// Appends the parts to `out` (rather than `"," + text` temporaries, which GCC 12's -Wrestrict
+// misreads at -O2).
+template <typename... Parts>
+void add(std::string& out, const Parts&... parts) {
+  (out.append(parts), ...);
+}
+
+std::string count(const std::optional<long long>& v) { return v ? std::to_string(*v) : "-"; }
+
+void min_into(std::optional<double>& acc, const std::optional<double>& v) {
+  if (v && (!acc || *v < *acc)) acc = v;
+}
+
+void add_into(std::optional<long long>& acc, const json& m, const char* key) {
+  if (m.contains(key) && m[key].is_number()) acc = acc.value_or(0) + m[key].get<long long>();
+}
+
+// The run that stands for group g (its first run): where the group's axis values are read.
+const Run& group_run(const Sweep& sweep, std::size_t g) {
+  const std::size_t per_group = sweep.runs.size() / sweep.groups;
+  return sweep.runs[g * per_group];
+}
+
+}  // namespace
+
+std::vector<RunRecord> read_records(const Sweep& sweep, const SweepDir& dir) {
+  std::vector<RunRecord> records;
+  records.reserve(sweep.runs.size());
+  for (const auto& run : sweep.runs) records.push_back(dir.read(run.id));
+  return records;
+}
+
+std::optional<double> percentile(std::vector<double> values, double p) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const double h = static_cast<double>(values.size() - 1) * p;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+std::vector<GroupStats> group_stats(const Sweep& sweep, const std::vector<RunRecord>& records) {
+  std::vector<GroupStats> groups(sweep.groups);
+  std::vector<std::vector<double>> times(sweep.groups);
+  std::vector<std::vector<double>> goal_errors(sweep.groups);
+  for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
+    GroupStats& g = groups[sweep.runs[i].group];
+    const RunRecord& r = records[i];
+    ++g.runs;
+    if (r.status == RunStatus::Missing) {
+      ++g.missing;
+      continue;
+    }
+    if (r.status == RunStatus::Failed) {
+      ++g.failed;
+      continue;
+    }
+    ++g.ok;
+    const json& m = r.metrics;
+    // Formed: the polygon error fell to the threshold and stayed there to the end (recorder).
+    if (const auto t = number(m, "formation_time_s")) {
+      ++g.formed;
+      times[sweep.runs[i].group].push_back(*t);
+    }
+    min_into(g.min_robot_distance, number(m, "min_robot_distance_m"));
+    min_into(g.min_obstacle_clearance, number(m, "min_obstacle_clearance_m"));
+    add_into(g.robot_contacts, m, "robot_contacts");
+    add_into(g.obstacle_contacts, m, "obstacle_contacts");
+    if (const auto e = number(m, "goal_error_m")) goal_errors[sweep.runs[i].group].push_back(*e);
+  }
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    GroupStats& g = groups[k];
+    if (g.ok + g.failed > 0) {
+      g.formed_fraction = static_cast<double>(g.formed) / static_cast<double>(g.ok + g.failed);
+    }
+    g.formation_time_median = percentile(times[k], 0.5);
+    g.formation_time_p90 = percentile(times[k], 0.9);
+    g.goal_error_median = percentile(goal_errors[k], 0.5);
+  }
+  return groups;
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos &&
+      (text.empty() || (text.front() != ' ' && text.back() != ' ')))
+    return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string summary_csv(const Sweep& sweep, const std::vector<RunRecord>& records) {
+  // Every scalar any ok run's metrics.json has, in name order: the same set of runs gives the
+  // same columns.
+  std::set<std::string> keys;
+  for (const auto& r : records) {
+    if (r.status != RunStatus::Ok) continue;
+    for (const auto& [k, v] : r.metrics.items()) {
+      if (!v.is_structured() && !kTimingKeys.contains(k)) keys.insert(k);
+    }
+  }
+  std::string out = "run_id";
+  for (const auto& a : sweep.axes) add(out, ",", csv_field(a.column));
+  out += ",status,message";
+  for (const auto& k : keys) add(out, ",", csv_field(k));
+  out += "\n";
+  for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
+    const Run& run = sweep.runs[i];
+    const RunRecord& r = records[i];
+    out += run.id;
+    for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+      add(out, ",", csv_field(value_text(sweep.axes[k].values[run.values[k]])));
+    }
+    add(out, ",", to_string(r.status), ",", csv_field(r.message));
+    for (const auto& k : keys) {
+      out += ',';
+      if (r.metrics.is_object() && r.metrics.contains(k)) out += cell(r.metrics[k]);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string timings_csv(const Sweep& sweep, const std::vector<RunRecord>& records) {
+  std::string out = "run_id,status,wall_time_s\n";
+  for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
+    const RunRecord& r = records[i];
+    out +=
+        sweep.runs[i].id + "," + to_string(r.status) + "," + (r.wall_time_s ? json(*r.wall_time_s).dump() : "") + "\n";
+  }
+  return out;
+}
+
+json summary_json(const Sweep& sweep, const std::vector<RunRecord>& records) {
+  json j;
+  j["name"] = sweep.name;
+  j["hash"] = sweep.hash;
+  j["runs"] = sweep.runs.size();
+  std::size_t ok = 0;
+  json failed = json::array();
+  json missing = json::array();
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    switch (records[i].status) {
+      case RunStatus::Ok: ++ok; break;
+      case RunStatus::Failed: failed.push_back({{"id", sweep.runs[i].id}, {"message", records[i].message}}); break;
+      case RunStatus::Missing: missing.push_back(sweep.runs[i].id); break;
+    }
+  }
+  j["ok"] = ok;
+  j["failed"] = failed;
+  j["missing"] = missing;
+  json axes = json::array();
+  for (const auto& a : sweep.axes) axes.push_back({{"column", a.column}, {"pointer", a.pointer}, {"values", a.values}});
+  j["axes"] = axes;
+  json groups = json::array();
+  const auto stats = group_stats(sweep, records);
+  for (std::size_t g = 0; g < stats.size(); ++g) {
+    const GroupStats& s = stats[g];
+    json values = json::object();
+    const Run& run = group_run(sweep, g);
+    for (std::size_t k = 0; k < sweep.group_axes(); ++k)
+      values[sweep.axes[k].column] = sweep.axes[k].values[run.values[k]];
+    groups.push_back({{"values", values},
+                      {"runs", s.runs},
+                      {"ok", s.ok},
+                      {"failed", s.failed},
+                      {"missing", s.missing},
+                      {"formed", s.formed},
+                      {"formed_fraction", opt(s.formed_fraction)},
+                      {"formation_time_median_s", opt(s.formation_time_median)},
+                      {"formation_time_p90_s", opt(s.formation_time_p90)},
+                      {"min_robot_distance_m", opt(s.min_robot_distance)},
+                      {"min_obstacle_clearance_m", opt(s.min_obstacle_clearance)},
+                      {"robot_contacts", opt(s.robot_contacts)},
+                      {"obstacle_contacts", opt(s.obstacle_contacts)},
+                      {"goal_error_median_m", opt(s.goal_error_median)}});
+  }
+  j["groups"] = groups;
+  return j;
+}
+
+std::string summary_table(const Sweep& sweep, const std::vector<RunRecord>& records) {
+  const auto stats = group_stats(sweep, records);
+  std::string out = "|";
+  std::string rule = "|";
+  for (std::size_t k = 0; k < sweep.group_axes(); ++k) {
+    add(out, " ", sweep.axes[k].column, " |");
+    rule += "---|";
+  }
+  out +=
+      " runs | failed | formed | formation time median / p90 (s) | min robot distance (m) | min obstacle clearance (m) "
+      "| contacts robot / obstacle | goal error median (m) |\n";
+  rule += "---|---|---|---|---|---|---|---|\n";
+  out += rule;
+  for (std::size_t g = 0; g < stats.size(); ++g) {
+    const GroupStats& s = stats[g];
+    const Run& run = group_run(sweep, g);
+    out += "|";
+    for (std::size_t k = 0; k < sweep.group_axes(); ++k) {
+      add(out, " ", value_text(sweep.axes[k].values[run.values[k]]), " |");
+    }
+    const std::size_t done = s.ok + s.failed;
+    add(out, " ", std::to_string(done));
+    if (s.missing > 0) add(out, " of ", std::to_string(s.runs));
+    add(out, " | ", std::to_string(s.failed));
+    add(out, " | ", fixed(s.formed_fraction, 2), " (", std::to_string(s.formed), "/", std::to_string(done), ")");
+    add(out, " | ", fixed(s.formation_time_median, 1), " / ", fixed(s.formation_time_p90, 1));
+    add(out, " | ", fixed(s.min_robot_distance, 2));
+    add(out, " | ", fixed(s.min_obstacle_clearance, 2));
+    add(out, " | ", count(s.robot_contacts), " / ", count(s.obstacle_contacts));
+    add(out, " | ", fixed(s.goal_error_median, 3), " |\n");
+  }
+  return out;
+}
+
+std::string summary_md(const Sweep& sweep, const std::vector<RunRecord>& records) {
+  std::size_t ok = 0;
+  std::size_t failed = 0;
+  std::size_t missing = 0;
+  for (const auto& r : records) {
+    ok += r.status == RunStatus::Ok ? 1 : 0;
+    failed += r.status == RunStatus::Failed ? 1 : 0;
+    missing += r.status == RunStatus::Missing ? 1 : 0;
+  }
+  std::string out = "# Sweep " + sweep.name + "\n\n";
+  out += std::to_string(sweep.runs.size()) + " runs: " + std::to_string(ok) + " ok, " + std::to_string(failed) +
+         " failed, " + std::to_string(missing) + " missing. Sweep hash " + sweep.hash + ".\n\n";
+  out +=
+      "Formed: the polygon error fell to the formation threshold and stayed there to the end (`formation_time_s` "
+      "not null); the fraction counts failed runs as not formed. Distances and clearances are the smallest over the "
+      "group's runs; contacts are totals; `-`: no value (e.g. no obstacles, or a model that counts no contacts).\n\n";
+  out += summary_table(sweep, records);
+  if (failed > 0) {
+    out += "\nFailed runs:\n\n";
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      if (records[i].status == RunStatus::Failed) {
+        const std::string values = sweep.axes.empty() ? "" : " (" + sweep.describe(sweep.runs[i]) + ")";
+        out += "- " + sweep.runs[i].id + values + ": " + records[i].message + "\n";
+      }
+    }
+  }
+  if (missing > 0) {
+    out += "\nMissing runs:";
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      if (records[i].status == RunStatus::Missing) out += " " + sweep.runs[i].id;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+void write_summary(const Sweep& sweep, const SweepDir& dir, const std::vector<RunRecord>& records) {
+  write_file_atomic(dir.root() / "summary.csv", summary_csv(sweep, records));
+  write_file_atomic(dir.root() / "timings.csv", timings_csv(sweep, records));
+  write_file_atomic(dir.root() / "summary.json", summary_json(sweep, records).dump(2) + "\n");
+  write_file_atomic(dir.root() / "summary.md", summary_md(sweep, records));
+}
+
+}  // namespace polyform::sweep

@@ -1,0 +1,483 @@
+#include "polyform/sweep/sweep_spec.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "polyform/experiment/config_error.hpp"
+#include "polyform/experiment/json_reader.hpp"
+#include "polyform/experiment/load.hpp"
+#include "polyform/physics/robot_model.hpp"
+#include "polyform/render/video_encoder.hpp"
+
+namespace polyform::sweep {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr std::size_t kMaxRuns = 1'000'000;
+constexpr const char* kRenderPointer = "/render/enabled";
+
+// A value put into every run's document (an override, the render flag) or into some runs (an
+// axis value); `sweep_path` is where the sweep file says so.
+struct Setter {
+  std::string pointer;
+  const json* value = nullptr;
+  std::string sweep_path;
+};
+
+std::string escape_token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// Splits a JSON pointer into unescaped tokens; nullopt when it is not a pointer to a field.
+std::optional<std::vector<std::string>> pointer_tokens(const std::string& pointer) {
+  if (pointer.empty() || pointer[0] != '/') return std::nullopt;
+  std::vector<std::string> tokens;
+  std::string token;
+  for (std::size_t i = 1; i <= pointer.size(); ++i) {
+    if (i == pointer.size() || pointer[i] == '/') {
+      if (token.empty()) return std::nullopt;
+      tokens.push_back(token);
+      token.clear();
+    } else if (pointer[i] == '~') {
+      if (i + 1 >= pointer.size() || (pointer[i + 1] != '0' && pointer[i + 1] != '1')) return std::nullopt;
+      token += pointer[i + 1] == '0' ? '~' : '/';
+      ++i;
+    } else {
+      token += pointer[i];
+    }
+  }
+  return tokens;
+}
+
+// `a` is `b` or one of its ancestors ("/law" covers "/law/k_c1", not "/lawn").
+bool covers(const std::string& a, const std::string& b) {
+  if (a.empty()) return true;
+  return b == a || (b.size() > a.size() && b.compare(0, a.size(), a) == 0 && b[a.size()] == '/');
+}
+
+struct ApplyError {
+  std::string message;
+};
+
+// Sets doc[pointer] = value, creating missing objects on the way; array elements must exist.
+void apply(json& doc, const std::string& pointer, const json& value) {
+  const auto tokens = pointer_tokens(pointer);
+  if (!tokens) throw ApplyError{"\"" + pointer + "\" is not a JSON pointer to a field (such as \"/law/k_c1\")"};
+  json* node = &doc;
+  std::string at;
+  for (std::size_t k = 0; k < tokens->size(); ++k) {
+    const std::string& t = (*tokens)[k];
+    const bool index = !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+    if (node->is_null() && index) {
+      throw ApplyError{"\"" + pointer + "\": " + (at.empty() ? "the experiment" : at) +
+                       " is not there: an array element can only be set where the base has it"};
+    }
+    if (node->is_null()) *node = json::object();
+    if (node->is_object()) {
+      node = &(*node)[t];
+    } else if (node->is_array()) {
+      const bool digits = index && (t.size() == 1 || t[0] != '0') && t.size() < 10;
+      if (!digits || std::stoul(t) >= node->size()) {
+        throw ApplyError{"\"" + pointer + "\": " + (at.empty() ? "the experiment" : at) + " has no element " + t +
+                         " (it holds " + std::to_string(node->size()) + ")"};
+      }
+      node = &(*node)[std::stoul(t)];
+    } else {
+      throw ApplyError{"\"" + pointer + "\": " + (at.empty() ? "the experiment" : at) + " is " + json_type_name(*node) +
+                       ", not an object or array"};
+    }
+    at += "/" + escape_token(t);
+  }
+  *node = value;
+}
+
+std::string default_name(const std::string& file) {
+  if (file.empty()) return "sweep";
+  const std::string stem = fs::path(file).stem().string();
+  return stem.empty() ? "sweep" : stem;
+}
+
+std::size_t digits(std::size_t n) {
+  std::size_t d = 1;
+  while (n >= 10) {
+    n /= 10;
+    ++d;
+  }
+  return d;
+}
+
+// The setter a bad experiment's error (at `error_path` of the experiment) is blamed on: one that
+// set the erroneous field or an ancestor of it; else one that set something inside it.
+const Setter* blame(const std::vector<Setter>& setters, const std::string& error_path) {
+  for (const auto& s : setters) {
+    if (covers(s.pointer, error_path)) return &s;
+  }
+  if (error_path.empty()) return nullptr;
+  for (const auto& s : setters) {
+    if (covers(error_path, s.pointer)) return &s;
+  }
+  return nullptr;
+}
+
+class Loader {
+ public:
+  Loader(const json& doc, std::string file) : doc_(doc), file_(std::move(file)) {}
+
+  Sweep load() {
+    JsonObject o(doc_, "", file_);
+    sweep_.file = file_;
+    sweep_.name = o.string("name", default_name(file_));
+    if (sweep_.name.empty() || sweep_.name.find_first_of("/\\") != std::string::npos || sweep_.name == "." ||
+        sweep_.name == "..") {
+      throw o.error("name", "expected a non-empty name without '/' (it names the default output folder)");
+    }
+    read_base(o);
+    read_overrides(o);
+    sweep_.render = o.boolean("render", false);
+    read_axes(o);
+    read_seeds(o);
+    o.finish();
+    check_conflicts();
+    expand();
+    validate_runs();
+    sweep_.hash = fnv1a_hex(sweep_.identity().dump());
+    return std::move(sweep_);
+  }
+
+ private:
+  ConfigError error(const std::string& path, const std::string& message) const {
+    return ConfigError(path, message, file_);
+  }
+
+  void read_base(JsonObject& o) {
+    const json* base = o.raw("base");
+    if (base == nullptr) {
+      throw error("/base", "missing: the base experiment, a file name (relative to the sweep file) or an object");
+    }
+    if (base->is_string()) {
+      fs::path path = base->get<std::string>();
+      if (path.is_relative() && !file_.empty()) path = fs::path(file_).parent_path() / path;
+      sweep_.base_label = path.lexically_normal().string();
+      try {
+        sweep_.base = read_json_file(sweep_.base_label);
+      } catch (const ConfigError& e) {
+        throw error("/base", e.what());
+      }
+    } else if (base->is_object()) {
+      sweep_.base = *base;
+      sweep_.base_label = "the inline base";
+    } else {
+      throw error("/base", "expected an experiment file name or an experiment object, got " + json_type_name(*base));
+    }
+  }
+
+  void read_overrides(JsonObject& o) {
+    const json* ov = o.raw("overrides");
+    sweep_.overrides = json::object();
+    if (ov == nullptr) return;
+    if (!ov->is_object())
+      throw error("/overrides", "expected an object of JSON pointer: value, got " + json_type_name(*ov));
+    sweep_.overrides = *ov;
+    for (const auto& [pointer, value] : ov->items()) {
+      const std::string path = "/overrides/" + escape_token(pointer);
+      check_pointer(pointer, path);
+      setters_.push_back({pointer, &value, path});
+    }
+  }
+
+  void read_axes(JsonObject& o) {
+    const json* axes = o.raw("axes");
+    if (axes == nullptr) return;
+    if (!axes->is_object()) {
+      throw error("/axes", "expected an object of JSON pointer: [values], got " + json_type_name(*axes));
+    }
+    for (const auto& [pointer, values] : axes->items()) {  // nlohmann::json objects iterate sorted
+      Axis a;
+      a.pointer = pointer;
+      a.column = pointer;
+      a.sweep_path = "/axes/" + escape_token(pointer);
+      check_pointer(pointer, a.sweep_path);
+      if (pointer == kSeedPointer) throw error(a.sweep_path, "use the sweep's \"seeds\" key for seeds");
+      if (!values.is_array() || values.empty()) {
+        throw error(a.sweep_path, "expected a non-empty list of values, got " +
+                                      (values.is_array() ? std::string("an empty list") : json_type_name(values)));
+      }
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+          if (values[j] == values[i]) {
+            throw error(a.value_path(i),
+                        "the value " + values[i].dump() + " appears twice (also at index " + std::to_string(j) + ")");
+          }
+        }
+        a.values.push_back(values[i]);
+      }
+      sweep_.axes.push_back(std::move(a));
+    }
+  }
+
+  void read_seeds(JsonObject& o) {
+    const json* seeds = o.raw("seeds");
+    if (seeds == nullptr) return;
+    Axis a;
+    a.pointer = kSeedPointer;
+    a.column = "seed";
+    a.sweep_path = "/seeds";
+    a.seed = true;
+    constexpr long long kMaxSeed = std::numeric_limits<int>::max();
+    if (seeds->is_array()) {
+      if (seeds->empty()) throw error("/seeds", "expected a non-empty list of seeds or {\"from\": A, \"to\": B}");
+      std::set<long long> seen;
+      for (std::size_t i = 0; i < seeds->size(); ++i) {
+        const json& s = (*seeds)[i];
+        if (!s.is_number_integer() && !s.is_number_unsigned()) {
+          throw error(a.value_path(i), "expected an integer seed, got " + json_type_name(s));
+        }
+        const long long v = s.get<long long>();
+        if (v < 0 || v > kMaxSeed) {
+          throw error(a.value_path(i), "expected a seed in [0, " + std::to_string(kMaxSeed) + "], got " + s.dump());
+        }
+        if (!seen.insert(v).second) throw error(a.value_path(i), "the seed " + s.dump() + " appears twice");
+        a.values.emplace_back(v);
+      }
+    } else if (seeds->is_object()) {
+      JsonObject r(*seeds, "/seeds", file_);
+      for (const char* key : {"from", "to"}) {
+        if (!r.has(key)) throw r.error(key, "missing: a seed range is {\"from\": A, \"to\": B}, both included");
+      }
+      const int from = r.integer("from", 0, 0, std::numeric_limits<int>::max());
+      const int to = r.integer("to", 0, 0, std::numeric_limits<int>::max());
+      r.finish();
+      if (to < from)
+        throw r.error("to", "expected to >= from (" + std::to_string(from) + "), got " + std::to_string(to));
+      if (static_cast<std::size_t>(to - from) >= kMaxRuns) {
+        throw r.error("to", "more than " + std::to_string(kMaxRuns) + " seeds");
+      }
+      a.range = true;
+      for (long long v = from; v <= to; ++v) a.values.emplace_back(v);
+    } else {
+      throw error("/seeds", "expected a list of seeds or {\"from\": A, \"to\": B}, got " + json_type_name(*seeds));
+    }
+    sweep_.axes.push_back(std::move(a));
+  }
+
+  void check_pointer(const std::string& pointer, const std::string& path) const {
+    if (!pointer_tokens(pointer)) {
+      throw error(path, "\"" + pointer + "\" is not a JSON pointer to an experiment field (such as \"/law/k_c1\")");
+    }
+  }
+
+  // No two setters may touch the same field or one inside the other: the result would depend
+  // on the order they are applied in.
+  void check_conflicts() {
+    static const json kFalse = false;
+    if (!sweep_.render) setters_.push_back({kRenderPointer, &kFalse, "/render"});
+    std::vector<std::pair<std::string, std::string>> all;  // pointer, sweep path
+    for (const auto& s : setters_) all.emplace_back(s.pointer, s.sweep_path);
+    for (const auto& a : sweep_.axes) all.emplace_back(a.pointer, a.sweep_path);
+    for (std::size_t j = 0; j < all.size(); ++j) {
+      for (std::size_t i = 0; i < j; ++i) {
+        if (!covers(all[i].first, all[j].first) && !covers(all[j].first, all[i].first)) continue;
+        if (all[i].second == "/render" || all[j].second == "/render") {
+          const auto& other = all[i].second == "/render" ? all[j] : all[i];
+          throw error(other.second, "\"" + other.first +
+                                        "\" overlaps the sweep's \"render\" key (true keeps each run's render "
+                                        "section, false, the default, turns rendering off)");
+        }
+        throw error(all[j].second,
+                    "\"" + all[j].first + "\" overlaps \"" + all[i].first + "\" (" + all[i].second + ")");
+      }
+    }
+  }
+
+  void expand() {
+    std::size_t total = 1;
+    for (const auto& a : sweep_.axes) {
+      if (a.values.size() > kMaxRuns / total) {
+        throw error(a.sweep_path, "the sweep has more than " + std::to_string(kMaxRuns) + " runs");
+      }
+      total *= a.values.size();
+    }
+    const std::size_t seeds = !sweep_.axes.empty() && sweep_.axes.back().seed ? sweep_.axes.back().values.size() : 1;
+    sweep_.groups = total / seeds;
+    const std::size_t width = std::max<std::size_t>(4, digits(total - 1));
+    json base_doc = sweep_.base;
+    for (const auto& s : setters_) apply_or_throw(base_doc, s);
+    check_base(base_doc);
+    sweep_.runs.reserve(total);
+    for (std::size_t index = 0; index < total; ++index) {
+      Run run;
+      run.index = index;
+      const std::string n = std::to_string(index);
+      run.id = std::string(width - n.size(), '0') + n;
+      run.group = index / seeds;
+      run.values.resize(sweep_.axes.size());
+      std::size_t rest = index;
+      for (std::size_t k = sweep_.axes.size(); k-- > 0;) {
+        run.values[k] = rest % sweep_.axes[k].values.size();
+        rest /= sweep_.axes[k].values.size();
+      }
+      run.document = base_doc;
+      for (std::size_t k = 0; k < sweep_.axes.size(); ++k) {
+        const Axis& a = sweep_.axes[k];
+        apply_or_throw(run.document, {a.pointer, &a.values[run.values[k]], a.value_path(run.values[k])});
+      }
+      sweep_.runs.push_back(std::move(run));
+    }
+  }
+
+  void apply_or_throw(json& doc, const Setter& s) const {
+    try {
+      apply(doc, s.pointer, *s.value);
+    } catch (const ApplyError& e) {
+      throw error(s.sweep_path, e.message + " in " + sweep_.base_label);
+    }
+  }
+
+  // The base with the overrides alone: an error that no axis can be responsible for is the
+  // base's or an override's, and is reported as such rather than on some run.
+  void check_base(const json& base_doc) const {
+    try {
+      (void)load_experiment(base_doc);
+    } catch (const ConfigError& e) {
+      for (const auto& a : sweep_.axes) {
+        if (covers(a.pointer, e.path()) || covers(e.path(), a.pointer)) return;  // an axis may fix it
+      }
+      if (const Setter* s = blame(setters_, e.path()); s != nullptr && s->sweep_path != "/render") {
+        throw error(s->sweep_path, s->pointer + " = " + s->value->dump() + " makes a bad experiment: " + e.what());
+      }
+      throw error("/base", sweep_.base_label + ": " + e.what());
+    }
+  }
+
+  // Every run's document must load, and for physical robots its robot model must load and fit.
+  void validate_runs() {
+    std::map<std::string, double> footprints;  // robot model name -> footprint radius
+    bool ffmpeg_checked = false;
+    for (auto& run : sweep_.runs) {
+      std::string path;
+      try {
+        path.clear();
+        run.experiment = load_experiment(run.document);
+        const Experiment& e = run.experiment;
+        if (e.sim.model == ModelKind::Bullet) {
+          path = "/robots/model";
+          auto it = footprints.find(e.robots.model);
+          if (it == footprints.end()) {
+            it =
+                footprints.emplace(e.robots.model, footprint_radius(load_robot_model(robot_model_path(e.robots.model))))
+                    .first;
+          }
+          path.clear();
+          check_footprint(e, it->second);
+        }
+        if (e.render.enabled && e.render.video && !ffmpeg_checked) {
+          path = "/render/video";
+          try {
+            render::check_ffmpeg();
+          } catch (const std::exception& ex) {
+            throw ConfigError("/render/video", ex.what());
+          }
+          ffmpeg_checked = true;
+        }
+      } catch (const ConfigError& e) {
+        throw run_error(run, path.empty() ? e.path() : path, e.what());
+      }
+    }
+  }
+
+  ConfigError run_error(const Run& run, const std::string& error_path, const std::string& message) const {
+    std::vector<Setter> setters;
+    for (std::size_t k = 0; k < sweep_.axes.size(); ++k) {
+      const Axis& a = sweep_.axes[k];
+      setters.push_back({a.pointer, &a.values[run.values[k]], a.value_path(run.values[k])});
+    }
+    const std::string what = "run " + run.id + (sweep_.axes.empty() ? "" : " (" + sweep_.describe(run) + ")");
+    if (const Setter* s = blame(setters, error_path)) {
+      return error(s->sweep_path,
+                   s->pointer + " = " + s->value->dump() + " makes a bad experiment, " + what + ": " + message);
+    }
+    if (const Setter* s = blame(setters_, error_path); s != nullptr && s->sweep_path != "/render") {
+      return error(s->sweep_path,
+                   s->pointer + " = " + s->value->dump() + " makes a bad experiment, " + what + ": " + message);
+    }
+    if (setters.empty()) return error("/base", sweep_.base_label + ": " + message);
+    return error(setters.front().sweep_path, what + " is a bad experiment: " + message);
+  }
+
+  const json& doc_;
+  std::string file_;
+  Sweep sweep_;
+  std::vector<Setter> setters_;  // overrides and the render flag
+};
+
+}  // namespace
+
+std::string Axis::value_path(std::size_t i) const { return range ? sweep_path : sweep_path + "/" + std::to_string(i); }
+
+std::size_t Sweep::group_axes() const { return !axes.empty() && axes.back().seed ? axes.size() - 1 : axes.size(); }
+
+nlohmann::json Sweep::identity() const {
+  json runs_json = json::array();
+  for (const auto& run : runs) {
+    json values = json::array();
+    for (std::size_t k = 0; k < axes.size(); ++k) values.push_back(axes[k].values[run.values[k]]);
+    runs_json.push_back({{"id", run.id}, {"values", values}, {"experiment", to_json(run.experiment)}});
+  }
+  json columns = json::array();
+  for (const auto& a : axes) columns.push_back({{"column", a.column}, {"pointer", a.pointer}});
+  return {{"axes", columns}, {"runs", runs_json}};
+}
+
+std::string Sweep::describe(const Run& run) const {
+  std::string out;
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    if (k > 0) out += ", ";
+    out += axes[k].column + " = " + axes[k].values[run.values[k]].dump();
+  }
+  return out;
+}
+
+Sweep load_sweep(const nlohmann::json& doc, const std::string& file) { return Loader(doc, file).load(); }
+
+Sweep load_sweep_file(const std::string& file) { return load_sweep(read_json_file(file), file); }
+
+std::vector<std::size_t> share(std::size_t runs, std::size_t task, std::size_t of) {
+  std::vector<std::size_t> out;
+  if (of == 0 || task >= of) return out;
+  for (std::size_t i = task; i < runs; i += of) out.push_back(i);
+  return out;
+}
+
+std::string value_text(const nlohmann::json& value) {
+  return value.is_string() ? value.get<std::string>() : value.dump();
+}
+
+std::string fnv1a_hex(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace polyform::sweep
