@@ -96,13 +96,15 @@ void print_ids(std::ostream& out, const Sweep& sweep, const std::vector<RunRecor
   std::size_t shown = 0;
   for (std::size_t i = 0; i < records.size(); ++i) {
     if (records[i].status != status) continue;
-    if (status == RunStatus::Failed) {
-      out << "  " << sweep.runs[i].id << " (" << sweep.describe(sweep.runs[i]) << "): " << records[i].message << "\n";
-    } else if (shown < 40) {
+    if (status == RunStatus::Failed && shown < 20) {
+      const std::string values = sweep.axes.empty() ? "" : " (" + sweep.describe(sweep.runs[i]) + ")";
+      out << "  " << sweep.runs[i].id << values << ": " << records[i].message << "\n";
+    } else if (status == RunStatus::Missing && shown < 40) {
       out << (shown == 0 ? "  " : " ") << sweep.runs[i].id;
     }
     ++shown;
   }
+  if (status == RunStatus::Failed && shown > 20) out << "  ... and " << shown - 20 << " more (summary.md)\n";
   if (status == RunStatus::Missing && shown > 0) out << (shown > 40 ? " ..." : "") << "\n";
 }
 
