@@ -5,8 +5,10 @@
 #include <iostream>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "polyform/experiment/config_error.hpp"
+#include "polyform/sweep/slurm.hpp"
 #include "polyform/sweep/summary.hpp"
 #include "polyform/sweep/sweep.hpp"
 
@@ -22,6 +24,12 @@ const char* const kSweepHelp = R"(Options for sweep (docs/sweeps.md):
   --collect         run nothing: build the summary from the runs complete in DIR
                     and list the missing ones
   --quiet           no progress and no table on the terminal
+  --slurm           run nothing here: write DIR/sweep.sbatch, a Slurm job array whose
+                    task I runs --task I --of M, and submit it with sbatch (prints the
+                    job id, saved in DIR/slurm/job_id); then --collect when it is done
+  --chunk K         with --slurm: runs per array task, M = ceil(runs / K) (default 1)
+  --partition P     with --slurm: #SBATCH --partition=P
+  --no-submit       with --slurm: only write DIR/sweep.sbatch
   Rerunning the same command resumes: complete runs are kept, the others redone.
   Sweep exit codes: 0 every run ok or a recorded failure; 1 some run could not finish
   (rerun to redo it); 2 bad input or DIR holds another sweep; 3 --collect: runs missing.
@@ -42,6 +50,10 @@ struct SweepArgs {
   std::optional<long long> of;
   bool collect = false;
   bool quiet = false;
+  bool slurm = false;
+  std::optional<long long> chunk;
+  std::optional<std::string> partition;
+  bool no_submit = false;
 };
 
 long long parse_count(const std::string& flag, const std::string& text, long long lo) {
@@ -74,6 +86,14 @@ SweepArgs parse(const std::vector<std::string>& argv) {
       a.collect = true;
     } else if (s == "--quiet") {
       a.quiet = true;
+    } else if (s == "--slurm") {
+      a.slurm = true;
+    } else if (s == "--chunk") {
+      a.chunk = parse_count(s, value(), 1);
+    } else if (s == "--partition") {
+      a.partition = value();
+    } else if (s == "--no-submit") {
+      a.no_submit = true;
     } else if (!s.empty() && s[0] == '-') {
       throw UsageError("unknown option " + s + " for sweep; see polyform --help");
     } else if (a.file.empty()) {
@@ -89,6 +109,18 @@ SweepArgs parse(const std::vector<std::string>& argv) {
                      std::to_string(*a.of));
   }
   if (a.collect && a.task) throw UsageError("--collect builds the whole summary: it takes no --task");
+  for (const auto& [given, flag] :
+       {std::pair{a.chunk.has_value(), "--chunk"}, std::pair{a.partition.has_value(), "--partition"},
+        std::pair{a.no_submit, "--no-submit"}}) {
+    if (given && !a.slurm) throw UsageError(std::string(flag) + " goes with --slurm");
+  }
+  for (const auto& [given, flag] : {std::pair{a.collect, "--collect"}, std::pair{a.task.has_value(), "--task"},
+                                    std::pair{a.jobs.has_value(), "--jobs"}}) {
+    if (given && a.slurm) {
+      throw UsageError(std::string("--slurm runs nothing here: it takes no ") + flag +
+                       " (each array task runs its share with --jobs 1; --collect after the job)");
+    }
+  }
   return a;
 }
 
@@ -129,9 +161,56 @@ void report(const Sweep& sweep, const fs::path& out, const SweepResult& r, const
   }
 }
 
+// --slurm: claim DIR (so that the array's tasks find this sweep's sweep.json), write
+// DIR/sweep.sbatch and submit it.
+int submit_to_slurm(const Sweep& sweep, const fs::path& out, const SweepArgs& a) {
+  const SweepDir dir(fs::absolute(out));
+  dir.check(sweep);
+  std::size_t complete = 0;
+  if (fs::exists(dir.root())) {
+    for (const auto& run : sweep.runs) complete += dir.read(run.id).status != RunStatus::Missing ? 1U : 0U;
+  }
+  SlurmOptions o;
+  o.polyform_binary = this_executable();
+  o.sweep_file = fs::absolute(a.file);
+  o.out_dir = dir.root();
+  o.runs = sweep.runs.size();
+  if (a.chunk) o.chunk = static_cast<std::size_t>(*a.chunk);
+  o.partition = a.partition;
+  const std::string collect = "polyform sweep " + a.file + " --out " + out.string() + " --collect";
+  if (complete == sweep.runs.size() && !a.no_submit) {
+    if (!a.quiet) {
+      std::cout << "all " << complete << " runs are complete in " << out.string() << ": nothing to submit; " << collect
+                << " builds the summary\n";
+    }
+    return kExitOk;
+  }
+  (void)sbatch_script(o);  // bad --chunk or paths, or no sbatch: exit 2 before DIR is touched
+  if (!a.no_submit) require_sbatch(dir.root() / "sweep.sbatch");
+  dir.claim(sweep);
+  const SlurmSubmission s = write_and_submit_sbatch(o, !a.no_submit);
+  if (a.quiet) {
+    if (s.job_id) std::cout << *s.job_id << "\n";
+    return kExitOk;
+  }
+  std::cout << "sweep " << sweep.name << ": " << sweep.runs.size() << " runs in " << s.tasks << " Slurm array task"
+            << (s.tasks == 1 ? "" : "s") << " of up to " << s.chunk << (s.chunk == 1 ? " run" : " runs");
+  if (complete > 0) std::cout << " (" << complete << " already complete: skipped by the tasks)";
+  std::cout << "\nwrote " << s.script.string() << "\n";
+  if (s.job_id) {
+    std::cout << "submitted job " << *s.job_id << " (saved in " << (dir.root() / "slurm" / "job_id").string()
+              << "); task logs in " << (dir.root() / "slurm").string() << "/\n";
+  } else {
+    std::cout << "not submitted (--no-submit): sbatch " << s.script.string() << "\n";
+  }
+  std::cout << "when it has finished: " << collect << "\n";
+  return kExitOk;
+}
+
 int execute(const SweepArgs& a) {
   const Sweep sweep = load_sweep_file(a.file);
   const fs::path out = a.out ? fs::path(*a.out) : default_out_dir(sweep);
+  if (a.slurm) return submit_to_slurm(sweep, out, a);
   SweepResult r;
   if (a.collect) {
     r = collect_sweep(sweep, out);
@@ -163,6 +242,9 @@ int sweep_command(const std::vector<std::string>& args) {
   } catch (const UsageError& e) {
     std::cerr << "polyform: " << e.what() << '\n';
     return kExitBadInput;
+  } catch (const SlurmError& e) {
+    std::cerr << "polyform: " << (e.exit_code() == kExitBadInput ? "bad input: " : "error: ") << e.what() << '\n';
+    return e.exit_code();
   } catch (const ConfigError& e) {
     std::cerr << "polyform: bad input: " << e.what() << '\n';
     return kExitBadInput;

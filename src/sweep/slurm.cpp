@@ -231,6 +231,14 @@ fs::path this_executable() {
   return exe;
 }
 
+void require_sbatch(const fs::path& script) {
+  if (!find_on_path("sbatch")) {
+    throw SlurmError("sbatch not found on PATH: this is not a Slurm submit host. Use --no-submit to only write " +
+                         script.string() + ", then run `sbatch` on it where Slurm is",
+                     kExitBadInput);
+  }
+}
+
 SlurmSubmission write_and_submit_sbatch(const SlurmOptions& options, bool submit) {
   SlurmSubmission result;
   const std::string text = sbatch_script(options);  // validates everything before touching DIR
@@ -238,12 +246,8 @@ SlurmSubmission write_and_submit_sbatch(const SlurmOptions& options, bool submit
   result.tasks = slurm_task_count(options);
   std::optional<fs::path> sbatch;
   if (submit) {
+    require_sbatch(options.out_dir / "sweep.sbatch");
     sbatch = find_on_path("sbatch");
-    if (!sbatch) {
-      throw SlurmError("sbatch not found on PATH: this is not a Slurm submit host. Use --no-submit to only write " +
-                           (options.out_dir / "sweep.sbatch").string() + ", then run `sbatch` on it where Slurm is",
-                       kExitBadInput);
-    }
   }
 
   std::error_code ec;

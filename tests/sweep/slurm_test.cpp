@@ -108,10 +108,10 @@ TEST(SlurmScript, IsAJobArrayWhoseTasksRunTheirShare) {
   ASSERT_FALSE(l.empty());
   EXPECT_EQ(l.front(), "#!/bin/bash");
   const std::set<std::string> set(l.begin(), l.end());
-  for (const char* expected : {"#SBATCH --array=0-3", "#SBATCH --job-name=polyform-hexagon_seeds", "#SBATCH --ntasks=1",
-                               "#SBATCH --cpus-per-task=1", "#SBATCH --chdir=/scratch/me/hex",
-                               "#SBATCH --output=/scratch/me/hex/slurm/%A_%a.out",
-                               "#SBATCH --error=/scratch/me/hex/slurm/%A_%a.err"}) {
+  for (const char* expected :
+       {"#SBATCH --array=0-3", "#SBATCH --job-name=polyform-hexagon_seeds", "#SBATCH --ntasks=1",
+        "#SBATCH --cpus-per-task=1", "#SBATCH --chdir=/scratch/me/hex",
+        "#SBATCH --output=/scratch/me/hex/slurm/%A_%a.out", "#SBATCH --error=/scratch/me/hex/slurm/%A_%a.err"}) {
     EXPECT_EQ(set.count(expected), 1U) << expected << "\n" << text;
   }
   EXPECT_EQ(l.back(),
@@ -275,11 +275,73 @@ TEST(SlurmSubmit, ARefusalOfSbatchIsAFailureWithItsMessage) {
   fs::remove_all(dir);
 }
 
+// ---- the command ---------------------------------------------------------------------------------
+
+fs::path write_small_sweep(const fs::path& dir, int seeds) {
+  write_file(dir / "sweep.json", R"({
+  "name": "slurm_cli",
+  "base": ")" + std::string(POLYFORM_SOURCE_DIR) +
+                                     R"(/configs/hexagon.json",
+  "overrides": {"/sim/model": "point-mass", "/sim/duration": 20},
+  "seeds": {"from": 1, "to": )" + std::to_string(seeds) +
+                                     R"(}
+})");
+  return dir / "sweep.json";
+}
+
+TEST(SlurmCommand, NoSubmitClaimsDirAndWritesTheScriptOnly) {
+  const fs::path dir = temp_dir("slurm-cli-nosubmit");
+  const fs::path sweep = write_small_sweep(dir, 7);
+  const Result r = shell(polyform("sweep '" + sweep.string() + "' --out '" + (dir / "out").string() +
+                                  "' --slurm --no-submit --chunk 3 --partition short"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("7 runs in 3 Slurm array tasks of up to 3 runs"), std::string::npos) << r.output;
+  const std::string script = read_file(dir / "out" / "sweep.sbatch");
+  EXPECT_NE(script.find("#SBATCH --array=0-2\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --partition=short\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("exec '" + fs::canonical(POLYFORM_BINARY).string() + "' sweep '" + sweep.string() + "'"),
+            std::string::npos)
+      << script;
+  EXPECT_TRUE(fs::exists(dir / "out" / "sweep.json")) << "the tasks find the sweep's identity";
+  EXPECT_FALSE(fs::exists(dir / "out" / "slurm" / "job_id"));
+  EXPECT_TRUE(fs::is_empty(dir / "out" / "runs")) << "--slurm runs nothing itself";
+  fs::remove_all(dir);
+}
+
+TEST(SlurmCommand, WithoutSbatchItIsBadInputAndWritesNothing) {
+  const fs::path dir = temp_dir("slurm-cli-nosbatch");
+  const fs::path sweep = write_small_sweep(dir, 3);
+  fs::create_directories(dir / "bin");
+  fs::create_symlink("/bin/sh", dir / "bin" / "sh");
+  // PATH holds only a shell: no sbatch.
+  const Result r = shell("PATH='" + (dir / "bin").string() + "' " +
+                         polyform("sweep '" + sweep.string() + "' --out '" + (dir / "out").string() + "' --slurm"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("sbatch not found"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--no-submit"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST(SlurmCommand, SlurmFlagsAreCheckedBeforeAnythingIsWritten) {
+  const fs::path dir = temp_dir("slurm-cli-flags");
+  const fs::path sweep = write_small_sweep(dir, 3);
+  const std::string base = polyform("sweep '" + sweep.string() + "' --out '" + (dir / "out").string() + "' ");
+  for (const char* args : {"--chunk 2", "--partition short", "--no-submit", "--slurm --jobs 2", "--slurm --collect",
+                           "--slurm --task 0 --of 2", "--slurm --no-submit --chunk 0", "--slurm --chunk"}) {
+    const Result r = shell(base + args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out")) << args;
+  }
+  fs::remove_all(dir);
+}
+
 // ---- the round trip through a real Slurm -------------------------------------------------------
 
 // Why a real Slurm cannot be used here, or "" when it can.
 std::string slurm_unavailable() {
-  if (shell("command -v sbatch").code != 0) return "sbatch is not on PATH (scripts/slurm-local.sh starts a local Slurm)";
+  if (shell("command -v sbatch").code != 0)
+    return "sbatch is not on PATH (scripts/slurm-local.sh starts a local Slurm)";
   if (shell("command -v squeue").code != 0) return "squeue is not on PATH";
   const Result nodes = shell("timeout 20 sinfo -h -N -o '%T'");
   for (const std::string& state : lines(nodes.output)) {
@@ -297,15 +359,16 @@ TEST(SlurmRoundTrip, AJobArrayGivesTheSameSummaryAsALocalSweep) {
   fs::create_directories(dir);
   write_file(dir / "sweep.json", R"({
   "name": "slurm_roundtrip",
-  "base": ")" + std::string(POLYFORM_SOURCE_DIR) + R"(/configs/hexagon.json",
+  "base": ")" + std::string(POLYFORM_SOURCE_DIR) +
+                                     R"(/configs/hexagon.json",
   "overrides": {"/sim/model": "point-mass", "/sim/duration": 20},
   "seeds": {"from": 1, "to": 20}
 })");
   const fs::path on_slurm = dir / "on-slurm";
   const fs::path local = dir / "local";
 
-  const Result submit = shell(polyform("sweep '" + (dir / "sweep.json").string() + "' --out '" + on_slurm.string() +
-                                       "' --slurm --chunk 5"));
+  const Result submit = shell(
+      polyform("sweep '" + (dir / "sweep.json").string() + "' --out '" + on_slurm.string() + "' --slurm --chunk 5"));
   ASSERT_EQ(submit.code, 0) << submit.output;
   const std::string job = [&] {
     std::string id = read_file(on_slurm / "slurm" / "job_id");
@@ -337,8 +400,7 @@ TEST(SlurmRoundTrip, AJobArrayGivesTheSameSummaryAsALocalSweep) {
   }
   ASSERT_EQ(states.size(), 4U) << "four array tasks";
   for (const std::string& s : states) {
-    EXPECT_NE(s.find("COMPLETED"), std::string::npos) << s << "\n"
-                                                        << read_file(on_slurm / "slurm" / (job + "_0.err"));
+    EXPECT_NE(s.find("COMPLETED"), std::string::npos) << s << "\n" << read_file(on_slurm / "slurm" / (job + "_0.err"));
   }
   for (int task = 0; task < 4; ++task) {
     const std::string log = job + "_" + std::to_string(task);

@@ -47,6 +47,10 @@ std::string sbatch_script(const SlurmOptions& options);
 /// Absolute path of the running program (/proc/self/exe).
 std::filesystem::path this_executable();
 
+/// Throws SlurmError (2) when `sbatch` is not on PATH, suggesting --no-submit (which would
+/// write `script`).
+void require_sbatch(const std::filesystem::path& script);
+
 struct SlurmSubmission {
   std::filesystem::path script;       ///< DIR/sweep.sbatch
   std::size_t tasks = 0;              ///< M
