@@ -115,7 +115,7 @@ for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
-  say "installing ${missing[*]} (about a minute)"
+  say "installing ${missing[*]} (under a minute)"
   apt-get update -qq
   # The packages' own service start fails without systemd (or is denied by policy-rc.d in
   # containers); that is expected: the daemons are started below.
