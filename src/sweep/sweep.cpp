@@ -61,7 +61,10 @@ SweepResult run_sweep(const Sweep& sweep, const SweepOptions& options) {
   std::vector<std::size_t> todo;
   for (std::size_t i : indices) {
     const std::string& id = sweep.runs[i].id;
-    if (dir.read(id).status != RunStatus::Missing) continue;
+    if (dir.read(id).status != RunStatus::Missing) {
+      fs::remove_all(dir.staging_dir(id));  // a stale staging folder beside a complete run
+      continue;
+    }
     dir.clear(id);  // an interrupted attempt's staging folder or incomplete folder
     todo.push_back(i);
   }

@@ -134,6 +134,8 @@ TEST(SweepResume, KilledSweepResumesWithoutLosingOrRepeatingRuns) {
   write_text(runs / missing[1] / "config.resolved.json", "{}");
   fs::create_directories(runs / missing[2]);
   write_text(runs / missing[2] / "metrics.json", "{\"steps\": 6");
+  // And a stale staging folder beside a complete run: removed, the run kept.
+  fs::create_directories(runs / (before.begin()->first + ".partial"));
 
   const pid_t again = spawn_sweep(dir, {"s.json", "--out", "out", "--jobs", "2"}, dir / "log2");
   ASSERT_EQ(wait_exit(again), 0) << read_file(dir / "log2");
