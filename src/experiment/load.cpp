@@ -221,6 +221,27 @@ void read_physics(JsonObject o, PhysicsSpec& p, double dt) {
   o.finish();
 }
 
+void read_plan(JsonObject o, PlanSpec& p) {
+  if (const auto* v = o.raw("max_acceleration")) {
+    if (v->is_string() && v->get<std::string>() == "robot") {
+      p.agent_limit = PlanSpec::AgentLimit::Robot;
+    } else if (v->is_number() && v->get<double>() > 0.0 && std::isfinite(v->get<double>())) {
+      p.agent_limit = PlanSpec::AgentLimit::Value;
+      p.max_acceleration = v->get<double>();
+    } else if (!v->is_null()) {
+      throw o.error("max_acceleration",
+                    "expected a number > 0 (m/s^2), \"robot\" (a fraction of the robot model's cap) or null "
+                    "(unlimited), got " +
+                        v->dump());
+    }
+  }
+  p.robot_fraction = o.number("robot_fraction", p.robot_fraction, {0.0, 1.0, true, false});
+  p.centre_max_acceleration =
+      o.number("centre_max_acceleration", p.centre_max_acceleration, Range::non_negative(), "m/s^2 (0: unlimited)");
+  p.centre_max_speed = o.number("centre_max_speed", p.centre_max_speed, Range::non_negative(), "m/s (0: unlimited)");
+  o.finish();
+}
+
 void read_render(JsonObject o, RenderSpec& r) {
   r.enabled = o.boolean("enabled", r.enabled);
   r.width = o.integer("width", r.width, 16, 7680);
@@ -322,6 +343,7 @@ Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
   }
   read_sim(root.object("sim"), e.sim);
   read_physics(root.object("physics"), e.physics, e.sim.dt);
+  read_plan(root.object("plan"), e.plan);
   read_render(root.object("render"), e.render);
 
   int next_join_id = e.robots.count;
@@ -478,6 +500,14 @@ nlohmann::json to_json(const Experiment& e) {
                   {"feed", kFeed.name(p.feed)},
                   {"k_p", p.k_p},
                   {"k_d", p.k_d}};
+  const PlanSpec& plan = e.plan;
+  json max_acceleration = nullptr;
+  if (plan.agent_limit == PlanSpec::AgentLimit::Robot) max_acceleration = "robot";
+  if (plan.agent_limit == PlanSpec::AgentLimit::Value) max_acceleration = plan.max_acceleration;
+  j["plan"] = {{"max_acceleration", max_acceleration},
+               {"robot_fraction", plan.robot_fraction},
+               {"centre_max_acceleration", plan.centre_max_acceleration},
+               {"centre_max_speed", plan.centre_max_speed}};
   const RenderSpec& r = e.render;
   j["render"] = {{"enabled", r.enabled},
                  {"width", r.width},

@@ -131,6 +131,8 @@ nlohmann::json Recorder::metrics(const Simulation& sim, double wall_time_s) cons
   m["energy_initial"] = samples_.front().energy;
   m["energy_final"] = last.energy;
   m["model"] = std::string(sim.plant().name());
+  // The plan's resolved acceleration limit (null: unlimited, the paper's ideal agents).
+  m["plan_max_acceleration_mps2"] = finite_or_null(sim.plan_limits().agent_max_acceleration);
   m["sim_time_s"] = sim.state().t;
   m["wall_time_s"] = wall_time_s;
   m["steps"] = sim.state().step;

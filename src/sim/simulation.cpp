@@ -4,13 +4,17 @@
 #include <limits>
 #include <sstream>
 
+#include "polyform/control/acceleration_cap.hpp"
 #include "polyform/metrics/polygon.hpp"
 #include "polyform/models/point_mass_plant.hpp"
 
 namespace polyform {
 
 Simulation::Simulation(const Experiment& experiment, std::unique_ptr<Plant> plant)
-    : experiment_(experiment), plant_(std::move(plant)), law_(experiment.law) {
+    : experiment_(experiment),
+      plant_(std::move(plant)),
+      law_(experiment.law),
+      plan_limits_(resolve_plan_limits(experiment)) {
   if (experiment_.physics.feed == PhysicsSpec::Feed::Virtual && !plant_->ideal()) {
     reference_ = std::make_unique<PointMassPlant>();
   }
@@ -93,7 +97,9 @@ void Simulation::step() {
 
   const std::size_t n = state_.robots.size();
   state_.u.assign(n, Eigen::Vector2d::Zero());
-  for (std::size_t k = 0; k < law_ids_.size(); ++k) state_.u[law_ids_[k]] = u_law_[k];
+  // The plan's acceleration limit (infinite by default): direction kept, magnitude capped.
+  for (std::size_t k = 0; k < law_ids_.size(); ++k)
+    state_.u[law_ids_[k]] = cap_acceleration(u_law_[k], plan_limits_.agent_max_acceleration);
   commands_.assign(n, Command{});
   for (std::size_t id = 0; id < n; ++id) {
     commands_[id].u = state_.u[id];
@@ -110,11 +116,11 @@ void Simulation::step() {
     reference_->advance(reference_commands_, dt);
   }
 
-  // Centre point, paper (10), with the same semi-implicit Euler step; the goal may move.
+  // Centre point, paper (10), with the same semi-implicit Euler step and the plan's limits;
+  // the goal may move.
   const Eigen::Vector2d a_c = centre_acceleration(state_.centre, state_.goal, experiment_.goal.velocity,
                                                   experiment_.law.k_g1, experiment_.law.k_g2);
-  state_.centre.p_c += a_c * dt;
-  state_.centre.q_c += state_.centre.p_c * dt;
+  step_centre(state_.centre, a_c, dt, plan_limits_);
 
   ++state_.step;
   state_.t = static_cast<double>(state_.step) * dt;

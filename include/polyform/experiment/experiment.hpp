@@ -97,6 +97,22 @@ struct PhysicsSpec {
   double k_d = 4.0;  ///< 1/s, DFL tracking velocity gain (virtual feed)
 };
 
+/// What the plan (the ideal agents and the centre point) may ask of the robots. The paper's
+/// agents are unlimited double integrators; a physical robot is not, and a plan it cannot follow
+/// loses its clearances in tracking. Every limit is optional (absent: unlimited, as printed).
+struct PlanSpec {
+  /// Agents: |u_i| <= max_acceleration (the law's output scaled down, direction kept).
+  enum class AgentLimit { None, Value, Robot };
+  AgentLimit agent_limit = AgentLimit::None;
+  double max_acceleration = 0.0;  ///< m/s^2, when agent_limit == Value
+  /// When agent_limit == Robot: this fraction of the robot model's acceleration cap, leaving
+  /// the rest for the robots' tracking feedback.
+  double robot_fraction = 0.6;
+  /// Centre point: |p_c'| <= centre_max_acceleration and |p_c| <= centre_max_speed (<= 0: none).
+  double centre_max_acceleration = 0.0;  ///< m/s^2
+  double centre_max_speed = 0.0;         ///< m/s
+};
+
 /// Rendering options (the render section).
 struct RenderSpec {
   bool enabled = true;
@@ -123,6 +139,7 @@ struct Experiment {
   std::vector<Event> events;  ///< sorted by time
   SimSpec sim;
   PhysicsSpec physics;
+  PlanSpec plan;
   RenderSpec render;
 
   /// Robots that exist at some time: the initial ones plus one per Join event.

@@ -8,6 +8,7 @@
 #include "polyform/experiment/experiment.hpp"
 #include "polyform/formation/formation_law.hpp"
 #include "polyform/models/plant.hpp"
+#include "polyform/sim/plan_limits.hpp"
 #include "polyform/sim/sample.hpp"
 #include "polyform/sim/sim_state.hpp"
 
@@ -38,6 +39,7 @@ class Simulation {
   [[nodiscard]] Plant& plant() { return *plant_; }
   [[nodiscard]] const Plant& plant() const { return *plant_; }
   [[nodiscard]] bool virtual_feed() const { return reference_ != nullptr; }
+  [[nodiscard]] const PlanLimits& plan_limits() const { return plan_limits_; }
 
  private:
   void apply_events();
@@ -49,6 +51,7 @@ class Simulation {
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Plant> reference_;  // virtual agents (virtual feed only)
   FormationLaw law_;
+  PlanLimits plan_limits_;
   SimState state_;
   long total_steps_ = 0;
 

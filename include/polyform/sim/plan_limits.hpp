@@ -1,0 +1,27 @@
+#pragma once
+// The limits of the plan (ideal agents and centre point), resolved from the experiment's
+// `plan` section: what the robots can follow (see docs/formation.md, "A plan the robots can follow").
+#include <Eigen/Core>
+
+#include <limits>
+
+#include "polyform/experiment/experiment.hpp"
+#include "polyform/formation/agents.hpp"
+
+namespace polyform {
+
+struct PlanLimits {
+  double agent_max_acceleration = std::numeric_limits<double>::infinity();   ///< m/s^2
+  double centre_max_acceleration = std::numeric_limits<double>::infinity();  ///< m/s^2
+  double centre_max_speed = std::numeric_limits<double>::infinity();         ///< m/s
+};
+
+/// Resolves `experiment.plan`; "robot" reads the robot model file (robots.model) and takes
+/// plan.robot_fraction of the cap the bullet model applies. Throws ConfigError on a bad model file.
+[[nodiscard]] PlanLimits resolve_plan_limits(const Experiment& experiment);
+
+/// One semi-implicit Euler step of the centre point with its acceleration and speed limited
+/// (direction kept): the paper's (10) when both limits are infinite.
+void step_centre(CentreState& centre, const Eigen::Vector2d& a_c, double dt, const PlanLimits& limits);
+
+}  // namespace polyform
