@@ -99,6 +99,13 @@ LawParams read_law(JsonObject o) {
   p.failed_robots = read_choice(o, "failed_robots", p.failed_robots, kFailed);
   p.gamma = read_choice(o, "gamma", p.gamma, kGamma);
   p.side = o.number("side", p.side, pos, "m");
+  p.barrier_range = o.number("barrier_range", p.barrier_range, Range::non_negative(), "m (0: no barrier)");
+  p.k_barrier = o.number("k_barrier", p.k_barrier, Range::non_negative(), "m/s^2");
+  p.obstacle_margin = o.number("obstacle_margin", p.obstacle_margin, Range::non_negative(), "m");
+  if (p.barrier_range > 0.0 && p.barrier_range > law_distances(p).r_m) {
+    throw o.error("barrier_range", "expected at most the sensing range r (" + std::to_string(law_distances(p).r_m) +
+                                       " m): the barrier acts on sensed neighbours only");
+  }
   if (p.gamma == LawParams::Gamma::Ring) {
     // The ring's radius and its balance R_ref = R - F_out/k_c1 need a side and k_c1 > 0, and
     // only in-range ring neighbours space the robots along the ring.
@@ -236,6 +243,8 @@ void read_plan(JsonObject o, PlanSpec& p) {
     }
   }
   p.robot_fraction = o.number("robot_fraction", p.robot_fraction, {0.0, 1.0, true, false});
+  p.ramp_time = o.number("ramp_time", p.ramp_time, Range::non_negative(), "s");
+  p.max_speed = o.number("max_speed", p.max_speed, Range::non_negative(), "m/s (0: unlimited)");
   p.centre_max_acceleration =
       o.number("centre_max_acceleration", p.centre_max_acceleration, Range::non_negative(), "m/s^2 (0: unlimited)");
   p.centre_max_speed = o.number("centre_max_speed", p.centre_max_speed, Range::non_negative(), "m/s (0: unlimited)");
@@ -470,6 +479,9 @@ nlohmann::json to_json(const Experiment& e) {
               {"failed_robots", kFailed.name(l.failed_robots)},
               {"gamma", kGamma.name(l.gamma)}};
   if (l.side > 0.0) j["law"]["side"] = l.side;
+  j["law"]["barrier_range"] = l.barrier_range;
+  j["law"]["k_barrier"] = l.k_barrier;
+  j["law"]["obstacle_margin"] = l.obstacle_margin;
   j["goal"] = {{"position", vec(e.goal.position)}, {"velocity", vec(e.goal.velocity)}};
   j["centre"] = {{"init", kCentre.name(e.centre.init)}};
   if (e.centre.init == CentreSpec::Init::Explicit) {
@@ -506,6 +518,8 @@ nlohmann::json to_json(const Experiment& e) {
   if (plan.agent_limit == PlanSpec::AgentLimit::Value) max_acceleration = plan.max_acceleration;
   j["plan"] = {{"max_acceleration", max_acceleration},
                {"robot_fraction", plan.robot_fraction},
+               {"ramp_time", plan.ramp_time},
+               {"max_speed", plan.max_speed},
                {"centre_max_acceleration", plan.centre_max_acceleration},
                {"centre_max_speed", plan.centre_max_speed}};
   const RenderSpec& r = e.render;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "polyform/formation/barrier.hpp"
 #include "polyform/formation/polygon.hpp"
 #include "polyform/formation/sigma.hpp"
 
@@ -43,7 +44,14 @@ double FormationLaw::outward_force(int n, double radius) const {
     const Eigen::Vector2d q_ij = polygon[j].q - polygon[0].q;
     if (q_ij.squaredNorm() < r_m * r_m) gradient += pair_gradient(q_ij);  // the neighbour search's test
   }
-  return params_.k_f1 * gradient.x();  // vertex 0 is at (R, 0): its outward direction is +x
+  // The barrier too, where it reaches the ring (barrier_range above the side), so the N-gon stays exact.
+  const Barrier barrier(params_.barrier_range, params_.k_barrier);
+  double barrier_out = 0.0;
+  for (int j = 1; j < n && barrier.on(); ++j) {
+    const Eigen::Vector2d q_ij = polygon[j].q - polygon[0].q;
+    barrier_out -= barrier.force(q_ij.norm()) * q_ij.normalized().x();
+  }
+  return params_.k_f1 * gradient.x() + barrier_out;  // vertex 0 is at (R, 0): its outward direction is +x
 }
 
 const RingReference& FormationLaw::ring_reference(int n) {
@@ -83,6 +91,7 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
   const double d_beta_m = potentials_.distances().d_beta_m;
   const bool ring = params_.gamma == LawParams::Gamma::Ring;
   const double R_ref = ring ? ring_reference(static_cast<int>(n)).R_ref : 0.0;
+  const Barrier barrier(params_.barrier_range, params_.k_barrier);
 
   for (std::size_t i = 0; i < n; ++i) {
     const Agent& ai = agents[i];
@@ -92,13 +101,20 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
     for (int j : lists_.of(static_cast<int>(i))) {
       const Eigen::Vector2d q_ij = agents[j].q - ai.q;
       gradient += pair_gradient(q_ij);
+      if (barrier.on()) terms.u_alpha[i] -= barrier.force(q_ij.norm()) * q_ij.normalized();
       if (!complete) consensus += potentials_.a_ij(sigma_norm(q_ij, eps)) * (agents[j].p - ai.p);
     }
     if (complete) consensus = p_sum - static_cast<double>(n) * ai.p;
-    terms.u_alpha[i] = params_.k_f1 * gradient + params_.k_f2 * consensus;
+    terms.u_alpha[i] += params_.k_f1 * gradient + params_.k_f2 * consensus;
 
     // u_beta = k_o1 sum phi_beta(||q_hat - q_i||_s) n_ik + k_o2 sum b_ik (p_hat - p_i)   (26)
     for (const Circle& obstacle : obstacles) {
+      if (barrier.on()) {  // the barrier, on the obstacle's circle grown by the margin
+        const Eigen::Vector2d from = ai.q - obstacle.centre;
+        const double dist = from.norm();
+        if (dist > 0.0)
+          terms.u_beta[i] += barrier.force(dist - obstacle.radius - params_.obstacle_margin) / dist * from;
+      }
       const BetaAgent beta = beta_agent(obstacle, ai.q, ai.p);
       const Eigen::Vector2d q_ik = beta.q_hat - ai.q;
       if (!beta.inside && q_ik.norm() >= d_beta_m) continue;
@@ -133,12 +149,18 @@ Energy FormationLaw::energy(std::span<const Agent> agents, const CentreState& ce
   const double d_beta_m = potentials_.distances().d_beta_m;
   const bool ring = params_.gamma == LawParams::Gamma::Ring;
   const double R_ref = ring ? ring_reference(static_cast<int>(agents.size())).R_ref : 0.0;
+  const Barrier barrier(params_.barrier_range, params_.k_barrier);
   for (std::size_t i = 0; i < agents.size(); ++i) {
     for (int j : lists_.of(static_cast<int>(i))) {
-      if (static_cast<std::size_t>(j) > i)
-        e.V_alpha += potentials_.psi_alpha(sigma_norm(agents[j].q - agents[i].q, eps));
+      if (static_cast<std::size_t>(j) <= i) continue;
+      e.V_alpha += potentials_.psi_alpha(sigma_norm(agents[j].q - agents[i].q, eps));
+      if (barrier.on()) e.V_barrier += barrier.potential((agents[j].q - agents[i].q).norm());
     }
     for (const Circle& obstacle : obstacles) {
+      if (barrier.on()) {
+        e.V_barrier +=
+            barrier.potential((agents[i].q - obstacle.centre).norm() - obstacle.radius - params_.obstacle_margin);
+      }
       const BetaAgent beta = beta_agent(obstacle, agents[i].q, agents[i].p);
       const double dist = (beta.q_hat - agents[i].q).norm();
       if (beta.inside) {
@@ -155,7 +177,7 @@ Energy FormationLaw::energy(std::span<const Agent> agents, const CentreState& ce
     }
     e.kinetic += 0.5 * agents[i].p.squaredNorm();
   }
-  e.H = params_.k_f1 * e.V_alpha + params_.k_o1 * e.V_beta + params_.k_c1 * e.V_gamma + e.kinetic;
+  e.H = params_.k_f1 * e.V_alpha + params_.k_o1 * e.V_beta + params_.k_c1 * e.V_gamma + e.V_barrier + e.kinetic;
   return e;
 }
 

@@ -111,7 +111,13 @@ void ring_rule(const GainRequest& rq, GainResult& out) {
     const double mid = std::sqrt(lo * hi);
     (good(check(with_gain(mid, false), n, out.radius)) ? hi : lo) = mid;
   }
-  Trial t = check(with_gain(hi, true), n, out.radius);
+  LawParams ruled = with_gain(hi, true);
+  ruled.k_o1 = round_up3(c.obstacle_factor * ruled.k_f1);
+  ruled.d_beta = c.d_beta;
+  ruled.barrier_range = std::min(c.barrier_range, 0.3 * out.side);
+  ruled.k_barrier = round_up3(c.barrier_factor * ruled.k_f1);
+  ruled.obstacle_margin = c.obstacle_margin;
+  Trial t = check(ruled, n, out.radius);
   out.law = t.law;
   out.ring = t.ring;
   out.residual = t.residual;
@@ -121,6 +127,9 @@ void ring_rule(const GainRequest& rq, GainResult& out) {
                              c.target_rate, t.law.k_c1) +
                       format(" (pair repulsion at d_close %.4g m/s^2 >= eta x ring pull at D_off %.4g m/s^2)",
                              t.law.k_f1 * f_close, c.hierarchy * t.law.k_c1 * d_off));
+  out.notes.push_back(format("safety: k_o1 = %.4g, d_beta = %.3g m, ", t.law.k_o1, t.law.d_beta, 0.0) +
+                      format("barrier below %.3g m with k_barrier = %.4g, obstacles grown by %.3g m",
+                             t.law.barrier_range, t.law.k_barrier, t.law.obstacle_margin));
   if (!out.ok) out.reason = "the rounded gains leave the N-gon " + describe(t.verdict);
 }
 

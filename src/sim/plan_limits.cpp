@@ -19,9 +19,22 @@ PlanLimits resolve_plan_limits(const Experiment& experiment) {
         model.controller.acceleration_margin);
     limits.agent_max_acceleration = plan.robot_fraction * cap.cap;
   }
+  if (std::isfinite(limits.agent_max_acceleration)) limits.ramp_time = plan.ramp_time;
+  if (plan.max_speed > 0.0) limits.agent_max_speed = plan.max_speed;
   if (plan.centre_max_acceleration > 0.0) limits.centre_max_acceleration = plan.centre_max_acceleration;
   if (plan.centre_max_speed > 0.0) limits.centre_max_speed = plan.centre_max_speed;
   return limits;
+}
+
+Eigen::Vector2d limit_agent(const Eigen::Vector2d& u, const Eigen::Vector2d& p, double t, double dt,
+                            const PlanLimits& limits) {
+  const Eigen::Vector2d capped = cap_acceleration(u, limits.agent_limit_at(t));
+  const Eigen::Vector2d p_next = p + capped * dt;
+  const double speed = p_next.norm();
+  if (speed <= limits.agent_max_speed) return capped;
+  // The velocity it would reach, scaled back onto the speed limit, and the command that gets there
+  // (never more than the acceleration limit: braking from above the limit takes several steps).
+  return cap_acceleration((p_next * (limits.agent_max_speed / speed) - p) / dt, limits.agent_limit_at(t));
 }
 
 void step_centre(CentreState& centre, const Eigen::Vector2d& a_c, double dt, const PlanLimits& limits) {

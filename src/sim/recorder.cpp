@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "polyform/sim/csv.hpp"
@@ -106,6 +107,10 @@ nlohmann::json Recorder::metrics(const Simulation& sim, double wall_time_s) cons
   }
   m["formation_time_s"] = formed ? nlohmann::json(*formed) : nlohmann::json(nullptr);
   m["shape_final"] = last.shape;
+  // Side of the regular polygon fitted at the end: 2 R sin(pi/K) for K active robots.
+  m["polygon_side_final_m"] = last.active >= 3
+                                  ? finite_or_null(2.0 * last.polygon_radius * std::sin(std::numbers::pi / last.active))
+                                  : nlohmann::json(nullptr);
   double min_dist = std::numeric_limits<double>::infinity();
   double min_dist_t = 0.0;
   double min_clear = std::numeric_limits<double>::infinity();

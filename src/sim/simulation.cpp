@@ -97,9 +97,9 @@ void Simulation::step() {
 
   const std::size_t n = state_.robots.size();
   state_.u.assign(n, Eigen::Vector2d::Zero());
-  // The plan's acceleration limit (infinite by default): direction kept, magnitude capped.
+  // The plan's acceleration and speed limits (none by default).
   for (std::size_t k = 0; k < law_ids_.size(); ++k)
-    state_.u[law_ids_[k]] = cap_acceleration(u_law_[k], plan_limits_.agent_max_acceleration);
+    state_.u[law_ids_[k]] = limit_agent(u_law_[k], law_agents_[k].p, state_.t, dt, plan_limits_);
   commands_.assign(n, Command{});
   for (std::size_t id = 0; id < n; ++id) {
     commands_[id].u = state_.u[id];
@@ -157,6 +157,7 @@ Sample Simulation::sample() {
   s.active = static_cast<int>(points_.size());
   const PolygonFit fit = fit_polygon(points_);
   s.polygon_error = fit.error;
+  s.polygon_radius = fit.radius;
   s.centroid = fit.centroid;
   s.shape = formation_shape(points_);
 

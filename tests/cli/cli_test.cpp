@@ -135,8 +135,11 @@ namespace {
 
 TEST(Cli, CompareGivesThePathDeviationBetweenTwoRuns) {
   const auto dir = testing::temp_dir("cli-compare");
-  ASSERT_EQ(run_cli("run --no-render --duration 10 --out bullet --quiet", dir).code, 0);
-  ASSERT_EQ(run_cli("run --no-render --duration 10 --model point-mass --out ideal --quiet", dir).code, 0);
+  // The printed law's hexagon, whose ideal agents are unlimited (the default experiment's plan is not).
+  const std::string printed = (testing::source_dir() / "configs" / "printed_hexagon.json").string();
+  ASSERT_EQ(run_cli("run " + printed + " --no-render --duration 10 --out bullet --quiet", dir).code, 0);
+  ASSERT_EQ(run_cli("run " + printed + " --no-render --duration 10 --model point-mass --out ideal --quiet", dir).code,
+            0);
   const Result same = run_cli("compare ideal ideal", dir);
   ASSERT_EQ(same.code, 0) << same.output;
   EXPECT_EQ(nlohmann::json::parse(same.output)["max_m"], 0.0);
@@ -159,7 +162,7 @@ namespace {
 
 TEST(Cli, TwoProcessesGiveByteIdenticalBulletOutputs) {
   const auto dir = testing::temp_dir("cli-det");
-  const std::string config = (testing::source_dir() / "configs" / "obstacle.json").string();
+  const std::string config = (testing::source_dir() / "configs" / "printed_obstacle.json").string();
   for (const char* out : {"a", "b"}) {
     ASSERT_EQ(run_cli("run " + config + " --no-render --duration 25 --quiet --out " + out, dir).code, 0);
   }

@@ -7,7 +7,7 @@ namespace {
 
 TEST(Determinism, SameConfigAndSeedGiveByteIdenticalOutputs) {
   const auto doc = testing::scenario_doc(
-      "failure", {{"sim", {{"model", "point-mass"}, {"duration", 60}}}, {"render", {{"enabled", false}}}});
+      "printed_failure", {{"sim", {{"model", "point-mass"}, {"duration", 60}}}, {"render", {{"enabled", false}}}});
   const auto a = testing::temp_dir("det-a");
   const auto b = testing::temp_dir("det-b");
   testing::run_doc(doc, a / "out");
@@ -26,7 +26,7 @@ TEST(Determinism, SameConfigAndSeedGiveByteIdenticalOutputs) {
 
 TEST(Determinism, BulletRunsAreByteIdenticalToo) {
   const auto doc = testing::scenario_doc(
-      "obstacle", {{"sim", {{"model", "bullet"}, {"duration", 30}}}, {"render", {{"enabled", false}}}});
+      "printed_obstacle", {{"sim", {{"model", "bullet"}, {"duration", 30}}}, {"render", {{"enabled", false}}}});
   const auto a = testing::temp_dir("det-bullet-a");
   const auto b = testing::temp_dir("det-bullet-b");
   testing::run_doc(doc, a / "out");
@@ -40,7 +40,7 @@ TEST(Determinism, BulletRunsAreByteIdenticalToo) {
 
 TEST(Outputs, ColumnsAndMetricsContract) {
   const auto doc = testing::scenario_doc(
-      "hexagon", {{"sim", {{"model", "point-mass"}, {"duration", 5}}}, {"render", {{"enabled", false}}}});
+      "printed_hexagon", {{"sim", {{"model", "point-mass"}, {"duration", 5}}}, {"render", {{"enabled", false}}}});
   const auto dir = testing::temp_dir("contract") / "out";
   const auto m = testing::run_doc(doc, dir);
   const std::string traj = testing::read_file(dir / "trajectory.csv");

@@ -13,7 +13,7 @@ namespace {
 TEST(Energy, NonIncreasingWithTheCentreAtRestOnTheGoal) {
   for (unsigned seed : {1U, 2U, 3U}) {
     nlohmann::json doc =
-        testing::scenario_doc("hexagon", {{"centre", {{"init", "goal"}}},
+        testing::scenario_doc("printed_hexagon", {{"centre", {{"init", "goal"}}},
                                           {"sim", {{"model", "point-mass"}, {"duration", 60}}},
                                           {"robots", {{"placement", {{"seed", seed}, {"centre", {60, 70}}}}}}});
     const Experiment e = load_experiment(doc);

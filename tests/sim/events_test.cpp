@@ -31,7 +31,7 @@ TEST(Events, AJoiningRobotAppearsAtItsPositionAndJoinsTheGroup) {
 
 // Smallest distance from any other robot to robot 0 after it fails (failure scenario).
 double closest_to_failed_robot(const char* policy, unsigned seed) {
-  const auto doc = testing::scenario_doc("failure", {{"law", {{"failed_robots", policy}}},
+  const auto doc = testing::scenario_doc("printed_failure", {{"law", {{"failed_robots", policy}}},
                                                      {"sim", {{"model", "point-mass"}}},
                                                      {"robots", {{"placement", {{"seed", seed}}}}}});
   const Experiment e = load_experiment(doc);

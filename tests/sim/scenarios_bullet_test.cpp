@@ -17,7 +17,7 @@ nlohmann::json bullet(const std::string& name, const char* feed = "virtual") {
 double num(const nlohmann::json& m, const char* key) { return m[key].get<double>(); }
 
 TEST(PaperScenariosBullet, HexagonEndsAsOnPointMassesWithoutContacts) {
-  const auto m = bullet("hexagon");
+  const auto m = bullet("printed_hexagon");
   EXPECT_EQ(m["model"], "bullet");
   EXPECT_EQ(m["shape_final"], "5+1");
   EXPECT_NEAR(num(m, "polygon_error_final"), 0.275, 0.01);
@@ -31,7 +31,7 @@ TEST(PaperScenariosBullet, HexagonEndsAsOnPointMassesWithoutContacts) {
 }
 
 TEST(PaperScenariosBullet, FifteenRobotsEndInTwoLayersWithoutContacts) {
-  const auto m = bullet("fifteen");
+  const auto m = bullet("printed_fifteen");
   EXPECT_EQ(m["shape_final"], "10+5");
   EXPECT_NEAR(num(m, "polygon_error_final"), 0.407, 0.02);
   EXPECT_EQ(m["robot_contacts"], 0);
@@ -39,7 +39,7 @@ TEST(PaperScenariosBullet, FifteenRobotsEndInTwoLayersWithoutContacts) {
 }
 
 TEST(PaperScenariosBullet, RobotsHitTheObstacle) {
-  const auto m = bullet("obstacle");
+  const auto m = bullet("printed_obstacle");
   // Bodies (footprint radius 1.39 m) reach 0.52 m into the 5 m cylinder: two contacts.
   EXPECT_LT(num(m, "min_obstacle_clearance_m"), 0.0);
   EXPECT_GE(m["obstacle_contacts"].get<int>(), 1);
@@ -48,7 +48,7 @@ TEST(PaperScenariosBullet, RobotsHitTheObstacle) {
 }
 
 TEST(PaperScenariosBullet, FailureLeavesFourPlusOne) {
-  const auto m = bullet("failure");
+  const auto m = bullet("printed_failure");
   EXPECT_EQ(m["active_robots_final"], 5);
   EXPECT_EQ(m["shape_final"], "4+1");
   EXPECT_GT(num(m, "polygon_error_final"), 0.3);
@@ -56,7 +56,7 @@ TEST(PaperScenariosBullet, FailureLeavesFourPlusOne) {
 }
 
 TEST(PaperScenariosBullet, MeasuredFeedHexagonIsIrregularAndOffTheGoal) {
-  const auto m = bullet("hexagon", "measured");
+  const auto m = bullet("printed_hexagon", "measured");
   EXPECT_EQ(m["shape_final"], "6+0");
   EXPECT_NEAR(num(m, "polygon_error_final"), 0.273, 0.02);
   EXPECT_TRUE(m["formation_time_s"].is_null());

@@ -19,7 +19,7 @@ nlohmann::json point_mass(const std::string& name, unsigned seed = 1) {
 }
 
 TEST(PaperScenariosPointMass, HexagonEndsAsPentagonWithOneRobotInside) {
-  const auto m = testing::run_doc(point_mass("hexagon"), testing::temp_dir("pm-hex") / "out");
+  const auto m = testing::run_doc(point_mass("printed_hexagon"), testing::temp_dir("pm-hex") / "out");
   EXPECT_EQ(m["shape_final"], "5+1");
   EXPECT_NEAR(m["polygon_error_final"].get<double>(), 0.275, 0.01);
   EXPECT_TRUE(m["formation_time_s"].is_null());
@@ -32,7 +32,7 @@ TEST(PaperScenariosPointMass, HexagonOverSeedsIsNeverRegular) {
   int five_plus_one = 0;
   int regular = 0;
   for (unsigned seed = 1; seed <= 8; ++seed) {
-    const auto m = testing::run_doc(point_mass("hexagon", seed), testing::temp_dir("pm-hex-seeds") / "out");
+    const auto m = testing::run_doc(point_mass("printed_hexagon", seed), testing::temp_dir("pm-hex-seeds") / "out");
     five_plus_one += m["shape_final"] == "5+1" ? 1 : 0;
     regular += m["polygon_error_final"].get<double>() < 0.05 ? 1 : 0;
   }
@@ -41,7 +41,7 @@ TEST(PaperScenariosPointMass, HexagonOverSeedsIsNeverRegular) {
 }
 
 TEST(PaperScenariosPointMass, FifteenRobotsEndInTwoLayers) {
-  const auto m = testing::run_doc(point_mass("fifteen"), testing::temp_dir("pm-15") / "out");
+  const auto m = testing::run_doc(point_mass("printed_fifteen"), testing::temp_dir("pm-15") / "out");
   EXPECT_EQ(m["shape_final"], "10+5");
   EXPECT_NEAR(m["polygon_error_final"].get<double>(), 0.40, 0.02);
   EXPECT_TRUE(m["formation_time_s"].is_null());
@@ -49,7 +49,7 @@ TEST(PaperScenariosPointMass, FifteenRobotsEndInTwoLayers) {
 }
 
 TEST(PaperScenariosPointMass, ObstacleIsEnteredByTheFormation) {
-  const auto m = testing::run_doc(point_mass("obstacle"), testing::temp_dir("pm-obs") / "out");
+  const auto m = testing::run_doc(point_mass("printed_obstacle"), testing::temp_dir("pm-obs") / "out");
   // The centre point crosses the obstacle at several m/s; the bounded repulsion does not stop
   // the robots: measured 0.40 m inside the 5 m circle with seed 1 (up to 4 m over seeds 1..12).
   const double clearance = m["min_obstacle_clearance_m"].get<double>();
@@ -60,7 +60,7 @@ TEST(PaperScenariosPointMass, ObstacleIsEnteredByTheFormation) {
 
 TEST(PaperScenariosPointMass, AfterAFailureTheOthersDoNotFormARegularPentagon) {
   const auto dir = testing::temp_dir("pm-fail") / "out";
-  const auto m = testing::run_doc(point_mass("failure"), dir);
+  const auto m = testing::run_doc(point_mass("printed_failure"), dir);
   EXPECT_EQ(m["active_robots_final"], 5);
   EXPECT_EQ(m["shape_final"], "4+1");
   EXPECT_GT(m["polygon_error_final"].get<double>(), 0.3);

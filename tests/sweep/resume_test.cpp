@@ -91,7 +91,7 @@ std::size_t count_of(const std::string& output, const std::string& before) {
 
 // 24 runs of about 50 ms each (fifteen robots, point masses).
 json resume_sweep() {
-  json s = small_sweep("fifteen", 12, 100.0);
+  json s = small_sweep("printed_fifteen", 12, 100.0);
   s["name"] = "resume";
   return s;
 }
@@ -173,7 +173,7 @@ TEST(SweepResume, KilledWorkerIsReportedAndRedoneByTheNextRun) {
     kill(victim, SIGKILL);
     const int code = wait_exit(pid);
     const std::string log = read_file(dir / "log1");
-    if (code == 0) continue;  // the worker had already finished its run
+    if (code == 0) continue;  // the worker had already finished its run (renamed its folder)
     EXPECT_EQ(code, 1) << log;
     EXPECT_NE(log.find("did not finish: worker killed by signal 9"), std::string::npos) << log;
     EXPECT_NE(log.find("23 ok, 0 failed, 1 missing"), std::string::npos) << log;

@@ -281,7 +281,7 @@ fs::path write_small_sweep(const fs::path& dir, int seeds) {
   write_file(dir / "sweep.json", R"({
   "name": "slurm_cli",
   "base": ")" + std::string(POLYFORM_SOURCE_DIR) +
-                                     R"(/configs/hexagon.json",
+                                     R"(/configs/printed_hexagon.json",
   "overrides": {"/sim/model": "point-mass", "/sim/duration": 20},
   "seeds": {"from": 1, "to": )" + std::to_string(seeds) +
                                      R"(}
@@ -360,7 +360,7 @@ TEST(SlurmRoundTrip, AJobArrayGivesTheSameSummaryAsALocalSweep) {
   write_file(dir / "sweep.json", R"({
   "name": "slurm_roundtrip",
   "base": ")" + std::string(POLYFORM_SOURCE_DIR) +
-                                     R"(/configs/hexagon.json",
+                                     R"(/configs/printed_hexagon.json",
   "overrides": {"/sim/model": "point-mass", "/sim/duration": 20},
   "seeds": {"from": 1, "to": 20}
 })");

@@ -34,7 +34,7 @@ struct Fixture {
 
 Fixture fixture() {
   const json doc = {
-      {"base", testing::scenario_doc("hexagon")}, {"seeds", {1, 2, 3}}, {"axes", {{"/law/k_c1", {0.2, 1.0}}}}};
+      {"base", testing::scenario_doc("printed_hexagon")}, {"seeds", {1, 2, 3}}, {"axes", {{"/law/k_c1", {0.2, 1.0}}}}};
   Fixture f{load_sweep(doc, ""), {}};
   auto ok = [](json formation, double dist, json clearance, json contacts, double goal) {
     RunRecord r;

@@ -14,7 +14,7 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 
 TEST(SweepCli, BadSweepFilesExitTwoWithThePathAndWriteNothing) {
   const auto dir = temp_dir("sweep-bad");
-  const std::string base = (source_dir() / "configs" / "hexagon.json").string();
+  const std::string base = (source_dir() / "configs" / "printed_hexagon.json").string();
   struct Case {
     std::string text;
     std::string expect;
@@ -45,7 +45,7 @@ TEST(SweepCli, BadSweepFilesExitTwoWithThePathAndWriteNothing) {
 
 TEST(SweepCli, OutputFolderOfSomethingElseIsRefused) {
   const auto dir = temp_dir("sweep-refuse");
-  write_text(dir / "s.json", small_sweep("hexagon", 2, 5.0).dump());
+  write_text(dir / "s.json", small_sweep("printed_hexagon", 2, 5.0).dump());
   fs::create_directories(dir / "busy");
   write_text(dir / "busy" / "notes.txt", "mine");
   const CliResult other = polyform_cli("sweep s.json --out busy", dir);
@@ -55,7 +55,7 @@ TEST(SweepCli, OutputFolderOfSomethingElseIsRefused) {
 
   ASSERT_EQ(polyform_cli("sweep s.json --out out --quiet", dir).code, 0);
   const std::string before = read_file(dir / "out" / "summary.csv");
-  json changed = small_sweep("hexagon", 2, 5.0);
+  json changed = small_sweep("printed_hexagon", 2, 5.0);
   changed["overrides"]["/sim/duration"] = 6.0;
   write_text(dir / "t.json", changed.dump());
   const CliResult mixed = polyform_cli("sweep t.json --out out", dir);
@@ -67,7 +67,7 @@ TEST(SweepCli, OutputFolderOfSomethingElseIsRefused) {
 
 TEST(SweepCli, SummaryIsTheSameWhateverJobsAndShares) {
   const auto dir = temp_dir("sweep-jobs");
-  write_text(dir / "s.json", small_sweep("hexagon", 5, 20.0).dump());
+  write_text(dir / "s.json", small_sweep("printed_hexagon", 5, 20.0).dump());
   const CliResult serial = polyform_cli("sweep s.json --out serial --jobs 1", dir);
   ASSERT_EQ(serial.code, 0) << serial.output;
   EXPECT_TRUE(contains(serial.output, "10 runs: 10 ok, 0 failed, 0 missing")) << serial.output;
@@ -116,7 +116,7 @@ TEST(SweepCli, SummaryIsTheSameWhateverJobsAndShares) {
 
 TEST(SweepCli, FailingRunIsRecordedAndTheSweepFinishes) {
   const auto dir = temp_dir("sweep-fail");
-  json s = small_sweep("hexagon", 2, 10.0);
+  json s = small_sweep("printed_hexagon", 2, 10.0);
   s["axes"] = {{"/law/k_g1", {0.229, 1e300}}};  // the centre point's state overflows at once
   write_text(dir / "s.json", s.dump());
   const CliResult r = polyform_cli("sweep s.json --out out --jobs 2", dir);

@@ -14,7 +14,7 @@ namespace {
 
 using nlohmann::json;
 
-json hexagon_base() { return testing::scenario_doc("hexagon"); }
+json hexagon_base() { return testing::scenario_doc("printed_hexagon"); }
 
 TEST(SweepSpec, RunsAreTheProductWithAxesSortedByPointerAndSeedsInnermost) {
   const json doc = {{"base", hexagon_base()},

@@ -37,7 +37,7 @@ inline void write_text(const std::filesystem::path& path, const std::string& tex
 }
 
 /// A CI-sized sweep of configs/<config>.json on point masses: `seeds` seeds, a k_c1 axis.
-inline nlohmann::json small_sweep(const std::string& config = "hexagon", int seeds = 4, double duration = 20.0) {
+inline nlohmann::json small_sweep(const std::string& config = "printed_hexagon", int seeds = 4, double duration = 20.0) {
   return {{"name", "small"},
           {"base", (source_dir() / "configs" / (config + ".json")).string()},
           {"overrides", {{"/sim/model", "point-mass"}, {"/sim/duration", duration}}},

@@ -108,6 +108,12 @@ struct PlanSpec {
   /// When agent_limit == Robot: this fraction of the robot model's acceleration cap, leaving
   /// the rest for the robots' tracking feedback.
   double robot_fraction = 0.6;
+  /// s: the agents' limit grows linearly from 0 over the first ramp_time seconds, so robots
+  /// that start at rest facing elsewhere can turn before the plan runs away from them.
+  double ramp_time = 0.0;
+  /// m/s: agents' speed limit |p_i| <= max_speed (0: none); u_i is reduced so that one step
+  /// never ends faster than this.
+  double max_speed = 0.0;
   /// Centre point: |p_c'| <= centre_max_acceleration and |p_c| <= centre_max_speed (<= 0: none).
   double centre_max_acceleration = 0.0;  ///< m/s^2
   double centre_max_speed = 0.0;         ///< m/s

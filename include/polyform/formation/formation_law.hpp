@@ -31,11 +31,12 @@ struct RingReference {
 
 /// The parts of H(q, p)   (paper (28); (15) without obstacles)
 struct Energy {
-  double V_alpha = 0.0;  ///< sum over pairs of psi_alpha(||q_j - q_i||_sigma)
-  double V_beta = 0.0;   ///< sum over agents and obstacles of psi_beta(||q_hat - q_i||_sigma)
-  double V_gamma = 0.0;  ///< 1/2 sum ||q_i - q_c||^2 (centre), 1/2 sum (rho_i - R_ref)^2 (ring)
-  double kinetic = 0.0;  ///< 1/2 sum ||p_i||^2
-  double H = 0.0;        ///< k_f1 V_alpha + k_o1 V_beta + k_c1 V_gamma + kinetic
+  double V_alpha = 0.0;    ///< sum over pairs of psi_alpha(||q_j - q_i||_sigma)
+  double V_beta = 0.0;     ///< sum over agents and obstacles of psi_beta(||q_hat - q_i||_sigma)
+  double V_gamma = 0.0;    ///< 1/2 sum ||q_i - q_c||^2 (centre), 1/2 sum (rho_i - R_ref)^2 (ring)
+  double V_barrier = 0.0;  ///< collision barrier potentials (gain included), pairs and obstacles
+  double kinetic = 0.0;    ///< 1/2 sum ||p_i||^2
+  double H = 0.0;          ///< k_f1 V_alpha + k_o1 V_beta + k_c1 V_gamma + V_barrier + kinetic
 };
 
 class FormationLaw {

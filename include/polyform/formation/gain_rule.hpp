@@ -19,6 +19,13 @@ struct RingRuleConstants {
   double close_distance = 5.0;  ///< d_close (m), taken as min(this, S/4)
   double target_rate = 0.15;    ///< slowest decay rate asked for at the N-gon (1/s)
   double k_c2 = 2.0;            ///< velocity damping toward the centre point (1/s)
+  // Safety terms, scaled with k_f1 so the hierarchy holds for every N (docs/formation.md,
+  // "The collision barrier"): they act only well inside the side, so the N-gon is unchanged.
+  double obstacle_factor = 1.5;  ///< k_o1 = obstacle_factor k_f1: the obstacle outweighs a neighbour
+  double d_beta = 10.0;          ///< obstacle influence distance (m)
+  double barrier_range = 6.0;    ///< m, taken as min(this, 0.3 S)
+  double barrier_factor = 0.3;   ///< k_barrier = barrier_factor k_f1
+  double obstacle_margin = 1.5;  ///< m: the diff_drive footprint radius (1.39 m) and a little
 };
 
 struct GainRequest {

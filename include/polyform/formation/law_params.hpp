@@ -55,6 +55,16 @@ struct LawParams {
   /// The circumradius for N active robots is R(N) = S / (2 sin(pi/N)).
   double side = 0.0;
 
+  /// Collision barrier (an option beyond the paper; 0 = off, the printed law). The paper's pair
+  /// and obstacle terms are bounded (|phi_alpha| < 1, |phi_beta| < 2), so a robot pressed by a
+  /// neighbour against an obstacle, or by an obstacle against a neighbour, is not kept off
+  /// either. Below `barrier_range` (m) of another agent, or of an obstacle's circle grown by
+  /// `obstacle_margin`, a repulsion k_barrier (barrier_range / s - 1) grows without bound as the
+  /// gap s closes (docs/formation.md, "The collision barrier").
+  double barrier_range = 0.0;    ///< m
+  double k_barrier = 0.0;        ///< m/s^2
+  double obstacle_margin = 0.0;  ///< m, added to each obstacle's radius by the barrier (a body's size)
+
   /// What the others do about a failed robot. Obstacle: it becomes a circular obstacle
   /// (beta-agent) of the robot's footprint radius. Ignore: it is left out of the law.
   enum class FailedRobots { Obstacle, Ignore };

@@ -14,11 +14,23 @@ struct PlanLimits {
   double agent_max_acceleration = std::numeric_limits<double>::infinity();   ///< m/s^2
   double centre_max_acceleration = std::numeric_limits<double>::infinity();  ///< m/s^2
   double centre_max_speed = std::numeric_limits<double>::infinity();         ///< m/s
+  double ramp_time = 0.0;                                                    ///< s
+  double agent_max_speed = std::numeric_limits<double>::infinity();          ///< m/s
+
+  /// The agents' limit at time t: agent_max_acceleration, ramped up from 0 over ramp_time.
+  [[nodiscard]] double agent_limit_at(double t) const {
+    return ramp_time > 0.0 && t < ramp_time ? agent_max_acceleration * t / ramp_time : agent_max_acceleration;
+  }
 };
 
 /// Resolves `experiment.plan`; "robot" reads the robot model file (robots.model) and takes
 /// plan.robot_fraction of the cap the bullet model applies. Throws ConfigError on a bad model file.
 [[nodiscard]] PlanLimits resolve_plan_limits(const Experiment& experiment);
+
+/// The plan's command for an agent at velocity p asking for u at time t: u capped to the
+/// acceleration limit, then reduced so that p + u dt stays within the speed limit.
+[[nodiscard]] Eigen::Vector2d limit_agent(const Eigen::Vector2d& u, const Eigen::Vector2d& p, double t, double dt,
+                                          const PlanLimits& limits);
 
 /// One semi-implicit Euler step of the centre point with its acceleration and speed limited
 /// (direction kept): the paper's (10) when both limits are infinite.

@@ -9,6 +9,7 @@ namespace polyform {
 struct Sample {
   double t = 0.0;                                      ///< s
   double polygon_error = 0.0;                          ///< of the active robots; NaN when fewer than 3
+  double polygon_radius = 0.0;                         ///< m, mean distance of the active robots to their centroid
   std::string shape;                                   ///< "outer+inner"
   double min_robot_distance = 0.0;                     ///< m, centre to centre over present robots; inf if < 2
   double min_obstacle_clearance = 0.0;                 ///< m, footprint to obstacle surface; inf without obstacles

@@ -1,0 +1,24 @@
+#pragma once
+// The collision barrier (an option beyond the paper): a repulsion that grows without bound as a
+// gap closes, so bounded attractions can never press two robots, or a robot and an obstacle,
+// together. f(s) = k (d_b / s - 1) for gaps s < d_b, potential psi(s) = k (d_b ln(d_b / s) - d_b + s),
+// so that f = -psi'. Gaps below kMinGap (or negative: inside) are taken as kMinGap.
+namespace polyform {
+
+class Barrier {
+ public:
+  static constexpr double kMinGap = 0.01;  ///< m
+
+  Barrier(double range, double gain) : d_b_(range), k_(gain) {}
+  [[nodiscard]] bool on() const { return d_b_ > 0.0 && k_ > 0.0; }
+  /// Repulsion magnitude (m/s^2) at gap s (m); 0 at and beyond the range.
+  [[nodiscard]] double force(double s) const;
+  /// Potential (m^2/s^2) at gap s; 0 at and beyond the range, continuous with the force.
+  [[nodiscard]] double potential(double s) const;
+
+ private:
+  double d_b_;
+  double k_;
+};
+
+}  // namespace polyform
