@@ -13,6 +13,7 @@ packages=(
   ffmpeg                             # H.264 video
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # benchmarks
+  python3-matplotlib                 # figures of scripts/reproduce.py
 )
 as_root=()
 if [ "$(id -u)" -ne 0 ]; then as_root=(sudo); fi
