@@ -152,6 +152,10 @@ std::vector<Outcome> run_pool(const Sweep& sweep, const SweepDir& dir, const std
     } else if (WIFEXITED(status) && WEXITSTATUS(status) == kWorkerFailed) {
       o.kind = Outcome::Kind::Failed;
       o.message = dir.read(id).message;
+    } else if (const RunRecord r = dir.read(id); r.status != RunStatus::Missing) {
+      // Killed or crashed after its folder was renamed into place: the run is complete.
+      o.kind = r.status == RunStatus::Ok ? Outcome::Kind::Ok : Outcome::Kind::Failed;
+      o.message = r.message;
     } else {
       o.kind = Outcome::Kind::Error;
       if (WIFSIGNALED(status)) {

@@ -17,7 +17,8 @@ struct Outcome {
   enum class Kind {
     Ok,      ///< runs/<id>/ holds its outputs and metrics.json
     Failed,  ///< the run failed (RunError: a non-finite state); recorded in runs/<id>/failure.json
-    Error,   ///< the worker could not finish (I/O error, crash, killed): nothing recorded, redo later
+    Error,   ///< the worker could not finish (I/O error, crash, killed before its folder was
+             ///< renamed into place): nothing recorded, redo later
   };
   std::size_t index = 0;  ///< the run's index in Sweep::runs
   Kind kind = Kind::Ok;
