@@ -1,0 +1,712 @@
+#!/usr/bin/python3
+"""Reproduce the paper's four claims with polyform sweeps and write docs/REPRODUCTION.md.
+
+    scripts/reproduce.py [--polyform PATH] [--out DIR] [--jobs 2] [--seeds 100]
+                         [--bullet-seeds 100] [--quick] [--report-only]
+
+Runs the sweeps of issue 8's targets (the sweep files are written to
+configs/sweeps/reproduction/), then writes docs/REPRODUCTION.md and the figures in
+docs/images/reproduction/ from the sweeps' summary.csv files only: every number in the
+document comes out of this run. Sweeps are resumable: rerunning the same command skips the
+runs that are complete. --quick: 10 seeds (point masses and Bullet), for a smoke test.
+--report-only: run nothing; rebuild the document from the results already in --out.
+"""
+
+import argparse
+import csv
+import json
+import math
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit("reproduce.py: matplotlib is missing: install the Debian package "
+             "python3-matplotlib (apt-get install -y python3-matplotlib) and run this "
+             "script with /usr/bin/python3")
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SWEEP_DIR = os.path.join(REPO, "configs", "sweeps", "reproduction")
+DOC = os.path.join(REPO, "docs", "REPRODUCTION.md")
+IMG_DIR = os.path.join(REPO, "docs", "images", "reproduction")
+IMG_REL = "images/reproduction"
+
+ERR_OK = 0.02          # polygon error threshold of the targets
+SIDE = 20.0            # requested side (m)
+SIDE_TOL = 0.02        # side within 2 %
+CLEAR_OK = 0.5         # obstacle clearance (m)
+DIST_OK = 3.0          # point-mass proxy for "no robot contact" (m)
+TRACK_OK = 1.0         # tracking error bound, virtual feed (m)
+NS = list(range(3, 21))
+
+LAYOUTS = [
+    ("paper (0,10) r 5", [{"centre": [0, 10], "radius": 5}]),
+    ("paper (0,10) r 10", [{"centre": [0, 10], "radius": 10}]),
+    ("two: (-20,-30) r 6, (30,20) r 8",
+     [{"centre": [-20, -30], "radius": 6}, {"centre": [30, 20], "radius": 8}]),
+    ("three: (-40,-35) r 5, (0,10) r 7, (40,45) r 5",
+     [{"centre": [-40, -35], "radius": 5}, {"centre": [0, 10], "radius": 7},
+      {"centre": [40, 45], "radius": 5}]),
+]
+# Layouts the ring option was not tuned on (chosen for this report).
+UNSEEN = [
+    ("unseen: mirror (10,0) r 7 (other side of the path)",
+     [{"centre": [10, 0], "radius": 7}]),
+    ("unseen: gate (30.6,9.4) r 5 + (9.4,30.6) r 5 (30 m apart across the path at (20,20))",
+     [{"centre": [30.6, 9.4], "radius": 5}, {"centre": [9.4, 30.6], "radius": 5}]),
+]
+ALL_LAYOUTS = LAYOUTS + UNSEEN
+
+
+# ----------------------------------------------------------------------------- running
+
+class Runner:
+    def __init__(self, args):
+        self.args = args
+        self.polyform = args.polyform if os.path.isabs(args.polyform) else os.path.join(REPO, args.polyform)
+        self.out = args.out if os.path.isabs(args.out) else os.path.join(REPO, args.out)
+        self.timings = {}
+        self._gains = {}
+
+    def gains(self, n):
+        if n not in self._gains:
+            res = subprocess.run([self.polyform, "gains", "--robots", str(n), "--side", str(SIDE)],
+                                 check=True, capture_output=True, text=True, cwd=REPO)
+            self._gains[n] = json.loads(res.stdout)
+        return self._gains[n]
+
+    def sweep(self, name, base, seeds, overrides=None, axes=None, render=False):
+        """Write configs/sweeps/reproduction/<name>.json, run it, return its summary rows."""
+        doc = {"name": name, "base": "../../" + base, "seeds": {"from": 1, "to": seeds}}
+        if overrides:
+            doc["overrides"] = overrides
+        if axes:
+            doc["axes"] = axes
+        if render:
+            doc["render"] = True
+        os.makedirs(SWEEP_DIR, exist_ok=True)
+        path = os.path.join(SWEEP_DIR, name + ".json")
+        text = json.dumps(doc, indent=2) + "\n"
+        outdir = os.path.join(self.out, "%s-s%d" % (name, seeds))
+        if not self.args.report_only:
+            with open(path, "w") as f:
+                f.write(text)
+            t0 = time.time()
+            print("reproduce: sweep %s (%d seeds) -> %s" % (name, seeds, outdir), flush=True)
+            res = subprocess.run([self.polyform, "sweep", path, "--out", outdir,
+                                  "--jobs", str(self.args.jobs), "--quiet"], cwd=REPO)
+            if res.returncode not in (0, 1):
+                sys.exit("reproduce.py: polyform sweep %s exited with %d" % (path, res.returncode))
+            self.timings[name] = time.time() - t0
+        return read_rows(os.path.join(outdir, "summary.csv")), outdir
+
+
+def read_rows(path):
+    if not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def num(row, key):
+    v = row.get(key, "")
+    if v in ("", None, "null"):
+        return None
+    try:
+        return float(v)
+    except ValueError:
+        return None
+
+
+# ----------------------------------------------------------------------------- statistics
+
+def ok_rows(rows):
+    return [r for r in rows if r["status"] == "ok"]
+
+
+def regular(row, k):
+    """Ends as one regular k-gon: shape k+0 and polygon error <= 0.02."""
+    e = num(row, "polygon_error_final")
+    return row["status"] == "ok" and row.get("shape_final") == "%d+0" % k and e is not None and e <= ERR_OK
+
+
+def formed_err(row):
+    e = num(row, "polygon_error_final")
+    return row["status"] == "ok" and e is not None and e <= ERR_OK
+
+
+def side_ok(row):
+    s = num(row, "polygon_side_final_m")
+    return row["status"] == "ok" and s is not None and abs(s - SIDE) <= SIDE_TOL * SIDE
+
+
+def count(rows, pred):
+    return sum(1 for r in rows if pred(r))
+
+
+def frac(c, n):
+    return "%d/%d" % (c, n)
+
+
+def vals(rows, key):
+    return [v for v in (num(r, key) for r in rows) if v is not None]
+
+
+def fmt(v, digits=2):
+    if v is None:
+        return "-"
+    return "%.*f" % (digits, v)
+
+
+def pct(xs, p):
+    """Linear interpolation between closest ranks (numpy's default)."""
+    if not xs:
+        return None
+    xs = sorted(xs)
+    h = (len(xs) - 1) * p
+    lo = math.floor(h)
+    hi = min(lo + 1, len(xs) - 1)
+    return xs[lo] + (xs[hi] - xs[lo]) * (h - lo)
+
+
+def median(xs):
+    return statistics.median(xs) if xs else None
+
+
+def minv(xs):
+    return min(xs) if xs else None
+
+
+def maxv(xs):
+    return max(xs) if xs else None
+
+
+def shapes(rows):
+    c = {}
+    for r in rows:
+        s = r.get("shape_final") or ("failed" if r["status"] != "ok" else "-")
+        c[s] = c.get(s, 0) + 1
+    return ", ".join("%s: %d" % (k, v) for k, v in sorted(c.items(), key=lambda kv: -kv[1]))
+
+
+def split(rows, col):
+    """Group rows by the value of an axis column, keeping the order of first appearance."""
+    out = {}
+    for r in rows:
+        out.setdefault(r[col], []).append(r)
+    return out
+
+
+def sum_int(rows, key):
+    v = vals(rows, key)
+    return int(sum(v)) if v else None
+
+
+# ----------------------------------------------------------------------------- figures
+
+def representative(runner, cfg, claim, seed=1):
+    """One point-mass run of CONFIG with figures only; copy trajectories.png."""
+    dst = os.path.join(IMG_DIR, "%s_trajectories.png" % claim)
+    if runner.args.report_only:
+        return dst
+    with open(os.path.join(REPO, "configs", cfg)) as f:
+        doc = json.load(f)
+    doc["render"] = {"enabled": True, "png_frames": False, "video": False, "figures": True}
+    doc.setdefault("robots", {}).setdefault("placement", {})["seed"] = seed
+    tmp = tempfile.mkdtemp(prefix="repro-")
+    try:
+        path = os.path.join(REPO, "configs", ".repro_%s.json" % claim)  # same folder: same relative paths
+        with open(path, "w") as f:
+            json.dump(doc, f, indent=2)
+        try:
+            subprocess.run([runner.polyform, "run", path, "--model", "point-mass", "--out", tmp],
+                           check=True, cwd=REPO, stdout=subprocess.DEVNULL)
+        finally:
+            os.remove(path)
+        os.makedirs(IMG_DIR, exist_ok=True)
+        shutil.copyfile(os.path.join(tmp, "trajectories.png"), dst)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return dst
+
+
+def fraction_plot(ring, printed, n_seeds):
+    os.makedirs(IMG_DIR, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for label, data, mk in (("ring option (ruled gains per N)", ring, "o-"),
+                            ("printed law (paper's gains)", printed, "s--")):
+        xs = [n for n in NS if data.get(n)]
+        ys = [count(data[n], formed_err) / len(data[n]) for n in xs]
+        ax.plot(xs, ys, mk, label=label)
+    ax.axhline(0.99, color="grey", lw=0.8, ls=":", label="target 0.99")
+    ax.set_xlabel("robots N")
+    ax.set_ylabel("fraction with polygon error <= %.2f at the end" % ERR_OK)
+    ax.set_title("Free space, point masses, %d starts per N" % n_seeds)
+    ax.set_xticks(NS)
+    ax.set_ylim(-0.03, 1.05)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="center right")
+    fig.tight_layout()
+    fig.savefig(os.path.join(IMG_DIR, "fraction_vs_n.png"), dpi=110)
+    plt.close(fig)
+
+
+def tracking_detail(outdir, rows):
+    """For the worst virtual-feed run: when does tracking_error_max exceed 1 m."""
+    worst = None
+    for r in rows:
+        t = num(r, "tracking_error_max_m")
+        if t is not None and (worst is None or t > num(worst, "tracking_error_max_m")):
+            worst = r
+    if worst is None:
+        return None
+    ts = os.path.join(outdir, "runs", worst["run_id"], "timeseries.csv")
+    if not os.path.exists(ts):
+        return None
+    tt, ee = [], []
+    with open(ts, newline="") as f:
+        for row in csv.DictReader(f):
+            try:
+                tt.append(float(row["t"]))
+                ee.append(float(row["tracking_error_max"]))
+            except (KeyError, ValueError):
+                pass
+    if not tt:
+        return None
+    imax = max(range(len(ee)), key=lambda i: ee[i])
+    over = [t for t, e in zip(tt, ee) if e > TRACK_OK]
+    return {"run": worst["run_id"], "seed": worst.get("seed"), "max": ee[imax], "t_max": tt[imax],
+            "first_over": over[0] if over else None, "last_over": over[-1] if over else None,
+            "share_over": len(over) / len(tt),
+            "after10": max([e for t, e in zip(tt, ee) if t >= 10.0] or [0.0])}
+
+
+def track_stats(outdir, rows):
+    """Per virtual run: the largest tracking error after t = 10 s (from timeseries.csv)."""
+    after = []
+    for r in rows:
+        ts = os.path.join(outdir, "runs", r["run_id"], "timeseries.csv")
+        if not os.path.exists(ts):
+            continue
+        m = 0.0
+        with open(ts, newline="") as f:
+            for row in csv.DictReader(f):
+                try:
+                    if float(row["t"]) >= 10.0:
+                        m = max(m, float(row["tracking_error_max"]))
+                except (KeyError, ValueError):
+                    pass
+        after.append(m)
+    return after
+
+
+# ----------------------------------------------------------------------------- main
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--polyform", default="build/polyform")
+    ap.add_argument("--out", default="renders/reproduction")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--seeds", type=int, default=100, help="starts per point-mass sweep")
+    ap.add_argument("--bullet-seeds", type=int, default=100, help="starts per Bullet sweep")
+    ap.add_argument("--quick", action="store_true", help="10 seeds everywhere (smoke test)")
+    ap.add_argument("--report-only", action="store_true", help="run nothing, rebuild the doc")
+    args = ap.parse_args()
+    if args.quick:
+        args.seeds = 10
+        args.bullet_seeds = 10
+    S, SB = args.seeds, args.bullet_seeds
+    S6, S15 = math.ceil(S / 6), math.ceil(S / 15)
+    SB6 = math.ceil(SB / 6)
+    run = Runner(args)
+    t_start = time.time()
+    PM = {"/sim/model": "point-mass"}
+    BU = {"/sim/model": "bullet"}
+    layouts_axis = [l for _, l in ALL_LAYOUTS]
+
+    # ---- point masses first (fast)
+    ring = {}
+    for n in NS:
+        rows, _ = run.sweep("free_ring_n%02d" % n, "hexagon.json", S,
+                            overrides=dict(PM, **{"/law": run.gains(n), "/robots/count": n}))
+        ring[n] = rows
+    rows, _ = run.sweep("free_printed", "printed_hexagon.json", S, overrides=PM,
+                        axes={"/robots/count": NS})
+    printed = {int(k): v for k, v in split(rows, "/robots/count").items()}
+    hex_pm, _ = run.sweep("hexagon_pm", "hexagon.json", S, overrides=PM)
+    fif_pm, _ = run.sweep("fifteen_pm", "fifteen.json", S, overrides=PM)
+    obs_pm, _ = run.sweep("obstacle_layouts_pm", "obstacle.json", S, overrides=PM,
+                          axes={"/obstacles": layouts_axis})
+    fail6_pm, _ = run.sweep("failure_n06_pm", "failure.json", S6, overrides=PM,
+                            axes={"/events/0/robot": list(range(6))})
+    fail15_pm, _ = run.sweep("failure_n15_pm", "failure.json", S15,
+                             overrides=dict(PM, **{"/law": run.gains(15), "/robots/count": 15}),
+                             axes={"/events/0/robot": list(range(15))})
+    p_hex_pm, _ = run.sweep("printed_hexagon_pm", "printed_hexagon.json", S, overrides=PM)
+    p_fif_pm, _ = run.sweep("printed_fifteen_pm", "printed_fifteen.json", S, overrides=PM)
+    p_obs_pm, _ = run.sweep("printed_obstacle_pm", "printed_obstacle.json", S, overrides=PM)
+    p_fail_pm, _ = run.sweep("printed_failure_pm", "printed_failure.json", S, overrides=PM)
+    p_fail6_pm, _ = run.sweep("printed_failure_any_pm", "printed_failure.json", S6, overrides=PM,
+                              axes={"/events/0/robot": list(range(6))})
+    t_pm = time.time() - t_start
+
+    # ---- figures (point masses, one seed each)
+    for cfg, claim in (("hexagon.json", "hexagon"), ("fifteen.json", "fifteen"),
+                       ("obstacle.json", "obstacle"), ("failure.json", "failure")):
+        representative(run, cfg, claim)
+
+    # ---- Bullet (slow), by priority
+    t_b0 = time.time()
+    feeds = {"/physics/feed": ["virtual", "measured"]}
+    hex_bu, hex_bu_dir = run.sweep("hexagon_bullet", "hexagon.json", SB, overrides=BU, axes=feeds)
+    obs_bu, obs_bu_dir = run.sweep("obstacle_bullet", "obstacle.json", SB, overrides=BU, axes=feeds)
+    fif_bu, fif_bu_dir = run.sweep("fifteen_bullet", "fifteen.json", SB, overrides=BU, axes=feeds)
+    obsl_bu, _ = run.sweep("obstacle_layouts_bullet", "obstacle.json", SB, overrides=BU,
+                           axes={"/obstacles": layouts_axis})
+    fail6_bu, _ = run.sweep("failure_n06_bullet", "failure.json", SB6, overrides=BU,
+                            axes={"/events/0/robot": list(range(6))})
+    p_hex_bu, _ = run.sweep("printed_hexagon_bullet", "printed_hexagon.json", SB, overrides=BU)
+    p_obs_bu, _ = run.sweep("printed_obstacle_bullet", "printed_obstacle.json", SB, overrides=BU)
+    p_fail_bu, _ = run.sweep("printed_failure_bullet", "printed_failure.json", SB, overrides=BU)
+    p_fif_bu, _ = run.sweep("printed_fifteen_bullet", "printed_fifteen.json", SB, overrides=BU)
+    t_bu = time.time() - t_b0
+    t_all = time.time() - t_start
+
+    fraction_plot(ring, printed, S)
+
+    # ------------------------------------------------------------------------- the document
+    L = []
+    w = L.append
+    cmd = "scripts/reproduce.py --jobs %d --seeds %d --bullet-seeds %d" % (args.jobs, S, SB)
+    if args.quick:
+        cmd = "scripts/reproduce.py --quick --jobs %d" % args.jobs
+    w("# Reproduction of the paper's four claims\n")
+    w("Generated by `scripts/reproduce.py` from the sweeps' `summary.csv` files: every number "
+      "below was measured by the command below; nothing is hand-edited. Issue 8 holds the targets.\n")
+    w("## How to regenerate\n")
+    w("```sh\n%s\n```\n" % cmd)
+    if args.report_only:
+        w("(This document was rebuilt with `--report-only` from results already in `%s`; the "
+          "timings of that run are not recorded here.)\n" % os.path.relpath(run.out, REPO))
+    else:
+        w("On this 2-core machine (shared with other work) the whole command took %.0f min "
+          "(%.0f s): point-mass sweeps %.0f s, Bullet sweeps %.0f s. Sweeps are resumable: an "
+          "interrupted command can be rerun and skips the complete runs. The sweep files are in "
+          "`configs/sweeps/reproduction/`, the run folders in `%s/<sweep>-s<seeds>/`.\n"
+          % (t_all / 60, t_all, t_pm, t_bu, os.path.relpath(run.out, REPO)))
+    w("Starts: **%d** seeds (1 ... %d) per point-mass sweep; **%d** seeds per Bullet sweep%s. "
+      "Failure sweeps vary the failing robot over every index, with %d seeds per robot for N = 6 "
+      "(%d runs) and %d for N = 15 (%d runs) on point masses, and %d per robot (%d runs) on Bullet.\n"
+      % (S, S, SB, " (fewer than 100 to fit the time available: Bullet runs cost 1-7 s each)" if SB < 100 else "",
+         S6, 6 * S6, S15, 15 * S15, SB6, 6 * SB6))
+    w("Criteria (never loosened): *regular* = `shape_final` is `K+0` (one polygon of all K active "
+      "robots) and `polygon_error_final` <= %.2f; side within 2 %% = |`polygon_side_final_m` - 20| "
+      "<= 0.4 m; robots *never closer than 3 m* = `min_robot_distance_m` >= 3; obstacle clearance "
+      "= `min_obstacle_clearance_m` (from the footprint on Bullet) >= 0.5 m; contacts from "
+      "`robot_contacts` / `obstacle_contacts` (Bullet only). Formation time = `formation_time_s` "
+      "(error below 0.05 and staying there).\n" % ERR_OK)
+    w("The *ring option* is `law.gamma = \"ring\"` with the gain rule's gains (`polyform gains "
+      "--robots N --side 20`) and the plan limits of `configs/hexagon.json`; the *printed law* is the "
+      "paper's law with its printed gains (`configs/printed_*.json`).\n")
+
+    # ---- targets table
+    targets = []
+
+    def verdict(c, n, need):
+        if n == 0:
+            return "not run"
+        if c >= need:
+            return "met"
+        return "missed by %d run%s" % (need - c, "" if need - c == 1 else "s")
+
+    # free space
+    worst_free = None
+    tot_c = tot_n = 0
+    free_bad = []
+    for n in NS:
+        rs = ring[n]
+        c = count(rs, lambda r: regular(r, n) and side_ok(r) and (num(r, "min_robot_distance_m") or 0) >= DIST_OK)
+        tot_c += c
+        tot_n += len(rs)
+        need = math.ceil(0.99 * len(rs))
+        if c < need:
+            free_bad.append("N = %d: %s" % (n, frac(c, len(rs))))
+        d = minv(vals(rs, "min_robot_distance_m"))
+        if d is not None and (worst_free is None or d < worst_free):
+            worst_free = d
+    meas = "all N: %d/%d runs regular + side + >= 3 m; N below 99 %%: %s; worst distance %s m" % (
+        tot_c, tot_n, "; ".join(free_bad) if free_bad else "none", fmt(worst_free))
+    targets.append(("N = 3 ... 20, free space, point masses",
+                    ">= 99 of 100 end as one regular N-gon (error <= 0.02) of side within 2 %; no two robots closer than 3 m",
+                    meas, "met" if not free_bad and tot_n else ("missed for %d of %d N" % (len(free_bad), len(NS)))))
+    ft = vals(hex_pm, "formation_time_s")
+    med = median(ft)
+    targets.append(("N = 6, formation time", "median <= 30 s",
+                    "median %s s, p90 %s s (%d of %d formed), point masses, hexagon.json" % (
+                        fmt(med, 1), fmt(pct(ft, 0.9), 1), len(ft), len(hex_pm)),
+                    "not run" if med is None else ("met" if med <= 30 else "missed by %.1f s" % (med - 30))))
+
+    def obstacle_ok_pm(r):
+        c = num(r, "min_obstacle_clearance_m")
+        d = num(r, "min_robot_distance_m")
+        return formed_err(r) and c is not None and c >= CLEAR_OK and d is not None and d >= DIST_OK
+
+    def obstacle_ok_bu(r):
+        c = num(r, "min_obstacle_clearance_m")
+        return formed_err(r) and c is not None and c >= CLEAR_OK and num(r, "robot_contacts") == 0
+
+    obs_pm_g = split(obs_pm, "/obstacles")
+    obs_bu_g = split(obsl_bu, "/obstacles")
+
+    def layout_rows(groups, i):
+        key = list(groups.keys())
+        return groups[key[i]] if i < len(key) else []
+
+    parts, allmet = [], True
+    for i, (lname, _) in enumerate(ALL_LAYOUTS):
+        rp, rb = layout_rows(obs_pm_g, i), layout_rows(obs_bu_g, i)
+        cp, cb = count(rp, obstacle_ok_pm), count(rb, obstacle_ok_bu)
+        if cp < len(rp) or cb < len(rb):
+            allmet = False
+        parts.append("%s: point masses %s, Bullet %s" % (lname, frac(cp, len(rp)), frac(cb, len(rb))))
+    targets.append(("Obstacles: paper (0,10) r 5 and r 10, two- and three-obstacle layouts, 2 unseen layouts",
+                    "100 of 100: clearance >= 0.5 m, no robot-robot contact, re-formed (error <= 0.02)",
+                    "<br>".join(parts), "met" if allmet else "missed (see the obstacle section)"))
+    c6 = count(fail6_pm, lambda r: regular(r, 5))
+    c15 = count(fail15_pm, lambda r: regular(r, 14))
+    cb6 = count(fail6_bu, lambda r: regular(r, 5))
+    v = []
+    for c, n in ((c6, len(fail6_pm)), (c15, len(fail15_pm))):
+        need = math.ceil(0.99 * n)
+        v.append("met" if c >= need and n else "missed by %d" % (need - c))
+    targets.append(("Failure of any one robot at 40 s, N = 6 and 15",
+                    ">= 99 of 100 re-form a regular (N-1)-gon",
+                    "N = 6: %s (point masses), %s (Bullet); N = 15: %s (point masses)" % (
+                        frac(c6, len(fail6_pm)), frac(cb6, len(fail6_bu)), frac(c15, len(fail15_pm))),
+                    "N = 6: %s; N = 15: %s" % tuple(v)))
+    bparts, bmet = [], True
+    for label, rows, k in (("hexagon", hex_bu, 6), ("obstacle", obs_bu, 6), ("15-gon", fif_bu, 15)):
+        for feed, rs in split(rows, "/physics/feed").items():
+            c = count(rs, formed_err)
+            contact_runs = count(rs, lambda r: (num(r, "robot_contacts") or 0) > 0 or (num(r, "obstacle_contacts") or 0) > 0)
+            t = vals(rs, "tracking_error_max_m")
+            s = "%s %s: regular %s, runs with contact %d" % (label, feed, frac(c, len(rs)), contact_runs)
+            if feed == "virtual":
+                s += ", tracking max worst %s m (runs <= 1 m: %d/%d)" % (fmt(maxv(t)), sum(1 for x in t if x <= TRACK_OK), len(rs))
+                if sum(1 for x in t if x > TRACK_OK):
+                    bmet = False
+            if c < math.ceil(0.95 * len(rs)) or contact_runs:
+                bmet = False
+            bparts.append(s)
+    targets.append(("Bullet robots, virtual and measured feed, N = 6 and 15, free space and the obstacle",
+                    ">= 95 of 100 regular at the end; 0 robot-robot and 0 obstacle contacts in every run; virtual feed: tracking error <= 1 m at all times",
+                    "<br>".join(bparts), "met" if bmet else "missed (see the Bullet section)"))
+
+    w("## Targets (issue 8) and what was measured\n")
+    w("| case | target | measured | verdict |")
+    w("|---|---|---|---|")
+    for t in targets:
+        w("| %s | %s | %s | %s |" % t)
+    w("")
+
+    # ---- claim 1: hexagon / free space
+    def row_pm(label, rs, k):
+        ft = vals(rs, "formation_time_s")
+        return "| %s | %d | %s | %s | %s | %s / %s | %s | %s |" % (
+            label, len(rs), frac(count(rs, lambda r: regular(r, k)), len(rs)),
+            frac(count(rs, side_ok), len(rs)), shapes(rs), fmt(median(ft), 1), fmt(pct(ft, 0.9), 1),
+            fmt(minv(vals(rs, "min_robot_distance_m"))), fmt(maxv(vals(rs, "polygon_error_final")), 4))
+
+    HDR = ("| setting | runs | regular (K+0, err <= 0.02) | side within 2 % | shapes at the end | "
+           "formation time median / p90 (s) | worst robot distance (m) | worst final error |\n"
+           "|---|---|---|---|---|---|---|---|")
+
+    def row_bu(label, rs, k):
+        ft = vals(rs, "formation_time_s")
+        t = vals(rs, "tracking_error_max_m")
+        return "| %s | %d | %s | %s | %s / %s | %s | %s / %s | %s | %s / %s |" % (
+            label, len(rs), frac(count(rs, lambda r: regular(r, k)), len(rs)), shapes(rs),
+            fmt(median(ft), 1), fmt(pct(ft, 0.9), 1), fmt(minv(vals(rs, "min_robot_distance_m"))),
+            sum_int(rs, "robot_contacts"), sum_int(rs, "obstacle_contacts"),
+            count(rs, lambda r: (num(r, "robot_contacts") or 0) > 0 or (num(r, "obstacle_contacts") or 0) > 0),
+            fmt(median(t)), fmt(maxv(t)))
+
+    HDRB = ("| setting | runs | regular | shapes at the end | formation time median / p90 (s) | "
+            "worst robot distance (m) | contacts robot / obstacle (total) | runs with a contact | "
+            "tracking error max: median / worst (m) |\n|---|---|---|---|---|---|---|---|---|")
+
+    w("## Claim 1: six robots form a regular hexagon (paper figure 3)\n")
+    w("**The paper:** six robots placed at random near (-90, -90), at rest, form a hexagon around the "
+      "goal (80, 80) \"in 30 seconds\".\n")
+    w("### Point masses, %d starts\n" % S)
+    w(HDR)
+    w(row_pm("printed law (printed_hexagon.json)", p_hex_pm, 6))
+    w(row_pm("ring option (hexagon.json)", hex_pm, 6))
+    w("")
+    ft = vals(hex_pm, "formation_time_s")
+    w("Formation time of the ring option, N = 6: median **%s s**, p90 **%s s** (target: median <= 30 s).\n"
+      % (fmt(median(ft), 1), fmt(pct(ft, 0.9), 1)))
+    w("### Bullet robots, %d starts per feed\n" % SB)
+    w(HDRB)
+    w(row_bu("printed law, virtual feed (printed_hexagon.json)", p_hex_bu, 6))
+    for feed, rs in split(hex_bu, "/physics/feed").items():
+        w(row_bu("ring option, %s feed (hexagon.json)" % feed, rs, 6))
+    w("")
+    w("### N = 3 ... 20, free space, point masses (%d starts per N)\n" % S)
+    w("Ring option: ruled gains for each N (`polyform gains --robots N --side 20`), hexagon.json's plan "
+      "and placement box. Printed law: printed_hexagon.json with `/robots/count` = N. Regular = shape "
+      "N+0 and error <= 0.02.\n")
+    w("| N | ring: regular | ring: side within 2 % | ring: worst distance (m) | ring: formation time median (s) | printed: regular | printed: side within 2 % | printed: worst distance (m) | printed: formation time median (s) |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    for n in NS:
+        a, b = ring.get(n, []), printed.get(n, [])
+        w("| %d | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            n, frac(count(a, lambda r: regular(r, n)), len(a)), frac(count(a, side_ok), len(a)),
+            fmt(minv(vals(a, "min_robot_distance_m"))), fmt(median(vals(a, "formation_time_s")), 1),
+            frac(count(b, lambda r: regular(r, n)), len(b)), frac(count(b, side_ok), len(b)),
+            fmt(minv(vals(b, "min_robot_distance_m"))), fmt(median(vals(b, "formation_time_s")), 1)))
+    w("")
+    bad = [(n, r) for n in NS for r in ring.get(n, []) if not (regular(r, n) and side_ok(r))]
+    if bad:
+        w("Ring-option runs that are not regular with the right side: " + "; ".join(
+            "N = %d seed %s: shape %s, error %s, side %s m" % (n, r.get("seed"), r.get("shape_final") or "-",
+                                                               fmt(num(r, "polygon_error_final"), 4),
+                                                               fmt(num(r, "polygon_side_final_m"))) for n, r in bad[:20])
+          + (" (and %d more)" % (len(bad) - 20) if len(bad) > 20 else "") + ".\n")
+    w("![fraction formed against N](%s/fraction_vs_n.png)\n" % IMG_REL)
+    w("Trajectories of one start (seed 1, point masses, hexagon.json):\n")
+    w("![hexagon trajectories](%s/hexagon_trajectories.png)\n" % IMG_REL)
+
+    # ---- claim 2: fifteen
+    w("## Claim 2: fifteen robots form a regular 15-gon (paper figure 4)\n")
+    w("**The paper:** the same law with 15 robots forms a 15-gon around the goal.\n")
+    w("### Point masses, %d starts\n" % S)
+    w(HDR)
+    w(row_pm("printed law (printed_fifteen.json)", p_fif_pm, 15))
+    w(row_pm("ring option (fifteen.json)", fif_pm, 15))
+    w("")
+    w("### Bullet robots, %d starts per feed\n" % SB)
+    w(HDRB)
+    w(row_bu("printed law, virtual feed (printed_fifteen.json)", p_fif_bu, 15))
+    for feed, rs in split(fif_bu, "/physics/feed").items():
+        w(row_bu("ring option, %s feed (fifteen.json)" % feed, rs, 15))
+    w("")
+    w("![15-gon trajectories](%s/fifteen_trajectories.png)\n" % IMG_REL)
+
+    # ---- claim 3: failure
+    w("## Claim 3: after a robot fails, the others form a regular pentagon (paper figure 5)\n")
+    w("**The paper:** when a robot fails, the remaining robots re-form a polygon with one side fewer. "
+      "Here robot i (every index in turn) fails at t = 40 s; regular = shape (N-1)+0 and error <= 0.02.\n")
+    w("### Point masses\n")
+    w(HDR)
+    w(row_pm("printed law, robot 0 fails, %d seeds (printed_failure.json)" % S, p_fail_pm, 5))
+    w(row_pm("printed law, any robot 0..5 fails, %d seeds each" % S6, p_fail6_pm, 5))
+    w(row_pm("ring option, N = 6, any robot 0..5, %d seeds each (failure.json)" % S6, fail6_pm, 5))
+    w(row_pm("ring option, N = 15 (fifteen's ruled law), any robot 0..14, %d seeds each" % S15, fail15_pm, 14))
+    w("")
+    per = []
+    for rb, rs in split(fail6_pm, "/events/0/robot").items():
+        per.append("robot %s: %s" % (rb, frac(count(rs, lambda r: regular(r, 5)), len(rs))))
+    w("Ring option N = 6 by failing robot: " + ", ".join(per) + ".\n")
+    per = []
+    for rb, rs in split(fail15_pm, "/events/0/robot").items():
+        c = count(rs, lambda r: regular(r, 14))
+        if c < len(rs):
+            per.append("robot %s: %s" % (rb, frac(c, len(rs))))
+    w("Ring option N = 15, failing robots with a miss: " + (", ".join(per) if per else "none") + ".\n")
+    w("### Bullet robots (virtual feed)\n")
+    w(HDRB)
+    w(row_bu("printed law, robot 0 fails, %d seeds (printed_failure.json)" % SB, p_fail_bu, 5))
+    w(row_bu("ring option, N = 6, any robot 0..5, %d seeds each (failure.json)" % SB6, fail6_bu, 5))
+    w("")
+    w("![failure trajectories](%s/failure_trajectories.png)\n" % IMG_REL)
+
+    # ---- claim 4: obstacle
+    w("## Claim 4: the formation passes an obstacle and re-forms (paper figure 6)\n")
+    w("**The paper:** six robots pass an obstacle at (0, 10) (no radius given) on the way to the goal "
+      "and re-form the hexagon. Pass = clearance >= 0.5 m, no robot contact (point masses: worst "
+      "distance >= 3 m as a stricter proxy; Bullet: `robot_contacts` = 0) and error <= 0.02 at the end.\n")
+    w("### Printed law (printed_obstacle.json: (0,10) r 5)\n")
+    w("| model | runs | regular | shapes at the end | worst clearance (m) | worst robot distance (m) | contacts robot / obstacle |")
+    w("|---|---|---|---|---|---|---|")
+    for label, rs in (("point masses", p_obs_pm), ("Bullet, virtual feed", p_obs_bu)):
+        w("| %s | %d | %s | %s | %s | %s | %s / %s |" % (
+            label, len(rs), frac(count(rs, lambda r: regular(r, 6)), len(rs)), shapes(rs),
+            fmt(minv(vals(rs, "min_obstacle_clearance_m"))), fmt(minv(vals(rs, "min_robot_distance_m"))),
+            sum_int(rs, "robot_contacts"), sum_int(rs, "obstacle_contacts")))
+    w("")
+    w("### Ring option (obstacle.json with the layout as `/obstacles`)\n")
+    w("| layout | model | runs | pass (all criteria) | re-formed (err <= 0.02) | worst clearance (m) | worst robot distance (m) | contacts robot / obstacle | formation time median (s) |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    for i, (lname, _) in enumerate(ALL_LAYOUTS):
+        for label, groups, pred in (("point masses", obs_pm_g, obstacle_ok_pm), ("Bullet, virtual", obs_bu_g, obstacle_ok_bu)):
+            rs = layout_rows(groups, i)
+            w("| %s | %s | %d | %s | %s | %s | %s | %s / %s | %s |" % (
+                lname, label, len(rs), frac(count(rs, pred), len(rs)), frac(count(rs, formed_err), len(rs)),
+                fmt(minv(vals(rs, "min_obstacle_clearance_m"))), fmt(minv(vals(rs, "min_robot_distance_m"))),
+                sum_int(rs, "robot_contacts"), sum_int(rs, "obstacle_contacts"),
+                fmt(median(vals(rs, "formation_time_s")), 1)))
+    w("")
+    w("The last two layouts are *unseen*: chosen for this report, not used when the ring option was "
+      "tuned: the paper's obstacle mirrored to the other side of the straight path (y = x) and "
+      "enlarged to r 7, and a gate of two r 5 obstacles whose centres are 30 m apart across the path "
+      "(a 20 m gap, narrower than the hexagon's 40 m width).\n")
+    w("### The paper's obstacle on Bullet, both feeds (%d starts per feed)\n" % SB)
+    w(HDRB)
+    for feed, rs in split(obs_bu, "/physics/feed").items():
+        w(row_bu("ring option, %s feed (obstacle.json)" % feed, rs, 6))
+    w("")
+    w("Worst obstacle clearance, Bullet, both feeds: %s m.\n" % fmt(minv(vals(obs_bu, "min_obstacle_clearance_m"))))
+    w("![obstacle trajectories](%s/obstacle_trajectories.png)\n" % IMG_REL)
+
+    # ---- tracking error
+    w("## Bullet: tracking error of the virtual feed\n")
+    w("`tracking_error_max_m` is the largest distance between a robot and the ideal agent it tracks over "
+      "the whole run (target: <= 1 m at all times). Below: per setting the worst run, when its "
+      "error exceeds 1 m (from its `timeseries.csv`, column `tracking_error_max`), and the largest "
+      "error after t = 10 s over all runs.\n")
+    w("| setting | runs <= 1 m at all times | worst run (seed) | its max (m) at t (s) | its error > 1 m from ... to (s) | share of its samples > 1 m | worst error after t = 10 s over the runs (m) |")
+    w("|---|---|---|---|---|---|---|")
+    for label, rows, d in (("hexagon.json", hex_bu, hex_bu_dir), ("obstacle.json", obs_bu, obs_bu_dir),
+                           ("fifteen.json", fif_bu, fif_bu_dir)):
+        rs = split(rows, "/physics/feed").get("virtual", [])
+        t = vals(rs, "tracking_error_max_m")
+        det = tracking_detail(d, rs)
+        after = track_stats(d, rs)
+        if det:
+            w("| %s | %d/%d | %s (%s) | %s at %s | %s ... %s | %s | %s |" % (
+                label, sum(1 for x in t if x <= TRACK_OK), len(rs), det["run"], det["seed"],
+                fmt(det["max"]), fmt(det["t_max"], 1), fmt(det["first_over"], 1), fmt(det["last_over"], 1),
+                fmt(100 * det["share_over"], 1) + " %", fmt(maxv(after))))
+        else:
+            w("| %s | %d/%d | - | - | - | - | - |" % (label, sum(1 for x in t if x <= TRACK_OK), len(rs)))
+    w("")
+    w("Robots start at rest facing the goal while their ideal agents accelerate at once in the law's "
+      "direction; a differential-drive robot cannot move sideways, so the distance to its agent grows "
+      "until it has turned. The table shows whether the excess is confined to the first seconds "
+      "(compare the worst error after t = 10 s with 1 m).\n")
+
+    w("## Run times of the sweeps\n")
+    if run.timings:
+        w("| sweep | wall time (s) |\n|---|---|")
+        for k, v in run.timings.items():
+            w("| %s | %.0f |" % (k, v))
+        w("")
+    else:
+        w("(not recorded: `--report-only`)\n")
+
+    with open(DOC, "w") as f:
+        f.write("\n".join(L) + "\n")
+    print("reproduce: wrote %s in %.0f s" % (DOC, time.time() - t_start))
+
+
+if __name__ == "__main__":
+    main()
