@@ -76,6 +76,25 @@ class Runner:
         self.timings = {}
         self._gains = {}
 
+    def record(self, name, seconds, part):
+        """Keep each sweep's wall time in OUT/timings.json (merged over invocations)."""
+        path = os.path.join(self.out, "timings.json")
+        data = {}
+        if os.path.exists(path):
+            with open(path) as f:
+                data = json.load(f)
+        data[name] = {"seconds": seconds, "part": part}
+        os.makedirs(self.out, exist_ok=True)
+        with open(path, "w") as f:
+            json.dump(data, f, indent=1)
+        self.timings = data
+
+    def load_timings(self):
+        path = os.path.join(self.out, "timings.json")
+        if os.path.exists(path):
+            with open(path) as f:
+                self.timings = json.load(f)
+
     def gains(self, n):
         if n not in self._gains:
             res = subprocess.run([self.polyform, "gains", "--robots", str(n), "--side", str(SIDE)],
@@ -96,7 +115,8 @@ class Runner:
         path = os.path.join(SWEEP_DIR, name + ".json")
         text = json.dumps(doc, indent=2) + "\n"
         outdir = os.path.join(self.out, "%s-s%d" % (name, seeds))
-        if not self.args.report_only:
+        part = "bullet" if overrides and overrides.get("/sim/model") == "bullet" else "pm"
+        if not self.args.report_only and self.args.only in ("all", part):
             with open(path, "w") as f:
                 f.write(text)
             t0 = time.time()
@@ -105,7 +125,7 @@ class Runner:
                                   "--jobs", str(self.args.jobs), "--quiet"], cwd=REPO)
             if res.returncode not in (0, 1):
                 sys.exit("reproduce.py: polyform sweep %s exited with %d" % (path, res.returncode))
-            self.timings[name] = time.time() - t0
+            self.record(name, time.time() - t0, part)
         return read_rows(os.path.join(outdir, "summary.csv")), outdir
 
 
@@ -207,7 +227,7 @@ def split(rows, col):
 
 def sum_int(rows, key):
     v = vals(rows, key)
-    return int(sum(v)) if v else None
+    return "%d" % int(sum(v)) if v else "-"
 
 
 # ----------------------------------------------------------------------------- figures
@@ -215,7 +235,7 @@ def sum_int(rows, key):
 def representative(runner, cfg, claim, seed=1):
     """One point-mass run of CONFIG with figures only; copy trajectories.png."""
     dst = os.path.join(IMG_DIR, "%s_trajectories.png" % claim)
-    if runner.args.report_only:
+    if runner.args.report_only or runner.args.only == "bullet":
         return dst
     with open(os.path.join(REPO, "configs", cfg)) as f:
         doc = json.load(f)
@@ -319,6 +339,9 @@ def main():
     ap.add_argument("--bullet-seeds", type=int, default=100, help="starts per Bullet sweep")
     ap.add_argument("--quick", action="store_true", help="10 seeds everywhere (smoke test)")
     ap.add_argument("--report-only", action="store_true", help="run nothing, rebuild the doc")
+    ap.add_argument("--only", choices=["all", "pm", "bullet"], default="all",
+                    help="run only the point-mass or only the Bullet sweeps (two invocations can "
+                         "run at the same time; the doc reads every sweep's results from --out)")
     args = ap.parse_args()
     if args.quick:
         args.seeds = 10
@@ -381,6 +404,9 @@ def main():
     t_all = time.time() - t_start
 
     fraction_plot(ring, printed, S)
+    run.load_timings()
+    tp = sum(v["seconds"] for v in run.timings.values() if v["part"] == "pm")
+    tb = sum(v["seconds"] for v in run.timings.values() if v["part"] == "bullet")
 
     # ------------------------------------------------------------------------- the document
     L = []
@@ -393,15 +419,15 @@ def main():
       "below was measured by the command below; nothing is hand-edited. Issue 8 holds the targets.\n")
     w("## How to regenerate\n")
     w("```sh\n%s\n```\n" % cmd)
-    if args.report_only:
-        w("(This document was rebuilt with `--report-only` from results already in `%s`; the "
-          "timings of that run are not recorded here.)\n" % os.path.relpath(run.out, REPO))
-    else:
-        w("On this 2-core machine (shared with other work) the whole command took %.0f min "
-          "(%.0f s): point-mass sweeps %.0f s, Bullet sweeps %.0f s. Sweeps are resumable: an "
-          "interrupted command can be rerun and skips the complete runs. The sweep files are in "
-          "`configs/sweeps/reproduction/`, the run folders in `%s/<sweep>-s<seeds>/`.\n"
-          % (t_all / 60, t_all, t_pm, t_bu, os.path.relpath(run.out, REPO)))
+    w("Sweeps' wall times on this 2-core machine (shared with other work; recorded in "
+      "`%s/timings.json` by the invocation that ran each sweep): point-mass sweeps %.0f s "
+      "(%.1f min), Bullet sweeps %.0f s (%.1f min), %.1f min in all when run one after the other. "
+      "The point-mass and Bullet parts can run at the same time in two invocations "
+      "(`--only pm` and `--only bullet`, same other options); this report's results were "
+      "produced that way. Sweeps are resumable: an interrupted command can be rerun and skips "
+      "the complete runs. The sweep files are in `configs/sweeps/reproduction/`, the run folders "
+      "in `%s/<sweep>-s<seeds>/`.\n"
+      % (os.path.relpath(run.out, REPO), tp, tp / 60, tb, tb / 60, (tp + tb) / 60, os.path.relpath(run.out, REPO)))
     w("Starts: **%d** seeds (1 ... %d) per point-mass sweep; **%d** seeds per Bullet sweep%s. "
       "Failure sweeps vary the failing robot over every index, with %d seeds per robot for N = 6 "
       "(%d runs) and %d for N = 15 (%d runs) on point masses, and %d per robot (%d runs) on Bullet.\n"
@@ -673,32 +699,43 @@ def main():
       "the whole run (target: <= 1 m at all times). Below: per setting the worst run, when its "
       "error exceeds 1 m (from its `timeseries.csv`, column `tracking_error_max`), and the largest "
       "error after t = 10 s over all runs.\n")
-    w("| setting | runs <= 1 m at all times | worst run (seed) | its max (m) at t (s) | its error > 1 m from ... to (s) | share of its samples > 1 m | worst error after t = 10 s over the runs (m) |")
-    w("|---|---|---|---|---|---|---|")
+    w("| setting | runs <= 1 m at all times | worst run (seed) | its max (m) at t (s) | its error > 1 m from ... to (s) | share of its samples > 1 m | worst error after t = 10 s over the runs (m) | runs > 1 m after t = 10 s |")
+    w("|---|---|---|---|---|---|---|---|")
+    late_tot = late_over = 0
     for label, rows, d in (("hexagon.json", hex_bu, hex_bu_dir), ("obstacle.json", obs_bu, obs_bu_dir),
                            ("fifteen.json", fif_bu, fif_bu_dir)):
         rs = split(rows, "/physics/feed").get("virtual", [])
         t = vals(rs, "tracking_error_max_m")
         det = tracking_detail(d, rs)
         after = track_stats(d, rs)
+        late = sum(1 for x in after if x > TRACK_OK)
+        late_tot += len(after)
+        late_over += late
         if det:
-            w("| %s | %d/%d | %s (%s) | %s at %s | %s ... %s | %s | %s |" % (
+            w("| %s | %d/%d | %s (%s) | %s at %s | %s ... %s | %s | %s | %d/%d |" % (
                 label, sum(1 for x in t if x <= TRACK_OK), len(rs), det["run"], det["seed"],
                 fmt(det["max"]), fmt(det["t_max"], 1), fmt(det["first_over"], 1), fmt(det["last_over"], 1),
-                fmt(100 * det["share_over"], 1) + " %", fmt(maxv(after))))
+                fmt(100 * det["share_over"], 1) + " %", fmt(maxv(after)), late, len(after)))
         else:
-            w("| %s | %d/%d | - | - | - | - | - |" % (label, sum(1 for x in t if x <= TRACK_OK), len(rs)))
+            w("| %s | %d/%d | - | - | - | - | - | - |" % (label, sum(1 for x in t if x <= TRACK_OK), len(rs)))
     w("")
-    w("Robots start at rest facing the goal while their ideal agents accelerate at once in the law's "
-      "direction; a differential-drive robot cannot move sideways, so the distance to its agent grows "
-      "until it has turned. The table shows whether the excess is confined to the first seconds "
-      "(compare the worst error after t = 10 s with 1 m).\n")
+    if late_tot:
+        if late_over:
+            w("The excess is **not** confined to the first seconds after the start (robots at rest "
+              "facing the goal while their agents accelerate): in %d of %d virtual-feed runs the "
+              "tracking error is still above 1 m after t = 10 s, and the worst runs peak at the times "
+              "in the table. The measured feed has no agents to track; it is the variant without this "
+              "error.\n" % (late_over, late_tot))
+        else:
+            w("In every virtual-feed run the tracking error is below 1 m after t = 10 s: the excess "
+              "is confined to the start, where robots at rest facing the goal lag their agents, "
+              "which accelerate at once in the law's direction.\n")
 
     w("## Run times of the sweeps\n")
     if run.timings:
         w("| sweep | wall time (s) |\n|---|---|")
         for k, v in run.timings.items():
-            w("| %s | %.0f |" % (k, v))
+            w("| %s | %.0f |" % (k, v["seconds"]))
         w("")
     else:
         w("(not recorded: `--report-only`)\n")
