@@ -420,7 +420,8 @@ def main():
     w("## How to regenerate\n")
     w("```sh\n%s\n```\n" % cmd)
     w("Sweeps' wall times on this 2-core machine (shared with other work; recorded in "
-      "`%s/timings.json` by the invocation that ran each sweep): point-mass sweeps %.0f s "
+      "`%s/timings.json` by the invocation that ran each sweep; a sweep resumed after an "
+      "interruption records only its resumed part, so these are lower bounds): point-mass sweeps %.0f s "
       "(%.1f min), Bullet sweeps %.0f s (%.1f min), %.1f min in all when run one after the other. "
       "The point-mass and Bullet parts can run at the same time in two invocations "
       "(`--only pm` and `--only bullet`, same other options); this report's results were "
