@@ -245,6 +245,7 @@ void read_plan(JsonObject o, PlanSpec& p) {
   p.robot_fraction = o.number("robot_fraction", p.robot_fraction, {0.0, 1.0, true, false});
   p.ramp_time = o.number("ramp_time", p.ramp_time, Range::non_negative(), "s");
   p.max_speed = o.number("max_speed", p.max_speed, Range::non_negative(), "m/s (0: unlimited)");
+  p.align_time = o.number("align_time", p.align_time, Range::non_negative(), "s");
   p.centre_max_acceleration =
       o.number("centre_max_acceleration", p.centre_max_acceleration, Range::non_negative(), "m/s^2 (0: unlimited)");
   p.centre_max_speed = o.number("centre_max_speed", p.centre_max_speed, Range::non_negative(), "m/s (0: unlimited)");
@@ -520,6 +521,7 @@ nlohmann::json to_json(const Experiment& e) {
                {"robot_fraction", plan.robot_fraction},
                {"ramp_time", plan.ramp_time},
                {"max_speed", plan.max_speed},
+               {"align_time", plan.align_time},
                {"centre_max_acceleration", plan.centre_max_acceleration},
                {"centre_max_speed", plan.centre_max_speed}};
   const RenderSpec& r = e.render;

@@ -1,12 +1,31 @@
 #include "polyform/models/bullet_plant.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "polyform/control/tracking_law.hpp"
 #include "polyform/control/wheel_torques.hpp"
 
 namespace polyform {
+namespace {
+
+// Turning in place toward the direction of `to` or its opposite, whichever is nearer: a
+// proportional yaw-rate command, at rest, bounded so the turn stays gentle.
+UnicycleCommand align_command(const Eigen::Vector2d& to, double theta) {
+  constexpr double kGain = 3.0;     // 1/s
+  constexpr double kMaxRate = 1.0;  // rad/s
+  UnicycleCommand c;
+  if (to.squaredNorm() == 0.0) return c;
+  double error = std::remainder(std::atan2(to.y(), to.x()) - theta, 2.0 * std::numbers::pi);
+  if (std::abs(error) > 0.5 * std::numbers::pi)
+    error = std::remainder(error + std::numbers::pi, 2.0 * std::numbers::pi);
+  c.omega = std::clamp(kGain * error, -kMaxRate, kMaxRate);
+  return c;
+}
+
+}  // namespace
 
 BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model)
     : model_(model),
@@ -65,6 +84,11 @@ void BulletPlant::advance(const std::vector<Command>& commands, double dt) {
     if (robot.failed) continue;
     const auto s = robot.body->state();
     const auto& cmd = commands[i];
+    if (cmd.align) {
+      const auto tau = wheel_torques(drive_, gains_, align_command(cmd.align_to, s.theta), s.v, s.omega);
+      robot.body->set_wheel_torques(tau.left, tau.right);
+      continue;
+    }
     Eigen::Vector2d u;
     if (cmd.has_reference) {
       const Eigen::Vector2d full = tracking_acceleration(cmd.u, cmd.q_d, cmd.p_d, s.q, s.p, physics_.k_p, physics_.k_d);

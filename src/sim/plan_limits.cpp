@@ -21,6 +21,7 @@ PlanLimits resolve_plan_limits(const Experiment& experiment) {
   }
   if (std::isfinite(limits.agent_max_acceleration)) limits.ramp_time = plan.ramp_time;
   if (plan.max_speed > 0.0) limits.agent_max_speed = plan.max_speed;
+  limits.align_time = plan.align_time;
   if (plan.centre_max_acceleration > 0.0) limits.centre_max_acceleration = plan.centre_max_acceleration;
   if (plan.centre_max_speed > 0.0) limits.centre_max_speed = plan.centre_max_speed;
   return limits;

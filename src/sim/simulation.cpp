@@ -101,6 +101,11 @@ void Simulation::step() {
   for (std::size_t k = 0; k < law_ids_.size(); ++k)
     state_.u[law_ids_[k]] = limit_agent(u_law_[k], law_agents_[k].p, state_.t, dt, plan_limits_);
   commands_.assign(n, Command{});
+  const bool aligning = plan_limits_.aligning(state_.t);
+  for (std::size_t k = 0; aligning && k < law_ids_.size(); ++k) {
+    commands_[law_ids_[k]].align = true;  // turn toward the law's first command while the plan waits
+    commands_[law_ids_[k]].align_to = u_law_[k];
+  }
   for (std::size_t id = 0; id < n; ++id) {
     commands_[id].u = state_.u[id];
     if (reference_) {
@@ -120,7 +125,7 @@ void Simulation::step() {
   // the goal may move.
   const Eigen::Vector2d a_c = centre_acceleration(state_.centre, state_.goal, experiment_.goal.velocity,
                                                   experiment_.law.k_g1, experiment_.law.k_g2);
-  step_centre(state_.centre, a_c, dt, plan_limits_);
+  if (!aligning) step_centre(state_.centre, a_c, dt, plan_limits_);
 
   ++state_.step;
   state_.t = static_cast<double>(state_.step) * dt;

@@ -111,6 +111,9 @@ struct PlanSpec {
   /// s: the agents' limit grows linearly from 0 over the first ramp_time seconds, so robots
   /// that start at rest facing elsewhere can turn before the plan runs away from them.
   double ramp_time = 0.0;
+  /// s: the plan holds still (agents and centre point at rest) for this long while the robots
+  /// turn in place toward their agents' first command, which they could not follow sideways.
+  double align_time = 0.0;
   /// m/s: agents' speed limit |p_i| <= max_speed (0: none); u_i is reduced so that one step
   /// never ends faster than this.
   double max_speed = 0.0;

@@ -28,6 +28,10 @@ struct Command {
   bool has_reference = false;
   Eigen::Vector2d q_d = Eigen::Vector2d::Zero();
   Eigen::Vector2d p_d = Eigen::Vector2d::Zero();
+  /// Alignment (the plan's align_time): turn in place, at rest, toward the heading of `align_to`
+  /// or its opposite, whichever is nearer (the robot may then drive backwards). `u` is ignored.
+  bool align = false;
+  Eigen::Vector2d align_to = Eigen::Vector2d::Zero();
 };
 
 /// A physical contact that began at `time` (recorded from the physics engine's manifolds).

@@ -16,10 +16,16 @@ struct PlanLimits {
   double centre_max_speed = std::numeric_limits<double>::infinity();         ///< m/s
   double ramp_time = 0.0;                                                    ///< s
   double agent_max_speed = std::numeric_limits<double>::infinity();          ///< m/s
+  double align_time = 0.0;                                                   ///< s, plan at rest before it
 
   /// The agents' limit at time t: agent_max_acceleration, ramped up from 0 over ramp_time.
+  [[nodiscard]] bool aligning(double t) const { return t < align_time; }
+  /// The agents' limit at time t: 0 while aligning, then agent_max_acceleration ramped up from 0
+  /// over ramp_time.
   [[nodiscard]] double agent_limit_at(double t) const {
-    return ramp_time > 0.0 && t < ramp_time ? agent_max_acceleration * t / ramp_time : agent_max_acceleration;
+    const double s = t - align_time;
+    if (s < 0.0) return 0.0;
+    return ramp_time > 0.0 && s < ramp_time ? agent_max_acceleration * s / ramp_time : agent_max_acceleration;
   }
 };
 
