@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "support/scenario.hpp"
+#include "support/shell.hpp"
 
 namespace polyform {
 namespace {
@@ -16,15 +17,8 @@ struct Result {
 };
 
 Result run_cli(const std::string& args, const std::filesystem::path& cwd) {
-  const std::string cmd = "cd '" + cwd.string() + "' && '" + std::string(POLYFORM_BINARY) + "' " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const testing::ShellResult s = testing::run_polyform(args, cwd);
+  return {s.code, s.output};
 }
 
 void write(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }

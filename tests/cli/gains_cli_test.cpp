@@ -6,6 +6,7 @@
 
 #include "polyform/experiment/load.hpp"
 #include "support/scenario.hpp"
+#include "support/shell.hpp"
 
 namespace polyform {
 namespace {
@@ -26,13 +27,10 @@ Result gains(const std::string& args) {
   cmd += " 2>'";
   cmd += err_file.string();
   cmd += "'";
+  const testing::ShellResult s = testing::run_shell(cmd);
   Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.code = s.code;
+  r.out = s.output;
   r.err = testing::read_file(err_file);
   return r;
 }

@@ -20,6 +20,7 @@
 
 #include "polyform/sweep/slurm.hpp"
 #include "polyform/sweep/sweep_spec.hpp"
+#include "support/shell.hpp"
 
 namespace polyform::sweep {
 namespace {
@@ -48,15 +49,8 @@ struct Result {
 };
 
 Result shell(const std::string& cmd) {
-  Result r;
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const testing::ShellResult s = testing::run_shell(cmd + " 2>&1");
+  return {s.code, s.output};
 }
 
 std::string polyform(const std::string& args) { return "'" + std::string(POLYFORM_BINARY) + "' " + args; }

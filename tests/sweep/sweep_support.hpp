@@ -11,6 +11,7 @@
 #include <string>
 
 #include "support/scenario.hpp"
+#include "support/shell.hpp"
 
 namespace polyform::testing {
 
@@ -21,15 +22,8 @@ struct CliResult {
 
 /// Runs `polyform ARGS` in `cwd`, capturing its output and exit code.
 inline CliResult polyform_cli(const std::string& args, const std::filesystem::path& cwd) {
-  const std::string cmd = "cd '" + cwd.string() + "' && '" + std::string(POLYFORM_BINARY) + "' " + args + " 2>&1";
-  CliResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const ShellResult s = run_polyform(args, cwd);
+  return {s.code, s.output};
 }
 
 inline void write_text(const std::filesystem::path& path, const std::string& text) {
@@ -37,7 +31,8 @@ inline void write_text(const std::filesystem::path& path, const std::string& tex
 }
 
 /// A CI-sized sweep of configs/<config>.json on point masses: `seeds` seeds, a k_c1 axis.
-inline nlohmann::json small_sweep(const std::string& config = "printed_hexagon", int seeds = 4, double duration = 20.0) {
+inline nlohmann::json small_sweep(const std::string& config = "printed_hexagon", int seeds = 4,
+                                  double duration = 20.0) {
   return {{"name", "small"},
           {"base", (source_dir() / "configs" / (config + ".json")).string()},
           {"overrides", {{"/sim/model", "point-mass"}, {"/sim/duration", duration}}},
