@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "arguments.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/formation/gain_rule.hpp"
 #include "polyform/formation/polygon.hpp"
@@ -52,18 +53,8 @@ struct Args {
   bool help = false;
 };
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 double positive_number(const std::string& flag, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size() && v > 0.0 && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
-  }
+  if (const auto v = whole_double(text); v && *v > 0.0 && std::isfinite(*v)) return *v;
   throw UsageError(flag + " expects a number > 0 (m), got \"" + text + "\"");
 }
 

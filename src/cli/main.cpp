@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "arguments.hpp"
 #include "gains_command.hpp"
 #include "polyform/experiment/config_error.hpp"
 #include "polyform/experiment/json_reader.hpp"
@@ -78,28 +79,15 @@ struct Args {
   bool quiet = false;
 };
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using polyform::cli::UsageError;
 
 double parse_double(const std::string& flag, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
+  if (const auto v = polyform::cli::whole_double(text)) return *v;
   throw UsageError(flag + " expects a number, got \"" + text + "\"");
 }
 
 long long parse_integer(const std::string& flag, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const long long v = std::stoll(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
+  if (const auto v = polyform::cli::whole_integer(text)) return *v;
   throw UsageError(flag + " expects an integer, got \"" + text + "\"");
 }
 

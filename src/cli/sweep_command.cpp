@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "arguments.hpp"
 #include "polyform/experiment/config_error.hpp"
 #include "polyform/sweep/slurm.hpp"
 #include "polyform/sweep/summary.hpp"
@@ -37,11 +38,6 @@ const char* const kSweepHelp = R"(Options for sweep (docs/sweeps.md):
 
 namespace {
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 struct SweepArgs {
   std::string file;
   std::optional<std::string> out;
@@ -57,12 +53,7 @@ struct SweepArgs {
 };
 
 long long parse_count(const std::string& flag, const std::string& text, long long lo) {
-  try {
-    std::size_t used = 0;
-    const long long v = std::stoll(text, &used);
-    if (used == text.size() && v >= lo) return v;
-  } catch (const std::exception&) {
-  }
+  if (const auto v = whole_integer(text); v && *v >= lo) return *v;
   throw UsageError(flag + " expects an integer >= " + std::to_string(lo) + ", got \"" + text + "\"");
 }
 
