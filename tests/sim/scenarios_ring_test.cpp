@@ -47,9 +47,7 @@ TEST(RingScenarios, HexagonFormsFromTenStarts) {
     EXPECT_GE(m["min_robot_distance_m"].get<double>(), 3.0) << what;
     times.push_back(m["formation_time_s"].get<double>());
   }
-  // Measured 30.6 s for seeds 1-10 (28.8 s over seeds 1-100, against the paper's 30 s); 19.1 s
-  // before the plan's 2 s alignment and 3 s ramp were added for the physical robots' sake.
-  EXPECT_LE(median(times), 32.0);
+  EXPECT_LE(median(times), 30.0);  // the paper's figure; measured 20.4 s for seeds 1-10
 }
 
 TEST(RingScenarios, FifteenRobotsFormOneRegular15Gon) {
@@ -116,9 +114,8 @@ TEST(RingScenarios, AligningFirstKeepsTheHexagonsRobotsNearTheirAgents) {
   doc["sim"]["duration"] = 40;
   const auto aligned = run(doc, "ring-track");
   doc["plan"]["align_time"] = 0;
-  doc["plan"]["ramp_time"] = 0;
   const auto unaligned = run(doc, "ring-track-0");
-  EXPECT_LT(aligned["tracking_error_max_m"].get<double>(), 1.0);    // measured 0.59 m
+  EXPECT_LT(aligned["tracking_error_max_m"].get<double>(), 1.0);    // measured 0.47 m
   EXPECT_GT(unaligned["tracking_error_max_m"].get<double>(), 5.0);  // measured 9.3 m
 }
 
