@@ -424,8 +424,7 @@ def main():
       "interruption records only its resumed part, so these are lower bounds): point-mass sweeps %.0f s "
       "(%.1f min), Bullet sweeps %.0f s (%.1f min), %.1f min in all when run one after the other. "
       "The point-mass and Bullet parts can run at the same time in two invocations "
-      "(`--only pm` and `--only bullet`, same other options); this report's results were "
-      "produced that way. Sweeps are resumable: an interrupted command can be rerun and skips "
+      "(`--only pm` and `--only bullet`, same other options). Sweeps are resumable: an interrupted command can be rerun and skips "
       "the complete runs. The sweep files are in `configs/sweeps/reproduction/`, the run folders "
       "in `%s/<sweep>-s<seeds>/`.\n"
       % (os.path.relpath(run.out, REPO), tp, tp / 60, tb, tb / 60, (tp + tb) / 60, os.path.relpath(run.out, REPO)))
