@@ -146,9 +146,11 @@ SimCheck simulate(const LawParams& params, int n, double radius) {
   return out;
 }
 
-std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+// printf-style formatting of numbers into a string; exactly the arguments the format names.
+template <class... Numbers>
+std::string fmt(const char* f, Numbers... numbers) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, f, a, b, c, d);
+  std::snprintf(buf, sizeof buf, f, static_cast<double>(numbers)...);
   return buf;
 }
 

@@ -17,9 +17,11 @@ constexpr double kMinGain = 1e-3;
 constexpr double kMaxGain = 1e5;
 constexpr int kBisections = 60;
 
-std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+// printf-style formatting of numbers into a string; exactly the arguments the format names.
+template <class... Numbers>
+std::string format(const char* fmt, Numbers... numbers) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  std::snprintf(buf, sizeof buf, fmt, static_cast<double>(numbers)...);
   return buf;
 }
 
@@ -127,7 +129,7 @@ void ring_rule(const GainRequest& rq, GainResult& out) {
                              c.target_rate, t.law.k_c1) +
                       format(" (pair repulsion at d_close %.4g m/s^2 >= eta x ring pull at D_off %.4g m/s^2)",
                              t.law.k_f1 * f_close, c.hierarchy * t.law.k_c1 * d_off));
-  out.notes.push_back(format("safety: k_o1 = %.4g, d_beta = %.3g m, ", t.law.k_o1, t.law.d_beta, 0.0) +
+  out.notes.push_back(format("safety: k_o1 = %.4g, d_beta = %.3g m, ", t.law.k_o1, t.law.d_beta) +
                       format("barrier below %.3g m with k_barrier = %.4g, obstacles grown by %.3g m",
                              t.law.barrier_range, t.law.k_barrier, t.law.obstacle_margin));
   if (!out.ok) out.reason = "the rounded gains leave the N-gon " + describe(t.verdict);
