@@ -29,7 +29,7 @@ PlanLimits resolve_plan_limits(const Experiment& experiment) {
 
 Eigen::Vector2d limit_agent(const Eigen::Vector2d& u, const Eigen::Vector2d& p, double t, double dt,
                             const PlanLimits& limits) {
-  const Eigen::Vector2d capped = cap_acceleration(u, limits.agent_limit_at(t));
+  Eigen::Vector2d capped = cap_acceleration(u, limits.agent_limit_at(t));
   const Eigen::Vector2d p_next = p + capped * dt;
   const double speed = p_next.norm();
   if (speed <= limits.agent_max_speed) return capped;
