@@ -43,8 +43,9 @@ Usage:
   polyform --help | --version
 
 CONFIG is an experiment JSON file (see configs/ and docs/experiment-format.md).
-Without CONFIG, `run` uses the default experiment: the paper's hexagon
-(configs/hexagon.json).
+Without CONFIG, `run` uses the default experiment: six robots forming a regular
+hexagon of side 20 m (configs/hexagon.json: the ring option with the gain rule's
+gains; the paper's printed gains are in configs/printed_hexagon.json).
 
 Options for run:
   --out DIR         output folder (default: renders/<experiment name>)
