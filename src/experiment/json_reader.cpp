@@ -18,7 +18,8 @@ std::string format_number(double v) {
   return s.str();
 }
 
-// JSON pointer escaping: '~' -> "~0", '/' -> "~1".
+}  // namespace
+
 std::string escape_pointer(std::string_view key) {
   std::string out;
   for (char c : key) {
@@ -32,8 +33,6 @@ std::string escape_pointer(std::string_view key) {
   }
   return out;
 }
-
-}  // namespace
 
 bool Range::contains(double v) const {
   if (!std::isfinite(v)) return false;

@@ -31,20 +31,6 @@ struct Setter {
   std::string sweep_path;
 };
 
-std::string escape_token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 // Splits a JSON pointer into unescaped tokens; nullopt when it is not a pointer to a field.
 std::optional<std::vector<std::string>> pointer_tokens(const std::string& pointer) {
   if (pointer.empty() || pointer[0] != '/') return std::nullopt;
@@ -103,7 +89,7 @@ void apply(json& doc, const std::string& pointer, const json& value) {
       throw ApplyError{"\"" + pointer + "\": " + (at.empty() ? "the experiment" : at) + " is " + json_type_name(*node) +
                        ", not an object or array"};
     }
-    at += "/" + escape_token(t);
+    at += "/" + escape_pointer(t);
   }
   *node = value;
 }
@@ -196,7 +182,7 @@ class Loader {
       throw error("/overrides", "expected an object of JSON pointer: value, got " + json_type_name(*ov));
     sweep_.overrides = *ov;
     for (const auto& [pointer, value] : ov->items()) {
-      const std::string path = "/overrides/" + escape_token(pointer);
+      const std::string path = "/overrides/" + escape_pointer(pointer);
       check_pointer(pointer, path);
       setters_.push_back({pointer, &value, path});
     }
@@ -212,7 +198,7 @@ class Loader {
       Axis a;
       a.pointer = pointer;
       a.column = pointer;
-      a.sweep_path = "/axes/" + escape_token(pointer);
+      a.sweep_path = "/axes/" + escape_pointer(pointer);
       check_pointer(pointer, a.sweep_path);
       if (pointer == kSeedPointer) throw error(a.sweep_path, "use the sweep's \"seeds\" key for seeds");
       if (!values.is_array() || values.empty()) {

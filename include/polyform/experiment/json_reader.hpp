@@ -65,6 +65,8 @@ class JsonObject {
   std::set<std::string, std::less<>> read_;
 };
 
+/// A key as one JSON pointer token: '~' -> "~0", '/' -> "~1" (RFC 6901).
+std::string escape_pointer(std::string_view key);
 /// A JSON pointer path for element `index` of the array at `path`.
 std::string index_path(const std::string& path, std::size_t index);
 /// Human-readable JSON type name ("number", "string", ...).
