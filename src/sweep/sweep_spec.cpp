@@ -81,8 +81,10 @@ void apply(json& doc, const std::string& pointer, const json& value) {
     } else if (node->is_array()) {
       const bool digits = index && (t.size() == 1 || t[0] != '0') && t.size() < 10;
       if (!digits || std::stoul(t) >= node->size()) {
-        throw ApplyError{"\"" + pointer + "\": " + (at.empty() ? "the experiment" : at) + " has no element " + t +
-                         " (it holds " + std::to_string(node->size()) + ")"};
+        std::string message = "\"" + pointer + "\": ";
+        message += at.empty() ? "the experiment" : at;
+        message += " has no element " + t + " (it holds " + std::to_string(node->size()) + ")";
+        throw ApplyError{message};
       }
       node = &(*node)[std::stoul(t)];
     } else {

@@ -20,8 +20,9 @@ namespace polyform::sweep {
 enum class RunStatus { Ok, Failed, Missing };
 const char* to_string(RunStatus status);
 
-/// What the disk says about one run.
-struct RunRecord {
+/// What the disk says about one run. (The NOLINT: the implicit move goes through nlohmann::json's
+/// noexcept move, whose invariant assertion clang-tidy 14 counts as a possible throw.)
+struct RunRecord {  // NOLINT(bugprone-exception-escape)
   RunStatus status = RunStatus::Missing;
   std::string message;                ///< failed: the run's error (a non-finite state ...)
   nlohmann::json metrics;             ///< ok: metrics.json

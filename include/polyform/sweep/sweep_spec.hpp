@@ -38,7 +38,7 @@ struct Run {
   Experiment experiment;            ///< document, loaded and validated
 };
 
-struct Sweep {
+struct Sweep {               // NOLINT(bugprone-exception-escape): as RunRecord, nlohmann::json's noexcept move
   std::string name;          ///< "name", default: the sweep file's stem
   std::string file;          ///< the sweep file ("" for an in-memory document)
   nlohmann::json base;       ///< the base experiment document, as read
