@@ -33,23 +33,24 @@ Eigen::Vector2d FormationLaw::n_ij(const Eigen::Vector2d& q_ij) const {
 }
 
 Eigen::Vector2d FormationLaw::pair_gradient(const Eigen::Vector2d& q_ij) const {
-  return potentials_.phi_alpha(sigma_norm(q_ij, params_.epsilon)) * n_ij(q_ij);
+  return pair_gradient(q_ij, sigma_norm(q_ij, params_.epsilon));
+}
+
+Eigen::Vector2d FormationLaw::pair_gradient(const Eigen::Vector2d& q_ij, double z) const {
+  return potentials_.phi_alpha(z) * n_ij(q_ij);
 }
 
 double FormationLaw::outward_force(int n, double radius) const {
   const std::vector<Agent> polygon = regular_polygon(n, radius);
   const double r_m = potentials_.distances().r_m;
+  // The barrier too, where it reaches the ring (barrier_range above the side), so the N-gon stays exact.
+  const Barrier barrier(params_.barrier_range, params_.k_barrier);
   Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
+  double barrier_out = 0.0;
   for (int j = 1; j < n; ++j) {
     const Eigen::Vector2d q_ij = polygon[j].q - polygon[0].q;
     if (q_ij.squaredNorm() < r_m * r_m) gradient += pair_gradient(q_ij);  // the neighbour search's test
-  }
-  // The barrier too, where it reaches the ring (barrier_range above the side), so the N-gon stays exact.
-  const Barrier barrier(params_.barrier_range, params_.k_barrier);
-  double barrier_out = 0.0;
-  for (int j = 1; j < n && barrier.on(); ++j) {
-    const Eigen::Vector2d q_ij = polygon[j].q - polygon[0].q;
-    barrier_out -= barrier.force(q_ij.norm()) * q_ij.normalized().x();
+    if (const double f = barrier.force(q_ij.norm()); f > 0.0) barrier_out -= f * q_ij.normalized().x();
   }
   return params_.k_f1 * gradient.x() + barrier_out;  // vertex 0 is at (R, 0): its outward direction is +x
 }
@@ -100,9 +101,12 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
     Eigen::Vector2d consensus = Eigen::Vector2d::Zero();
     for (int j : lists_.of(static_cast<int>(i))) {
       const Eigen::Vector2d q_ij = agents[j].q - ai.q;
-      gradient += pair_gradient(q_ij);
-      if (barrier.on()) terms.u_alpha[i] -= barrier.force(q_ij.norm()) * q_ij.normalized();
-      if (!complete) consensus += potentials_.a_ij(sigma_norm(q_ij, eps)) * (agents[j].p - ai.p);
+      const double z = sigma_norm(q_ij, eps);
+      gradient += pair_gradient(q_ij, z);
+      if (barrier.on()) {
+        if (const double f = barrier.force(q_ij.norm()); f > 0.0) terms.u_alpha[i] -= f * q_ij.normalized();
+      }
+      if (!complete) consensus += potentials_.a_ij(z) * (agents[j].p - ai.p);
     }
     if (complete) consensus = p_sum - static_cast<double>(n) * ai.p;
     terms.u_alpha[i] += params_.k_f1 * gradient + params_.k_f2 * consensus;

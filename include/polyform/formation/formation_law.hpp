@@ -71,6 +71,8 @@ class FormationLaw {
 
  private:
   void update_neighbours(std::span<const Agent> agents);
+  /// pair_gradient with the sigma-norm z = ||q_ij||_sigma already known (the per-pair loop).
+  [[nodiscard]] Eigen::Vector2d pair_gradient(const Eigen::Vector2d& q_ij, double z) const;
   [[nodiscard]] Eigen::Vector2d n_ij(const Eigen::Vector2d& q_ij) const;
 
   LawParams params_;

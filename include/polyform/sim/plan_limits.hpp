@@ -18,7 +18,7 @@ struct PlanLimits {
   double agent_max_speed = std::numeric_limits<double>::infinity();          ///< m/s
   double align_time = 0.0;                                                   ///< s, plan at rest before it
 
-  /// The agents' limit at time t: agent_max_acceleration, ramped up from 0 over ramp_time.
+  /// True while the plan waits for the robots to turn toward their agents' first command.
   [[nodiscard]] bool aligning(double t) const { return t < align_time; }
   /// The agents' limit at time t: 0 while aligning, then agent_max_acceleration ramped up from 0
   /// over ramp_time.
