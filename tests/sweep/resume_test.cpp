@@ -164,8 +164,12 @@ TEST(SweepResume, KilledWorkerIsReportedAndRedoneByTheNextRun) {
     pid_t victim = 0;
     while (victim == 0 && std::chrono::steady_clock::now() < deadline) {
       if (complete_runs(dir / "out" / "runs") >= 3) {
+        // The newest live worker: the oldest child is often the one whose run just completed,
+        // exiting or a zombie, and killing it changes nothing.
         const auto kids = children(pid);
-        if (!kids.empty()) victim = kids.front();
+        for (auto k = kids.rbegin(); k != kids.rend() && victim == 0; ++k) {
+          if (!gone(*k)) victim = *k;
+        }
       }
       if (victim == 0) std::this_thread::sleep_for(1ms);
     }
