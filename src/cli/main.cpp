@@ -1,6 +1,8 @@
 // polyform: run and validate formation-control experiments (see `polyform --help`).
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include "polyform/experiment/json_reader.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/sim/compare.hpp"
+#include "polyform/sim/output_error.hpp"
 #include "polyform/sim/run.hpp"
 #include "polyform/sim/simulation.hpp"
 #include "sweep_command.hpp"
@@ -62,8 +65,11 @@ config.resolved.json (docs/outputs.md describes every column and field), and
 unless --no-render: frames/frame_NNNNNN.png, video.mp4, trajectories.png,
 plots.png (docs/rendering.md). DIR is replaced only when the run succeeds.
 
-Exit codes: 0 ok; 2 bad input (experiment, model file, options), nothing written;
-1 failure while running (e.g. a non-finite state, naming the robot and the time).
+Exit codes: 0 ok; 2 bad input (experiment, model file, options, an output folder
+that is not polyform's or is being written by another run), nothing written;
+1 failure while running (e.g. a non-finite state, naming the robot and the time,
+or a full disk; an earlier run in DIR is kept); 130/143 stopped by SIGINT/SIGTERM
+at a sample boundary, what was recorded kept in DIR.partial (interrupted.json).
 )";
 
 struct Args {
@@ -81,6 +87,15 @@ struct Args {
 };
 
 using polyform::cli::UsageError;
+
+// The first SIGINT/SIGTERM asks the run to stop at the next sample (its outputs so far are kept
+// in DIR.partial); a second one kills at once.
+std::atomic<int> g_stop_signal{0};
+
+extern "C" void on_stop_signal(int signal) {
+  g_stop_signal.store(signal);
+  std::signal(signal, SIG_DFL);
+}
 
 double parse_double(const std::string& flag, const std::string& text) {
   if (const auto v = polyform::cli::whole_double(text)) return *v;
@@ -214,6 +229,10 @@ int run(const Args& a) {
       std::fflush(stderr);
     };
   }
+  options.notice = [](const std::string& text) { std::fprintf(stderr, "polyform: %s\n", text.c_str()); };
+  options.stop_signal = &g_stop_signal;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   const nlohmann::json metrics = polyform::run_experiment(experiment, options);
   if (!a.quiet && tty) std::fprintf(stderr, "\n");
   if (!a.quiet) print_summary(metrics, options.out_dir);
@@ -242,6 +261,12 @@ int main(int argc, char** argv) {
   } catch (const ConfigError& e) {
     std::cerr << "polyform: bad input: " << e.what() << '\n';
     return kExitBadInput;
+  } catch (const polyform::OutputError& e) {
+    std::cerr << "polyform: bad output folder: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const polyform::Interrupted& e) {
+    std::cerr << "\npolyform: " << e.what() << '\n';
+    return 128 + e.signal();  // the shell's convention for "stopped by signal N"
   } catch (const polyform::RunError& e) {
     std::cerr << "\npolyform: run failed: " << e.what() << '\n';
     return kExitFailure;

@@ -10,27 +10,22 @@
 namespace polyform {
 namespace {
 
-std::ofstream open_out(const std::filesystem::path& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  return out;
-}
-
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 }  // namespace
 
 Recorder::Recorder(const std::filesystem::path& dir, const Plant& plant)
-    : trajectory_(open_out(dir / "trajectory.csv")),
-      timeseries_(open_out(dir / "timeseries.csv")),
-      contacts_(open_out(dir / "contacts.csv")),
+    : trajectory_(dir / "trajectory.csv"),
+      timeseries_(dir / "timeseries.csv"),
+      contacts_(dir / "contacts.csv"),
       extra_columns_(plant.extra_columns()) {
-  trajectory_ << "t,robot,x,y,theta,vx,vy,active,ux,uy";
-  for (const auto& c : extra_columns_) trajectory_ << ',' << c;
-  trajectory_ << '\n';
-  timeseries_ << "t,polygon_error,min_robot_distance,min_obstacle_clearance,energy,centre_x,centre_y,goal_x,goal_y,"
-                 "centroid_x,centroid_y,active,shape,tracking_error_max\n";
-  contacts_ << "t,robot,with,other\n";
+  std::string header = "t,robot,x,y,theta,vx,vy,active,ux,uy";
+  for (const auto& c : extra_columns_) header += ',' + c;
+  trajectory_.write(header + '\n');
+  timeseries_.write(
+      "t,polygon_error,min_robot_distance,min_obstacle_clearance,energy,centre_x,centre_y,goal_x,goal_y,"
+      "centroid_x,centroid_y,active,shape,tracking_error_max\n");
+  contacts_.write("t,robot,with,other\n");
 }
 
 void Recorder::record(const Simulation& sim, const Sample& s) {
@@ -63,7 +58,7 @@ void Recorder::record(const Simulation& sim, const Sample& s) {
       }
     }
     line_ += '\n';
-    trajectory_ << line_;
+    trajectory_.write(line_);
   }
   line_.clear();
   for (double v : {s.t, s.polygon_error, s.min_robot_distance, s.min_obstacle_clearance, s.energy, s.centre.x(),
@@ -74,7 +69,7 @@ void Recorder::record(const Simulation& sim, const Sample& s) {
   line_ += std::to_string(s.active) + ',' + s.shape + ',';
   append_number(line_, s.tracking_error_max);
   line_ += '\n';
-  timeseries_ << line_;
+  timeseries_.write(line_);
   samples_.push_back(s);
   if (sim.virtual_feed()) {
     for (std::size_t id = 0; id < st.robots.size(); ++id) {
@@ -90,7 +85,7 @@ void Recorder::record_contacts(const std::vector<Contact>& contacts) {
     append_number(line_, c.time);
     line_ += ',' + std::to_string(c.robot) + (c.with == Contact::With::Robot ? ",robot," : ",obstacle,") +
              std::to_string(c.other) + '\n';
-    contacts_ << line_;
+    contacts_.write(line_);
     contacts_seen_.push_back(c);
   }
 }
@@ -167,7 +162,6 @@ void Recorder::close() {
   trajectory_.close();
   timeseries_.close();
   contacts_.close();
-  if (!trajectory_ || !timeseries_ || !contacts_) throw std::runtime_error("writing the output files failed");
 }
 
 }  // namespace polyform

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
+#include <csignal>
+#include <cstdio>
 
 #include "polyform/experiment/config_error.hpp"
 #include "polyform/experiment/load.hpp"
@@ -10,6 +11,8 @@
 #include "polyform/models/point_mass_plant.hpp"
 #include "polyform/physics/robot_model.hpp"
 #include "polyform/render/video_encoder.hpp"
+#include "polyform/sim/output_dir.hpp"
+#include "polyform/sim/output_file.hpp"
 #include "polyform/sim/recorder.hpp"
 #include "polyform/sim/simulation.hpp"
 #include "polyform/sim/visual_output.hpp"
@@ -19,21 +22,29 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A folder we may replace: absent, empty, or one of our own outputs.
-bool replaceable(const fs::path& dir) {
-  if (!fs::exists(dir)) return true;
-  if (!fs::is_directory(dir)) return false;
-  if (fs::is_empty(dir)) return true;
-  return fs::exists(dir / "config.resolved.json") || fs::exists(dir / "metrics.json");
+void write_json(const fs::path& path, const nlohmann::json& j) { write_file(path, j.dump(2) + "\n"); }
+
+std::string signal_name(int signal) {
+  switch (signal) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "signal " + std::to_string(signal);
+  }
 }
 
-void write_json(const fs::path& path, const nlohmann::json& j) {
-  std::ofstream out(path, std::ios::binary);
-  out << j.dump(2) << '\n';
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+std::string one_decimal(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
 }
 
 }  // namespace
+
+Interrupted::Interrupted(int signal, double sim_time, const fs::path& staging)
+    : std::runtime_error("interrupted by " + signal_name(signal) + " at t = " + one_decimal(sim_time) +
+                         " s; what was recorded is in " + staging.string() + " (see " + kInterruptedFile + ")"),
+      signal_(signal) {}
 
 std::unique_ptr<Plant> make_plant(const Experiment& experiment) {
   switch (experiment.sim.model) {
@@ -47,12 +58,7 @@ std::unique_ptr<Plant> make_plant(const Experiment& experiment) {
   throw ConfigError("/sim/model", "unknown model");
 }
 
-void preflight(const Experiment& experiment, const fs::path& out_dir) {
-  if (!replaceable(out_dir)) {
-    throw ConfigError("", "output folder " + out_dir.string() +
-                              " exists and is not a polyform output folder (no config.resolved.json); "
-                              "choose another with --out");
-  }
+void preflight(const Experiment& experiment) {
   const RenderSpec& r = experiment.render;
   if (r.enabled && r.video) {
     try {
@@ -64,12 +70,10 @@ void preflight(const Experiment& experiment, const fs::path& out_dir) {
 }
 
 nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& options) {
-  preflight(experiment, options.out_dir);
+  preflight(experiment);
+  OutputDir out(options.out_dir, options.notice);  // removed again unless committed or interrupted
   auto plant = make_plant(experiment);
-
-  const fs::path staging = options.out_dir.string() + ".partial";
-  fs::remove_all(staging);
-  fs::create_directories(staging);
+  const fs::path& staging = out.staging();
   write_json(staging / "config.resolved.json", to_json(experiment));
 
   const auto wall_start = std::chrono::steady_clock::now();
@@ -91,9 +95,24 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   try {
     visuals.begin(staging);  // fails now, not after the simulation, if rendering cannot work
   } catch (const std::exception& e) {
-    fs::remove_all(staging);
     throw std::runtime_error(std::string("cannot render: ") + e.what() + " (run with --no-render to skip pictures)");
   }
+
+  // A signal stops the run at a sample boundary: every file ends on a whole sample.
+  auto interrupt = [&](int signal) {
+    recorder.close();
+    try {
+      visuals.finish_frames();  // the frames being written are completed; ffmpeg may have died
+    } catch (const std::exception&) {
+    }
+    const nlohmann::json marker = {{"interrupted", true},
+                                   {"signal", signal_name(signal)},
+                                   {"sim_time_s", sim.state().t},
+                                   {"samples", recorder.samples().size()},
+                                   {"wall_time_s", wall()}};
+    out.keep(kInterruptedFile, marker.dump(2) + "\n");
+    throw Interrupted(signal, sim.state().t, staging);
+  };
 
   std::vector<Contact> contacts;
   const double sample_period = experiment.sim.sample_period;
@@ -109,16 +128,28 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   ++next_sample;
   visuals.on_state(sim, polygon_error);
   while (!sim.done()) {
-    sim.step();
+    try {
+      sim.step();
+    } catch (const RunError& e) {
+      // Keep what was recorded up to the failure: it is what explains it.
+      recorder.close();
+      const nlohmann::json marker = {{"error", e.what()}, {"sim_time_s", sim.state().t}};
+      out.keep(kFailedFile, marker.dump(2) + "\n");
+      throw;
+    }
     contacts.clear();
     sim.plant().drain_contacts(contacts);
     recorder.record_contacts(contacts);
-    if (sample_due() || sim.done()) {
+    const bool just_sampled = sample_due() || sim.done();
+    if (just_sampled) {
       polygon_error = take_sample();
       while (sample_due()) ++next_sample;
     }
     visuals.on_state(sim, polygon_error);
     report(visuals.frames() > 0 ? "simulating + rendering" : "simulating", false);
+    if (options.stop_signal != nullptr && options.stop_signal->load() != 0 && just_sampled) {
+      interrupt(options.stop_signal->load());
+    }
   }
   recorder.close();
   visuals.finish_frames();
@@ -129,9 +160,7 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   metrics["frames"] = visuals.frames();
   write_json(staging / "metrics.json", metrics);
 
-  // Replace the old output only now that the new one is complete.
-  fs::remove_all(options.out_dir);
-  fs::rename(staging, options.out_dir);
+  out.commit();  // the earlier run is replaced only now that every new file is written and closed
   return metrics;
 }
 

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "polyform/experiment/config_error.hpp"
+#include "polyform/sim/output_dir.hpp"
 
 namespace polyform::sweep {
 namespace fs = std::filesystem;
@@ -126,6 +127,7 @@ void SweepDir::record_failure(const std::string& id, const std::string& message,
     out.close();
     if (!out) throw std::runtime_error("cannot write " + (staging / "failure.json").string());
   }
+  fs::remove(staging / kStagingLockFile);  // the run's staging folder becomes a finished run folder
   fs::remove_all(run_dir(id));
   fs::rename(staging, run_dir(id));
 }

@@ -4,11 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "polyform/models/plant.hpp"
+#include "polyform/sim/output_file.hpp"
 #include "polyform/sim/sample.hpp"
 #include "polyform/sim/simulation.hpp"
 
@@ -27,14 +27,15 @@ class Recorder {
   void record_contacts(const std::vector<Contact>& contacts);
   /// Summary figures (metrics.json content) of everything recorded.
   [[nodiscard]] nlohmann::json metrics(const Simulation& sim, double wall_time_s) const;
+  /// Flushes, syncs and closes the CSV files; throws naming the file and the reason (disk full).
   void close();
 
   [[nodiscard]] const std::vector<Sample>& samples() const { return samples_; }
 
  private:
-  std::ofstream trajectory_;
-  std::ofstream timeseries_;
-  std::ofstream contacts_;
+  OutputFile trajectory_;
+  OutputFile timeseries_;
+  OutputFile contacts_;
   std::vector<std::string> extra_columns_;
   std::vector<Sample> samples_;
   std::vector<Contact> contacts_seen_;

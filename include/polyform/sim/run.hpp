@@ -3,9 +3,11 @@
 // around run_experiment.
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "polyform/experiment/experiment.hpp"
@@ -17,9 +19,20 @@ namespace polyform {
 /// Throws ConfigError on bad input (model file, robots overlapping given their footprint).
 std::unique_ptr<Plant> make_plant(const Experiment& experiment);
 
-/// Everything about the run that must hold before simulating (model file, output folder,
-/// ffmpeg when a video is asked for). Throws ConfigError.
-void preflight(const Experiment& experiment, const std::filesystem::path& out_dir);
+/// What must hold for the video before simulating (ffmpeg when a video is asked for). Throws
+/// ConfigError.
+void preflight(const Experiment& experiment);
+
+/// A run stopped by a signal at a sample boundary: what was recorded up to then is flushed into
+/// the staging folder, which is kept with `interrupted.json` (docs/outputs.md).
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(int signal, double sim_time, const std::filesystem::path& staging);
+  [[nodiscard]] int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
 
 struct Progress {
   double sim_time = 0.0;   ///< s
@@ -29,13 +42,16 @@ struct Progress {
 };
 
 struct RunOptions {
-  std::filesystem::path out_dir;                  ///< replaced as a whole only when the run succeeds
-  std::function<void(const Progress&)> progress;  ///< called a few times a second; may be empty
+  std::filesystem::path out_dir;                   ///< replaced as a whole only when the run succeeds
+  std::function<void(const Progress&)> progress;   ///< called a few times a second; may be empty
+  std::function<void(const std::string&)> notice;  ///< e.g. "removed a stale DIR.partial"; may be empty
+  const std::atomic<int>* stop_signal = nullptr;   ///< nonzero: stop at the next sample (a signal number)
 };
 
-/// Runs the experiment and writes the outputs into options.out_dir (via a staging folder
-/// `<out_dir>.partial`, renamed at the end). Returns metrics.json's content.
-/// Throws ConfigError (bad input), RunError (failure while running) or std::runtime_error (I/O).
+/// Runs the experiment and writes the outputs into options.out_dir (via the locked staging
+/// folder `<out_dir>.partial` of OutputDir, swapped in at the end). Returns metrics.json's
+/// content. Throws ConfigError (bad input), OutputError (an output folder that cannot be used),
+/// Interrupted, RunError (failure while running) or std::runtime_error (I/O, e.g. a full disk).
 nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& options);
 
 }  // namespace polyform

@@ -1,0 +1,216 @@
+#include "polyform/sim/output_dir.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "polyform/sim/output_error.hpp"
+#include "polyform/sim/output_file.hpp"
+
+namespace polyform {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool is_output_folder(const fs::path& dir) {
+  return fs::exists(dir / "config.resolved.json") || fs::exists(dir / "metrics.json");
+}
+
+// A folder we may replace: absent, empty, or one of our own outputs.
+bool replaceable(const fs::path& dir) {
+  const fs::file_status st = fs::symlink_status(dir);
+  if (!fs::exists(st)) return true;
+  if (!fs::is_directory(st)) return false;
+  return fs::is_empty(dir) || is_output_folder(dir);
+}
+
+bool is_within(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
+    if (o->empty()) continue;  // a trailing separator
+    if (i == inner.end() || *i != *o) return false;
+  }
+  return true;
+}
+
+fs::path with_suffix(const fs::path& p, const std::string& suffix) {
+  fs::path out = p;
+  out += suffix;
+  return out;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::optional<double> marker_time(const fs::path& marker, nlohmann::json& j) {
+  if (!fs::exists(marker)) return std::nullopt;
+  j = nlohmann::json::parse(read_text(marker), nullptr, false);
+  if (!j.is_object() || !j.contains("sim_time_s") || !j["sim_time_s"].is_number()) return std::nullopt;
+  return j["sim_time_s"].get<double>();
+}
+
+std::string at_time(double t) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, " at t = %.1f s", t);
+  return buf;
+}
+
+// What a stale staging folder was left by, for the notice.
+std::string stale_reason(const fs::path& staging) {
+  nlohmann::json j;
+  if (const auto t = marker_time(staging / kInterruptedFile, j)) {
+    return "left by a run interrupted by " + j.value("signal", std::string("a signal")) + at_time(*t);
+  }
+  if (const auto t = marker_time(staging / kFailedFile, j)) return "left by a run that failed" + at_time(*t);
+  return "left by a run that stopped before finishing (killed or crashed)";
+}
+
+int open_lock(const fs::path& path, int flags) { return ::open(path.c_str(), flags | O_RDWR | O_CLOEXEC, 0644); }
+
+}  // namespace
+
+fs::path normalise_out_dir(const fs::path& out) {
+  if (out.empty()) throw OutputError("output folder: expected a folder name, got an empty one");
+  fs::path p = fs::absolute(out).lexically_normal();
+  if (!p.has_filename()) p = p.parent_path();  // "t2/" is "t2"
+  if (p == p.root_path()) throw OutputError("output folder " + out.string() + ": cannot replace the root folder");
+  std::error_code ec;
+  const fs::path cwd = fs::weakly_canonical(fs::current_path(), ec);
+  const fs::path real = fs::weakly_canonical(p, ec);
+  if (!ec && is_within(cwd, real)) {
+    throw OutputError("output folder " + out.string() +
+                      " is the current folder or contains it: a run replaces its output folder as a whole; "
+                      "run from another folder or choose another --out");
+  }
+  return p;
+}
+
+OutputDir::OutputDir(const fs::path& out, const Notice& notice)
+    : target_(normalise_out_dir(out)), staging_(with_suffix(target_, ".partial")) {
+  const std::string shown = out.string();
+  if (!replaceable(target_)) {
+    throw OutputError("output folder " + shown +
+                      " exists and is not a polyform output folder (no config.resolved.json); "
+                      "choose another with --out");
+  }
+  std::error_code ec;
+  fs::create_directories(target_.parent_path(), ec);
+  if (ec) throw OutputError("cannot create the folder " + target_.parent_path().string() + ": " + ec.message());
+
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const fs::file_status st = fs::symlink_status(staging_);
+    if (fs::exists(st)) {
+      const std::string what = staging_.string();
+      if (!fs::is_directory(st)) {
+        throw OutputError(what + " exists and is not a folder polyform made; move it away or choose another --out");
+      }
+      const fs::path lock = staging_ / kStagingLockFile;
+      if (fs::exists(lock)) {
+        const int fd = open_lock(lock, 0);
+        if (fd < 0) throw OutputError("cannot open " + lock.string() + ": " + std::strerror(errno));
+        if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+          const std::string pid = read_text(lock);
+          ::close(fd);
+          throw OutputError("another polyform run" + (pid.empty() ? std::string() : " (pid " + pid + ")") +
+                            " is writing " + shown + " now (" + what +
+                            " is locked); wait for it to finish or choose another --out");
+        }
+        // We hold the stale folder's lock: move it aside first, so that no other run can
+        // mistake a fresh staging folder for it.
+        const std::string reason = stale_reason(staging_);
+        const fs::path trash = with_suffix(staging_, ".stale-" + std::to_string(::getpid()));
+        fs::rename(staging_, trash, ec);
+        ::close(fd);
+        if (ec) throw OutputError("cannot remove the stale " + what + ": " + ec.message());
+        fs::remove_all(trash, ec);
+        if (notice) notice("removed " + what + ", " + reason);
+      } else if (fs::is_empty(staging_) || is_output_folder(staging_)) {
+        fs::remove_all(staging_, ec);  // empty, or an old complete run swapped out by a commit
+        if (ec) throw OutputError("cannot remove " + what + ": " + ec.message());
+      } else {
+        throw OutputError(what + " exists and was not made by polyform (it has no " + kStagingLockFile +
+                          "); polyform writes a run there before putting it in place: move it away or choose "
+                          "another --out");
+      }
+    }
+    // Build the staging folder privately, locked, then move it into place in one rename: a
+    // second run sees either nothing or a locked folder.
+    const fs::path mine = with_suffix(staging_, ".new-" + std::to_string(::getpid()) + "-" + std::to_string(attempt));
+    fs::remove_all(mine, ec);
+    if (!fs::create_directory(mine, ec) || ec) {
+      throw OutputError("cannot create the output folder " + mine.string() + ": " +
+                        (ec ? ec.message() : std::string("it exists")));
+    }
+    const int fd = open_lock(mine / kStagingLockFile, O_CREAT | O_EXCL);
+    if (fd < 0 || ::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      if (fd >= 0) ::close(fd);
+      fs::remove_all(mine, ec);
+      throw OutputError("cannot lock " + (mine / kStagingLockFile).string() + ": " + std::strerror(err));
+    }
+    const std::string pid = std::to_string(::getpid());
+    if (::write(fd, pid.data(), pid.size()) != static_cast<ssize_t>(pid.size())) {
+      // The pid is only for the message of a refused second run; the lock is what counts.
+    }
+    if (::rename(mine.c_str(), staging_.c_str()) == 0) {
+      lock_fd_ = fd;
+      return;
+    }
+    ::close(fd);
+    fs::remove_all(mine, ec);  // another run took the name first: look again
+  }
+  throw OutputError("cannot claim " + staging_.string() + ": another run keeps taking it");
+}
+
+OutputDir::~OutputDir() {
+  if (!keep_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+  release_lock();
+}
+
+void OutputDir::release_lock() {
+  if (lock_fd_ >= 0) ::close(lock_fd_);
+  lock_fd_ = -1;
+}
+
+void OutputDir::commit() {
+  sync_folder(staging_);
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(target_))) {
+    fs::rename(staging_, target_);
+  } else if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+    fs::remove_all(staging_, ec);  // now the earlier run; a crash here leaves it, and the next run removes it
+  } else {
+    // No atomic exchange on this file system: move the earlier run aside, then the new one in.
+    const fs::path old = with_suffix(target_, ".replaced-" + std::to_string(::getpid()));
+    fs::rename(target_, old);
+    fs::rename(staging_, target_);
+    fs::remove_all(old, ec);
+  }
+  keep_ = true;
+  fs::remove(target_ / kStagingLockFile, ec);
+  release_lock();
+  sync_folder(target_.parent_path());
+}
+
+void OutputDir::keep(const char* marker, const std::string& json_text) {
+  write_file(staging_ / marker, json_text);
+  keep_ = true;
+  release_lock();
+}
+
+}  // namespace polyform

@@ -1,0 +1,122 @@
+// The output folder is replaced as a whole or not at all, and nothing the user made is removed.
+#include "polyform/sim/output_dir.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "polyform/sim/output_error.hpp"
+#include "support/scenario.hpp"
+
+namespace polyform {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string refusal(const fs::path& out) {
+  try {
+    OutputDir d(out, nullptr);
+  } catch (const OutputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+TEST(OutputDir, CommitReplacesAnEarlierRunOnlyAtTheEnd) {
+  const auto root = testing::temp_dir("outdir-commit");
+  const fs::path out = root / "run";
+  fs::create_directories(out);
+  write(out / "config.resolved.json", "old");
+  {
+    OutputDir d(out, nullptr);
+    EXPECT_EQ(d.staging(), fs::path(out.string() + ".partial"));
+    EXPECT_TRUE(fs::exists(d.staging() / kStagingLockFile));
+    write(d.staging() / "config.resolved.json", "new");
+    EXPECT_EQ(testing::read_file(out / "config.resolved.json"), "old");  // untouched until commit
+    d.commit();
+  }
+  EXPECT_EQ(testing::read_file(out / "config.resolved.json"), "new");
+  EXPECT_FALSE(fs::exists(out / kStagingLockFile));
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(root), fs::directory_iterator()), 1);  // nothing left beside
+}
+
+TEST(OutputDir, AnAbandonedRunLeavesNothing) {
+  const auto root = testing::temp_dir("outdir-abandon");
+  { OutputDir d(root / "run", nullptr); }
+  EXPECT_TRUE(fs::is_empty(root));
+}
+
+TEST(OutputDir, TrailingSlashAndDotNameTheSameFolder) {
+  const auto root = testing::temp_dir("outdir-slash");
+  EXPECT_EQ(normalise_out_dir(root / "t2/"), root / "t2");
+  EXPECT_EQ(normalise_out_dir(root / "t2/."), root / "t2");
+  OutputDir d(root.string() + "/t2/", nullptr);
+  EXPECT_EQ(d.staging(), root / "t2.partial");  // not t2/.partial, inside the folder it replaces
+}
+
+TEST(OutputDir, RefusesTheCurrentFolderAndItsParents) {
+  const auto root = testing::temp_dir("outdir-cwd");
+  fs::create_directories(root / "a" / "b");
+  const fs::path before = fs::current_path();
+  fs::current_path(root / "a" / "b");
+  const std::string here = refusal(".");
+  const std::string parent = refusal("..");
+  const std::string empty = refusal("");
+  fs::current_path(before);
+  EXPECT_NE(here.find("is the current folder"), std::string::npos) << here;
+  EXPECT_NE(parent.find("is the current folder or contains it"), std::string::npos) << parent;
+  EXPECT_NE(empty.find("empty"), std::string::npos) << empty;
+  EXPECT_NE(refusal("/").find("root"), std::string::npos);
+}
+
+TEST(OutputDir, NeverRemovesAUsersFolderNamedLikeTheStagingFolder) {
+  const auto root = testing::temp_dir("outdir-user-partial");
+  fs::create_directories(root / "mine.partial");
+  write(root / "mine.partial" / "thesis.tex", "x");
+  const std::string e = refusal(root / "mine");
+  EXPECT_NE(e.find("was not made by polyform"), std::string::npos) << e;
+  EXPECT_EQ(testing::read_file(root / "mine.partial" / "thesis.tex"), "x");
+  EXPECT_FALSE(fs::exists(root / "mine"));
+}
+
+TEST(OutputDir, NeverReplacesAUsersFolder) {
+  const auto root = testing::temp_dir("outdir-user");
+  fs::create_directories(root / "mine");
+  write(root / "mine" / "thesis.tex", "x");
+  EXPECT_NE(refusal(root / "mine").find("not a polyform output folder"), std::string::npos);
+  EXPECT_EQ(testing::read_file(root / "mine" / "thesis.tex"), "x");
+  EXPECT_FALSE(fs::exists(root / "mine.partial"));
+}
+
+TEST(OutputDir, ASecondRunIsRefusedWhileTheFirstHoldsTheFolder) {
+  const auto root = testing::temp_dir("outdir-lock");
+  OutputDir first(root / "run", nullptr);
+  write(first.staging() / "trajectory.csv", "first");
+  const std::string e = refusal(root / "run");
+  EXPECT_NE(e.find("another polyform run (pid " + std::to_string(::getpid()) + ") is writing"), std::string::npos) << e;
+  EXPECT_EQ(testing::read_file(first.staging() / "trajectory.csv"), "first");  // untouched
+}
+
+TEST(OutputDir, AStaleStagingFolderIsRemovedWithANotice) {
+  const auto root = testing::temp_dir("outdir-stale");
+  {
+    OutputDir interrupted(root / "run", nullptr);
+    write(interrupted.staging() / "trajectory.csv", "half");
+    interrupted.keep(kInterruptedFile, R"({"signal": "SIGINT", "sim_time_s": 12.34})");
+  }
+  ASSERT_TRUE(fs::exists(root / "run.partial" / kInterruptedFile));  // kept, unlocked
+  std::vector<std::string> notices;
+  OutputDir next(root / "run", [&](const std::string& n) { notices.push_back(n); });
+  ASSERT_EQ(notices.size(), 1U);
+  EXPECT_NE(notices[0].find("interrupted by SIGINT at t = 12.3 s"), std::string::npos) << notices[0];
+  EXPECT_FALSE(fs::exists(next.staging() / "trajectory.csv"));
+}
+
+}  // namespace
+}  // namespace polyform
