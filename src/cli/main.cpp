@@ -18,6 +18,7 @@
 #include "polyform/experiment/load.hpp"
 #include "polyform/sim/compare.hpp"
 #include "polyform/sim/output_error.hpp"
+#include "polyform/sim/output_size.hpp"
 #include "polyform/sim/run.hpp"
 #include "polyform/sim/simulation.hpp"
 #include "sweep_command.hpp"
@@ -217,6 +218,10 @@ int run(const Args& a) {
   if (a.command == "validate") {
     (void)polyform::make_plant(experiment);  // the robot model file is input too
     std::cout << polyform::to_json(experiment).dump(2) << '\n';
+    const polyform::OutputSize size = polyform::estimate_output_size(experiment);
+    std::cerr << "polyform: valid; a run writes about " << polyform::format_bytes(size.total()) << " (CSV "
+              << polyform::format_bytes(size.csv_bytes) << ", PNG frames " << polyform::format_bytes(size.frame_bytes)
+              << ", video " << polyform::format_bytes(size.video_bytes) << ")\n";
     return kExitOk;
   }
   polyform::RunOptions options;

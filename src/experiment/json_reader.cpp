@@ -2,7 +2,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <iterator>
+#include <map>
 #include <sstream>
+#include <vector>
 
 namespace polyform {
 namespace {
@@ -12,13 +16,13 @@ const nlohmann::json& empty_object() {
   return e;
 }
 
+}  // namespace
+
 std::string format_number(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
 }
-
-}  // namespace
 
 std::string escape_pointer(std::string_view key) {
   std::string out;
@@ -104,6 +108,9 @@ int JsonObject::integer(std::string_view key, int fallback, int lo, int hi) {
   if (!v->is_number_integer() && !v->is_number_unsigned()) {
     throw error(key, expect + ", got " + json_type_name(*v));
   }
+  if (v->is_number_unsigned() && v->get<unsigned long long>() > static_cast<unsigned long long>(hi)) {
+    throw error(key, expect + ", got " + std::to_string(v->get<unsigned long long>()));  // not as a negative
+  }
   const auto x = v->get<long long>();
   if (x < lo || x > hi) throw error(key, expect + ", got " + std::to_string(x));
   return static_cast<int>(x);
@@ -169,28 +176,149 @@ void JsonObject::finish() const {
   }
 }
 
-nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
-  // Track line/column ourselves: nlohmann reports only a byte offset.
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    std::size_t line = 1;
-    std::size_t column = 1;
-    const std::size_t end = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    for (std::size_t i = 0; i < end; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
+namespace {
+
+// A character iterator that counts how far the parser has read, so that errors nlohmann reports
+// without a position (a number out of range, a duplicate key seen by the callback) get one.
+class CountingIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  CountingIterator(const char* p, std::size_t* count) : p_(p), count_(count) {}
+  reference operator*() const { return *p_; }
+  CountingIterator& operator++() {
+    ++p_;
+    ++*count_;
+    return *this;
+  }
+  bool operator==(const CountingIterator& o) const { return p_ == o.p_; }
+  bool operator!=(const CountingIterator& o) const { return p_ != o.p_; }
+
+ private:
+  const char* p_;
+  std::size_t* count_;
+};
+
+struct LineColumn {
+  std::size_t line = 1;
+  std::size_t column = 1;
+};
+
+LineColumn line_column(const std::string& text, std::size_t offset) {
+  LineColumn lc;
+  const std::size_t end = std::min(offset, text.size());
+  for (std::size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') {
+      ++lc.line;
+      lc.column = 1;
+    } else {
+      ++lc.column;
     }
-    std::string what = e.what();
-    const auto colon = what.rfind(": ");
-    if (colon != std::string::npos) what = what.substr(colon + 2);
-    throw ConfigError(
-        "", "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + what,
-        file);
+  }
+  return lc;
+}
+
+std::string at(const LineColumn& lc) {
+  return "line " + std::to_string(lc.line) + ", column " + std::to_string(lc.column);
+}
+
+// nlohmann's message without its "[json.exception...] parse error at ...: " prefix.
+std::string reason(const std::exception& e) {
+  std::string what = e.what();
+  if (const auto colon = what.rfind(": "); colon != std::string::npos) return what.substr(colon + 2);
+  if (const auto bracket = what.find("] "); bracket != std::string::npos) return what.substr(bracket + 2);
+  return what;
+}
+
+// The text between the first pair of single quotes of nlohmann's message (the token), if any.
+std::size_t quoted_length(const std::string& what) {
+  const auto open = what.find('\'');
+  const auto close = open == std::string::npos ? open : what.find('\'', open + 1);
+  return close == std::string::npos ? 0 : close - open - 1;
+}
+
+// Tracks where the parser is (JSON pointer of each open object or array) and refuses a key that
+// an object already has: JSON leaves duplicates undefined, and "last one wins" hides mistakes.
+class DuplicateKeyCheck {
+ public:
+  DuplicateKeyCheck(const std::string& text, const std::string& file, const std::size_t& offset)
+      : text_(text), file_(file), offset_(offset) {}
+
+  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
+    using E = nlohmann::json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start: frames_.push_back({event == E::array_start, child_path(), {}, {}, 0}); break;
+      case E::key: key(parsed.get<std::string>()); break;
+      case E::object_end:
+      case E::array_end:
+        frames_.pop_back();
+        element_done();
+        break;
+      case E::value: element_done(); break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::string path;
+    std::map<std::string, std::size_t, std::less<>> keys;  // key -> offset just after it
+    std::string key;
+    std::size_t index = 0;
+  };
+
+  [[nodiscard]] std::string child_path() const {
+    if (frames_.empty()) return "";
+    const Frame& f = frames_.back();
+    return f.array ? index_path(f.path, f.index) : f.path + "/" + escape_pointer(f.key);
+  }
+
+  void element_done() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+
+  void key(std::string k) {
+    Frame& f = frames_.back();
+    const auto [it, fresh] = f.keys.emplace(k, offset_);
+    if (!fresh) {
+      throw ConfigError(f.path + "/" + escape_pointer(k),
+                        "the key \"" + k + "\" appears twice in this object, at line " +
+                            std::to_string(line_column(text_, it->second).line) + " and at line " +
+                            std::to_string(line_column(text_, offset_).line) + ": give it once",
+                        file_);
+    }
+    f.key = std::move(k);
+  }
+
+  const std::string& text_;
+  const std::string& file_;
+  const std::size_t& offset_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
+  std::size_t offset = 0;  // characters the parser has read
+  DuplicateKeyCheck check(text, file, offset);
+  const CountingIterator first(text.data(), &offset);
+  const CountingIterator last(text.data() + text.size(), &offset);
+  try {
+    return nlohmann::json::parse(first, last, std::ref(check));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError("", "malformed JSON at " + at(line_column(text, e.byte == 0 ? 0 : e.byte - 1)) + ": " + reason(e),
+                      file);
+  } catch (const nlohmann::json::exception& e) {
+    // E.g. 1e400: a number no double can hold (out_of_range 406), reported without a position.
+    const std::size_t token = quoted_length(e.what());
+    const std::size_t where = offset > token + 1 ? offset - token - 1 : 0;  // the token's first character
+    throw ConfigError("", "bad JSON at " + at(line_column(text, where)) + ": " + reason(e), file);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -179,7 +180,7 @@ Obstacle read_obstacle(JsonObject o) {
   return ob;
 }
 
-Event read_event(JsonObject o, int& next_join_id) {
+Event read_event(JsonObject o) {
   Event e;
   e.time = o.number("time", 0.0, Range::non_negative(), "s");
   const auto type = o.choice("type", "", {"fail", "join"});
@@ -189,8 +190,7 @@ Event read_event(JsonObject o, int& next_join_id) {
     if (!o.has("robot")) throw o.error("robot", "missing: expected the id of the robot that fails");
     e.robot = o.integer("robot", 0, 0, std::numeric_limits<int>::max());
   } else {
-    e.kind = Event::Kind::Join;
-    e.robot = next_join_id++;
+    e.kind = Event::Kind::Join;  // its id is given once all events are in time order
     if (!o.has("position")) throw o.error("position", "missing: expected [x, y] (m) where the robot enters");
     e.pose.position = o.vec2("position", {});
     e.pose.theta = o.number("theta", kInf, {}, "rad");
@@ -218,12 +218,13 @@ void read_physics(JsonObject o, PhysicsSpec& p, double dt) {
   p.feed = read_choice(o, "feed", p.feed, kFeed);
   p.k_p = o.number("k_p", p.k_p, Range::non_negative(), "1/s^2");
   p.k_d = o.number("k_d", p.k_d, Range::non_negative(), "1/s");
-  const double substeps = dt * p.rate_hz;
-  if (std::abs(substeps - std::round(substeps)) > 1e-6 || std::round(substeps) < 1.0) {
+  if (!p.substeps(dt)) {
+    std::ostringstream n;
+    n << dt * p.rate_hz;
     throw o.error("rate_hz",
                   "expected a rate that divides the control step sim.dt into a whole number of physics "
                   "steps (sim.dt * rate_hz = " +
-                      std::to_string(substeps) + ")");
+                      n.str() + ")");
   }
   o.finish();
 }
@@ -269,17 +270,6 @@ void read_render(JsonObject o, RenderSpec& r) {
 std::string two(double a, double b) { return "(" + std::to_string(a) + ", " + std::to_string(b) + ")"; }
 
 // The first pair of poses closer than `min_distance` (or coincident), if any.
-std::optional<std::pair<std::size_t, std::size_t>> first_close_pair(const std::vector<Pose2>& poses,
-                                                                    double min_distance) {
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    for (std::size_t j = i + 1; j < poses.size(); ++j) {
-      const double dist = (poses[i].position - poses[j].position).norm();
-      if (dist < min_distance || dist == 0.0) return std::pair{i, j};
-    }
-  }
-  return std::nullopt;
-}
-
 // The first obstacle that a disc of radius `radius` at `x` overlaps, if any.
 std::optional<std::size_t> first_obstacle_hit(const Eigen::Vector2d& x, double radius,
                                               const std::vector<Obstacle>& obstacles) {
@@ -321,10 +311,15 @@ const char* to_string(ModelKind model) { return model == ModelKind::PointMass ? 
 
 Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
   Experiment e;
+  if (!doc.is_object()) {  // a bare null would otherwise read as the default experiment
+    throw ConfigError("", "expected an experiment object { ... } at the top level, got " + json_type_name(doc), file);
+  }
   JsonObject root(doc, "", file);
   e.name = root.string("name", e.name);
-  if (e.name.empty() || e.name.find_first_of("/\\") != std::string::npos) {
-    throw root.error("name", "expected a non-empty name without slashes (it names the output folder)");
+  if (e.name.empty() || e.name == "." || e.name == ".." || e.name.find_first_of("/\\") != std::string::npos) {
+    throw root.error(
+        "name", "expected a folder name (not empty, \".\" or \"..\", no slashes): it names the output folder, got \"" +
+                    e.name + "\"");
   }
   e.description = root.string("description", e.description);
   // Goal and obstacles first: placement depends on them.
@@ -356,27 +351,46 @@ Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
   read_plan(root.object("plan"), e.plan);
   read_render(root.object("render"), e.render);
 
-  int next_join_id = e.robots.count;
+  // Events run in time order (ties in the order listed), and joining robots get the ids
+  // count, count + 1, ... in that order: a file may list its events in any order.
+  std::vector<std::string> event_paths;  // each event's JSON path, kept through the sort
   if (const auto* events = root.array("events")) {
     for (std::size_t i = 0; i < events->size(); ++i) {
       const std::string path = index_path("/events", i);
-      Event ev = read_event(JsonObject((*events)[i], path, file), next_join_id);
+      Event ev = read_event(JsonObject((*events)[i], path, file));
       if (ev.kind == Event::Kind::Join) {
         if (const auto k = first_obstacle_hit(ev.pose.position, 0.0, e.obstacles)) {
           throw ConfigError(path + "/position", "the joining robot is inside obstacle " + std::to_string(*k), file);
         }
       }
       e.events.push_back(ev);
+      event_paths.push_back(path);
     }
   }
   root.finish();
+  {
+    std::vector<std::size_t> order(e.events.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return e.events[a].time < e.events[b].time; });
+    std::vector<Event> sorted;
+    std::vector<std::string> sorted_paths;
+    int next_join_id = e.robots.count;
+    for (const std::size_t i : order) {
+      sorted.push_back(e.events[i]);
+      sorted_paths.push_back(event_paths[i]);
+      if (sorted.back().kind == Event::Kind::Join) sorted.back().robot = next_join_id++;
+    }
+    e.events = std::move(sorted);
+    event_paths = std::move(sorted_paths);
+  }
 
   // Fail events must name a robot that exists at that time.
   const int total = e.total_robots();
   for (std::size_t i = 0; i < e.events.size(); ++i) {
     const Event& ev = e.events[i];
     if (ev.kind != Event::Kind::Fail) continue;
-    const std::string path = index_path("/events", i) + "/robot";
+    const std::string path = event_paths[i] + "/robot";
     if (ev.robot >= total) {
       throw ConfigError(path,
                         "robot " + std::to_string(ev.robot) + " does not exist (robots are 0.." +
@@ -386,13 +400,12 @@ Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
     for (const Event& join : e.events) {
       if (join.kind == Event::Kind::Join && join.robot == ev.robot && join.time > ev.time) {
         throw ConfigError(path,
-                          "robot " + std::to_string(ev.robot) + " fails at t = " + std::to_string(ev.time) +
-                              " s, before it joins at t = " + std::to_string(join.time) + " s",
+                          "robot " + std::to_string(ev.robot) + " fails at t = " + format_number(ev.time) +
+                              " s, before it joins at t = " + format_number(join.time) + " s",
                           file);
       }
     }
   }
-  std::stable_sort(e.events.begin(), e.events.end(), [](const Event& a, const Event& b) { return a.time < b.time; });
 
   e.robots.initial_poses = place_robots(e.robots, e.goal, e.obstacles, file);
   for (auto& ev : e.events) {

@@ -67,13 +67,10 @@ void BulletPlant::sense(std::vector<RobotState>& out) const {
 }
 
 int BulletPlant::substeps(double dt) const {
-  const double n = dt * physics_.rate_hz;
-  const double rounded = std::round(n);
-  if (!(rounded >= 1.0) || std::abs(n - rounded) > 1e-9 * std::max(1.0, n)) {
-    throw std::invalid_argument("control step dt times physics.rate_hz must be a positive integer, got " +
-                                std::to_string(n));
-  }
-  return static_cast<int>(rounded);
+  if (const auto n = physics_.substeps(dt)) return *n;
+  // load_experiment refuses such a dt; a plant driven directly can still be asked for one.
+  throw std::invalid_argument("control step dt times physics.rate_hz must be a whole number, got " +
+                              std::to_string(dt * physics_.rate_hz));
 }
 
 void BulletPlant::advance(const std::vector<Command>& commands, double dt) {

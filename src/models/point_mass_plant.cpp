@@ -1,13 +1,17 @@
 #include "polyform/models/point_mass_plant.hpp"
 
-#include <cassert>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace polyform {
 
 void PointMassPlant::add_robot(int id, const Pose2& pose) {
-  assert(id == static_cast<int>(robots_.size()));
-  (void)id;
+  // The simulation's ids are indices: a robot added out of order would take another's id.
+  if (id != static_cast<int>(robots_.size())) {
+    throw std::invalid_argument("robots must be added in id order: expected id " + std::to_string(robots_.size()) +
+                                ", got " + std::to_string(id));
+  }
   RobotState s;
   s.q = pose.position;
   s.theta = pose.theta;
@@ -22,7 +26,7 @@ void PointMassPlant::fail_robot(int id) {
 void PointMassPlant::sense(std::vector<RobotState>& out) const { out = robots_; }
 
 void PointMassPlant::advance(const std::vector<Command>& commands, double dt) {
-  assert(commands.size() == robots_.size());
+  if (commands.size() != robots_.size()) throw std::invalid_argument("one command per robot expected");
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     RobotState& s = robots_[i];
     if (!s.active) continue;

@@ -12,7 +12,9 @@
 #include "polyform/physics/robot_model.hpp"
 #include "polyform/render/video_encoder.hpp"
 #include "polyform/sim/output_dir.hpp"
+#include "polyform/sim/output_error.hpp"
 #include "polyform/sim/output_file.hpp"
+#include "polyform/sim/output_size.hpp"
 #include "polyform/sim/recorder.hpp"
 #include "polyform/sim/simulation.hpp"
 #include "polyform/sim/visual_output.hpp"
@@ -37,6 +39,21 @@ std::string one_decimal(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.1f", v);
   return buf;
+}
+
+// A run whose outputs cannot fit would fill the disk and then fail: refuse it before it starts.
+void check_free_space(const Experiment& experiment, const fs::path& staging) {
+  std::error_code ec;
+  const fs::space_info space = fs::space(staging, ec);
+  if (ec) return;  // unknown: let the writes report a full disk
+  const OutputSize size = estimate_output_size(experiment);
+  if (size.total() > static_cast<double>(space.available)) {
+    throw OutputError("the outputs of this run would take about " + format_bytes(size.total()) + " (CSV " +
+                      format_bytes(size.csv_bytes) + ", PNG frames " + format_bytes(size.frame_bytes) + ") but only " +
+                      format_bytes(static_cast<double>(space.available)) + " are free on the disk of " +
+                      staging.parent_path().string() +
+                      "; shorten sim.duration, raise sim.sample_period, or render fewer frames");
+  }
 }
 
 }  // namespace
@@ -72,6 +89,7 @@ void preflight(const Experiment& experiment) {
 nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& options) {
   preflight(experiment);
   OutputDir out(options.out_dir, options.notice);  // removed again unless committed or interrupted
+  check_free_space(experiment, out.staging());
   auto plant = make_plant(experiment);
   const fs::path& staging = out.staging();
   write_json(staging / "config.resolved.json", to_json(experiment));

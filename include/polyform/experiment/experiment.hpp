@@ -95,6 +95,11 @@ struct PhysicsSpec {
   Feed feed = Feed::Virtual;
   double k_p = 4.0;  ///< 1/s^2, DFL tracking position gain (virtual feed)
   double k_d = 4.0;  ///< 1/s, DFL tracking velocity gain (virtual feed)
+
+  /// Physics steps per control step of `dt` seconds: dt * rate_hz when it is a whole number >= 1
+  /// (to 1e-6 relative, so dt = 0.016666667 s at 240 Hz is 4); the one check `validate` and
+  /// the Bullet plant both use.
+  [[nodiscard]] std::optional<int> substeps(double dt) const;
 };
 
 /// What the plan (the ideal agents and the centre point) may ask of the robots. The paper's

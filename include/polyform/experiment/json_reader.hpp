@@ -71,6 +71,8 @@ std::string escape_pointer(std::string_view key);
 std::string index_path(const std::string& path, std::size_t index);
 /// Human-readable JSON type name ("number", "string", ...).
 std::string json_type_name(const nlohmann::json& j);
+/// A number as a person writes it in a message: 3, 0.25, 1e+07 (six significant digits).
+std::string format_number(double v);
 /// Parses `text` as JSON; malformed input becomes a ConfigError with line and column.
 nlohmann::json parse_json_text(const std::string& text, const std::string& file);
 /// Reads and parses a JSON file; a missing file is a ConfigError too.

@@ -1,0 +1,25 @@
+#pragma once
+// How much disk a run's outputs will take, estimated from the experiment before it runs, so that
+// `validate` can say it and `run` can refuse a run whose outputs would not fit.
+#include <cstdint>
+#include <string>
+
+#include "polyform/experiment/experiment.hpp"
+
+namespace polyform {
+
+struct OutputSize {
+  double csv_bytes = 0.0;    ///< trajectory.csv + timeseries.csv
+  double frame_bytes = 0.0;  ///< frames/*.png
+  double video_bytes = 0.0;  ///< video.mp4
+  [[nodiscard]] double total() const { return csv_bytes + frame_bytes + video_bytes; }
+};
+
+/// Measured bytes per row and per pixel on the repository's configs (docs/outputs.md); an
+/// estimate, typically within 30 % of what a run writes.
+OutputSize estimate_output_size(const Experiment& experiment);
+
+/// "254 kB", "1.2 GB": decimal units, two or three significant digits.
+std::string format_bytes(double bytes);
+
+}  // namespace polyform

@@ -1,0 +1,140 @@
+// Inputs that were once accepted, crashed or were misread; each is now refused as bad input with
+// its JSON path (or line), or read in the one documented way (issue 11, items 6-10).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+
+#include "polyform/experiment/config_error.hpp"
+#include "polyform/experiment/json_reader.hpp"
+#include "polyform/experiment/load.hpp"
+#include "polyform/experiment/placement.hpp"
+
+namespace polyform {
+namespace {
+
+using nlohmann::json;
+
+std::string text_error(const std::string& text) {
+  try {
+    (void)load_experiment(parse_json_text(text, "in.json"), "in.json");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+TEST(BadInput, JoinIdsFollowTimeOrderWhateverTheListingOrder) {
+  // Listed late first: the robot joining at 20 s is the first to join, so it gets id 3.
+  const Experiment e = load_experiment(json::parse(R"({
+    "robots": {"count": 3},
+    "events": [{"type": "join", "time": 30, "position": [50, 0]},
+               {"type": "fail", "time": 40, "robot": 3},
+               {"type": "join", "time": 20, "position": [-50, 0]}]})"));
+  ASSERT_EQ(e.events.size(), 3U);
+  EXPECT_EQ(e.events[0].time, 20.0);
+  EXPECT_EQ(e.events[0].robot, 3);
+  EXPECT_EQ(e.events[0].pose.position.x(), -50.0);
+  EXPECT_EQ(e.events[1].robot, 4);
+  EXPECT_EQ(e.events[1].pose.position.x(), 50.0);
+  EXPECT_EQ(e.events[2].kind, Event::Kind::Fail);
+  EXPECT_EQ(e.events[2].robot, 3);  // the robot that joined at 20 s
+  // The resolved file lists them in time order, so it loads to the same ids.
+  const Experiment again = load_experiment(to_json(e));
+  EXPECT_EQ(again.events[1].robot, 4);
+  EXPECT_EQ(again.events[1].pose.position.x(), 50.0);
+}
+
+TEST(BadInput, AFailBeforeItsJoinNamesTheEventAsListed) {
+  try {
+    (void)load_experiment(json::parse(R"({
+      "robots": {"count": 3},
+      "events": [{"type": "fail", "time": 10, "robot": 3},
+                 {"type": "join", "time": 20, "position": [-50, 0]}]})"),
+                          "in.json");
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "/events/0/robot");
+    EXPECT_NE(std::string(e.what()).find("fails at t = 10 s, before it joins at t = 20 s"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(BadInput, OneToleranceForTheWholeNumberOfPhysicsSteps) {
+  PhysicsSpec p;
+  p.rate_hz = 240.0;
+  EXPECT_EQ(p.substeps(0.016666667), 4);  // 4.00000008: what people write for 1/60 s
+  EXPECT_EQ(p.substeps(1.0 / 60.0), 4);
+  EXPECT_FALSE(p.substeps(0.017));
+  EXPECT_FALSE(p.substeps(0.001));  // 0.24 of a step
+  const Experiment e = load_experiment(json::parse(R"({"sim": {"dt": 0.016666667}})"));
+  EXPECT_EQ(e.physics.substeps(e.sim.dt), 4);
+  EXPECT_NE(text_error(R"({"sim": {"dt": 0.017}})").find("sim.dt * rate_hz = 4.08)"), std::string::npos);
+}
+
+TEST(BadInput, NumbersNoDoubleCanHoldGiveTheLineAndColumn) {
+  const std::string e = text_error("{\n  \"sim\": {\"duration\": 1e400}\n}\n");
+  EXPECT_NE(e.find("in.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 2, column 23"), std::string::npos) << e;
+  EXPECT_NE(e.find("number overflow parsing '1e400'"), std::string::npos) << e;
+  EXPECT_NE(text_error("[" + std::string(400, '9') + "]").find("line 1, column 2"), std::string::npos);
+}
+
+TEST(BadInput, TheTopLevelMustBeAnObject) {
+  for (const char* text : {"null", "[]", "3", "\"hexagon\""}) {
+    const std::string e = text_error(text);
+    EXPECT_NE(e.find("expected an experiment object { ... } at the top level"), std::string::npos) << text << e;
+  }
+}
+
+TEST(BadInput, DuplicateKeysAreRefusedNamingBothLines) {
+  const std::string e = text_error("{\"robots\": {\n  \"count\": 6,\n  \"count\": 7\n}}");
+  EXPECT_NE(e.find("/robots/count: the key \"count\" appears twice in this object, at line 2 and at line 3"),
+            std::string::npos)
+      << e;
+  const std::string in_array = text_error(R"({"obstacles": [{"radius": 1}, {"radius": 1, "radius": 2}]})");
+  EXPECT_NE(in_array.find("/obstacles/1/radius"), std::string::npos) << in_array;
+  // The same key in two objects is fine.
+  EXPECT_EQ(text_error(R"({"obstacles": [{"radius": 1, "centre": [0, 50]}, {"radius": 1, "centre": [0, -50]}]})"), "");
+}
+
+TEST(BadInput, A64BitSeedIsReportedAsWritten) {
+  const std::string e = text_error(R"({"robots": {"placement": {"seed": 18446744073709551615}}})");
+  EXPECT_NE(e.find("got 18446744073709551615"), std::string::npos) << e;
+}
+
+TEST(BadInput, ManyRobotsArePlacedOrRefusedQuickly) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string small_box = text_error(
+      R"({"robots": {"count": 100000, "placement": {"kind": "random", "centre": [0, 0], "half_extent": [10, 10]}}})");
+  EXPECT_NE(small_box.find("not fit even packed as tightly as discs can be"), std::string::npos) << small_box;
+  const std::string jammed = text_error(
+      R"({"robots": {"count": 100000, "placement": {"kind": "random", "centre": [0, 0], "half_extent": [500, 500]}}})");
+  EXPECT_NE(jammed.find("may cover at most half of the box"), std::string::npos) << jammed;
+  const Experiment large = load_experiment(json::parse(
+      R"({"robots": {"count": 20000, "placement": {"kind": "random", "centre": [0, 0], "half_extent": [1000, 1000]}}})"));
+  EXPECT_EQ(large.robots.initial_poses.size(), 20000U);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 10.0);  // was 34 s for the first alone (an O(N^2) check per draw)
+}
+
+TEST(BadInput, FirstClosePairIsThePairAScanOfEveryPairFindsFirst) {
+  std::vector<Pose2> poses;
+  for (int i = 0; i < 400; ++i) poses.push_back({{(i * 37 % 101) * 2.9, (i * 53 % 97) * 3.1}, 0.0});
+  auto brute = [&](double d) -> std::optional<std::pair<std::size_t, std::size_t>> {
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      for (std::size_t j = i + 1; j < poses.size(); ++j) {
+        const double dist = (poses[i].position - poses[j].position).norm();
+        if (dist < d || dist == 0.0) return std::pair{i, j};
+      }
+    }
+    return std::nullopt;
+  };
+  for (const double d : {0.0, 1.0, 3.0, 3.2, 10.0, 1e6}) EXPECT_EQ(first_close_pair(poses, d), brute(d)) << d;
+  poses.push_back(poses[17]);  // coincident
+  EXPECT_EQ(first_close_pair(poses, 0.0), brute(0.0));
+  EXPECT_EQ(first_close_pair(poses, 0.0)->first, 17U);
+}
+
+}  // namespace
+}  // namespace polyform
