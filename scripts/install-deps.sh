@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # benchmarks
   python3-matplotlib                 # figures of scripts/reproduce.py
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev  # fuzzing (scripts/fuzz.sh); ASan/TSan come with g++
 )
 as_root=()
 if [ "$(id -u)" -ne 0 ]; then as_root=(sudo); fi

@@ -1,8 +1,10 @@
 #include "polyform/sim/compare.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -11,15 +13,28 @@
 namespace polyform {
 namespace {
 
-using Key = std::pair<long, int>;  // (t in microseconds, robot)
+// The whole cell as a finite double (std::stod would take "1.5abc" and "inf").
+std::optional<double> finite_cell(const std::string& cell) {
+  double v = 0.0;
+  const char* end = cell.data() + cell.size();
+  const auto [ptr, ec] = std::from_chars(cell.data(), end, v);
+  if (ec != std::errc() || ptr != end || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
 
-std::map<Key, std::pair<double, double>> read_positions(const std::filesystem::path& file) {
+TrajectoryPositions read_positions(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read " + file.string());
+  return parse_trajectory_positions(in, file.string());
+}
+
+}  // namespace
+
+TrajectoryPositions parse_trajectory_positions(std::istream& in, const std::string& name) {
   std::string line;
   std::getline(in, line);
-  if (line.rfind("t,robot,x,y,", 0) != 0) throw std::runtime_error(file.string() + " is not a polyform trajectory.csv");
-  std::map<Key, std::pair<double, double>> out;
+  if (line.rfind("t,robot,x,y,", 0) != 0) throw std::runtime_error(name + " is not a polyform trajectory.csv");
+  TrajectoryPositions out;
   long row = 1;
   while (std::getline(in, line)) {
     ++row;
@@ -27,18 +42,19 @@ std::map<Key, std::pair<double, double>> read_positions(const std::filesystem::p
     std::string t, robot, x, y;
     if (!std::getline(s, t, ',') || !std::getline(s, robot, ',') || !std::getline(s, x, ',') ||
         !std::getline(s, y, ',')) {
-      throw std::runtime_error(file.string() + ":" + std::to_string(row) + ": expected t,robot,x,y,...");
+      throw std::runtime_error(name + ":" + std::to_string(row) + ": expected t,robot,x,y,...");
     }
-    try {
-      out[{std::lround(std::stod(t) * 1e6), std::stoi(robot)}] = {std::stod(x), std::stod(y)};
-    } catch (const std::exception&) {
-      throw std::runtime_error(file.string() + ":" + std::to_string(row) + ": not a number");
+    const auto tv = finite_cell(t);
+    const auto id = finite_cell(robot);
+    const auto xv = finite_cell(x);
+    const auto yv = finite_cell(y);
+    if (!tv || !id || !xv || !yv || std::abs(*tv) > 1e9 || *id < 0 || *id > 1e9 || *id != std::floor(*id)) {
+      throw std::runtime_error(name + ":" + std::to_string(row) + ": not a number (or out of range)");
     }
+    out[{std::llround(*tv * 1e6), static_cast<int>(*id)}] = {*xv, *yv};
   }
   return out;
 }
-
-}  // namespace
 
 nlohmann::json compare_trajectories(const std::filesystem::path& a, const std::filesystem::path& b) {
   const auto pa = read_positions(a);
