@@ -123,9 +123,14 @@ OutputDir::OutputDir(const fs::path& out, const Notice& notice)
         if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
           const std::string pid = read_text(lock);
           ::close(fd);
-          throw OutputError("another polyform run" + (pid.empty() ? std::string() : " (pid " + pid + ")") +
-                            " is writing " + shown + " now (" + what +
-                            " is locked); wait for it to finish or choose another --out");
+          std::string message = "another polyform run";
+          if (!pid.empty()) message += " (pid " + pid + ")";
+          message += " is writing ";
+          message += shown;
+          message += " now (";
+          message += what;
+          message += " is locked); wait for it to finish or choose another --out";
+          throw OutputError(message);
         }
         // We hold the stale folder's lock: move it aside first, so that no other run can
         // mistake a fresh staging folder for it.
@@ -135,7 +140,7 @@ OutputDir::OutputDir(const fs::path& out, const Notice& notice)
         ::close(fd);
         if (ec) throw OutputError("cannot remove the stale " + what + ": " + ec.message());
         fs::remove_all(trash, ec);
-        if (notice) notice("removed " + what + ", " + reason);
+        if (notice) notice("removed " + what + ", " + reason);  // NOLINT(performance-inefficient-string-concatenation)
       } else if (fs::is_empty(staging_) || is_output_folder(staging_)) {
         fs::remove_all(staging_, ec);  // empty, or an old complete run swapped out by a commit
         if (ec) throw OutputError("cannot remove " + what + ": " + ec.message());
