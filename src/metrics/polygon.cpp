@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <set>
+#include <utility>
 #include <vector>
 
 namespace polyform {
@@ -78,14 +80,36 @@ double min_pair_distance(std::span<const Eigen::Vector2d> points) {
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a].x() < points[b].x(); });
+  // Sweep in x with the points less than sqrt(best2) behind in x held ordered by y: a new point
+  // is compared only with those less than sqrt(best2) away in y too. Every pair held is at least
+  // sqrt(best2) apart, so a query meets a bounded number of them (packing): O(N log N) for any
+  // set, however spread out or lined up (an x-only sweep is quadratic for points on a vertical
+  // line). Skipped pairs have dx^2 or dy^2 >= best2, so their squared distance is too: the result
+  // is the brute-force minimum, bit for bit.
+  std::set<std::pair<double, std::size_t>> window;  // (y, index)
+  std::size_t left = 0;
   for (std::size_t a = 0; a < n; ++a) {
-    const auto& pa = points[order[a]];
-    for (std::size_t b = a + 1; b < n; ++b) {
-      const auto& pb = points[order[b]];
-      const double dx = pb.x() - pa.x();
-      if (dx * dx >= best2) break;
-      best2 = std::min(best2, (pb - pa).squaredNorm());
+    const Eigen::Vector2d& pa = points[order[a]];
+    for (; left < a; ++left) {
+      const Eigen::Vector2d& pl = points[order[left]];
+      const double dx = pa.x() - pl.x();
+      if (dx * dx < best2) break;
+      window.erase({pl.y(), order[left]});
     }
+    const auto at = window.lower_bound({pa.y(), 0});
+    for (auto it = at; it != window.end(); ++it) {
+      const double dy = it->first - pa.y();
+      if (dy * dy >= best2) break;
+      best2 = std::min(best2, (points[it->second] - pa).squaredNorm());
+    }
+    for (auto it = at; it != window.begin();) {
+      --it;
+      const double dy = pa.y() - it->first;
+      if (dy * dy >= best2) break;
+      best2 = std::min(best2, (points[it->second] - pa).squaredNorm());
+    }
+    if (best2 == 0.0) return 0.0;  // coincident points: nothing can be closer
+    window.emplace(pa.y(), order[a]);
   }
   return std::sqrt(best2);
 }

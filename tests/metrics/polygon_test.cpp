@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
+#include <vector>
 
 namespace polyform {
 namespace {
@@ -57,6 +60,51 @@ TEST(MinPairDistance, MatchesBruteForce) {
   }
   EXPECT_DOUBLE_EQ(min_pair_distance(pts), brute);
   EXPECT_TRUE(std::isinf(min_pair_distance(std::vector<Eigen::Vector2d>{{1, 1}})));
+}
+
+double brute_min_pair(const std::vector<Eigen::Vector2d>& pts) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    for (std::size_t j = i + 1; j < pts.size(); ++j) best = std::min(best, (pts[i] - pts[j]).norm());
+  }
+  return best;
+}
+
+// The fast path must give the definition's number exactly, on the sets that break sweeps:
+// ties (integer lattices), coincident points, lines along either axis, huge spreads.
+TEST(MinPairDistance, SameNumberAsTheDefinitionOnRandomSets) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> lattice(0, 40);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 2 + trial % 150;
+    std::vector<Eigen::Vector2d> pts;
+    const int kind = trial % 6;
+    for (int i = 0; i < n; ++i) {
+      switch (kind) {
+        case 0: pts.emplace_back(1000.0 * unit(rng), 1000.0 * unit(rng)); break;
+        case 1: pts.emplace_back(lattice(rng), lattice(rng)); break;  // ties and duplicates
+        case 2: pts.emplace_back(3.0, 20.0 * i + unit(rng)); break;   // one vertical line
+        case 3: pts.emplace_back(20.0 * i * unit(rng), -7.0); break;  // one horizontal line
+        case 4: {                                                     // clusters 1e-6 m wide, 1e9 m apart
+          const double far = (i % 3) * 1e9;
+          pts.emplace_back(far + 1e-6 * unit(rng), -far + 1e-6 * unit(rng));
+          break;
+        }
+        default: pts.emplace_back(std::ldexp(unit(rng), lattice(rng) - 20), std::ldexp(unit(rng), lattice(rng) - 20));
+      }
+    }
+    if (trial % 7 == 0) pts.push_back(pts[static_cast<std::size_t>(trial) % pts.size()]);  // an exact duplicate
+    const double fast = min_pair_distance(pts);
+    const double brute = brute_min_pair(pts);
+    ASSERT_EQ(fast, brute) << "trial " << trial << " kind " << kind << " n " << pts.size();
+  }
+}
+
+TEST(MinPairDistance, CoincidentPointsAreZeroAndTwoPointsTheirDistance) {
+  EXPECT_EQ(min_pair_distance(std::vector<Eigen::Vector2d>{{5, 5}, {1, 1}, {5, 5}}), 0.0);
+  EXPECT_EQ(min_pair_distance(std::vector<Eigen::Vector2d>{{0, 0}, {3, 4}}), 5.0);
+  EXPECT_TRUE(std::isinf(min_pair_distance(std::vector<Eigen::Vector2d>{})));
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ PolygonFit fit_polygon(std::span<const Eigen::Vector2d> points);
 std::string formation_shape(std::span<const Eigen::Vector2d> points);
 
 /// Smallest centre-to-centre distance between any two points (inf for fewer than two).
-/// A sweep over x-sorted points: exact, O(N log N) at bounded density.
+/// A sweep over x-sorted points with a y-ordered window: exact (the brute-force minimum, bit for
+/// bit), O(N log N) for any set.
 double min_pair_distance(std::span<const Eigen::Vector2d> points);
 
 }  // namespace polyform
