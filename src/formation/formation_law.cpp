@@ -94,19 +94,47 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
   const double R_ref = ring ? ring_reference(static_cast<int>(n)).R_ref : 0.0;
   const Barrier barrier(params_.barrier_range, params_.k_barrier);
 
+  // Each pair's terms once, for both of its list entries: phi_alpha, n_ij, the barrier and a_ij
+  // are symmetric in (i, j) and their vectors change sign exactly, so agent i's sums below,
+  // taken in its list's order, are the same numbers as computing every entry afresh.
+  const std::size_t entries = lists_.index.size();
+  pair_gradient_.resize(entries);
+  pair_barrier_.resize(entries);
+  pair_barrier_on_.assign(entries, 0);
+  pair_a_.resize(entries);
+  cursor_.assign(lists_.offset.begin(), lists_.offset.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int e = lists_.offset[i]; e < lists_.offset[i + 1]; ++e) {
+      const int j = lists_.index[e];
+      if (static_cast<std::size_t>(j) < i) continue;
+      // The entry (j, i): list j holds its neighbours below j in ascending order, and they come
+      // here in that order.
+      const int r = cursor_[j]++;
+      const Eigen::Vector2d q_ij = agents[j].q - agents[i].q;
+      const double norm = q_ij.norm();
+      const double z = sigma_norm(norm, eps);
+      pair_gradient_[e] = pair_gradient(q_ij, z);
+      pair_gradient_[r] = -pair_gradient_[e];
+      if (barrier.on()) {
+        if (const double f = barrier.force(norm); f > 0.0) {
+          pair_barrier_[e] = f * q_ij.normalized();
+          pair_barrier_[r] = -pair_barrier_[e];
+          pair_barrier_on_[e] = pair_barrier_on_[r] = 1;
+        }
+      }
+      pair_a_[e] = pair_a_[r] = complete ? 0.0 : potentials_.a_ij(z);
+    }
+  }
+
   for (std::size_t i = 0; i < n; ++i) {
     const Agent& ai = agents[i];
     // u_alpha = k_f1 sum phi_alpha(||q_j - q_i||_s) n_ij + k_f2 sum a_ij (p_j - p_i)   (12)
     Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
     Eigen::Vector2d consensus = Eigen::Vector2d::Zero();
-    for (int j : lists_.of(static_cast<int>(i))) {
-      const Eigen::Vector2d q_ij = agents[j].q - ai.q;
-      const double z = sigma_norm(q_ij, eps);
-      gradient += pair_gradient(q_ij, z);
-      if (barrier.on()) {
-        if (const double f = barrier.force(q_ij.norm()); f > 0.0) terms.u_alpha[i] -= f * q_ij.normalized();
-      }
-      if (!complete) consensus += potentials_.a_ij(z) * (agents[j].p - ai.p);
+    for (int e = lists_.offset[i]; e < lists_.offset[i + 1]; ++e) {
+      gradient += pair_gradient_[e];
+      if (pair_barrier_on_[e] != 0) terms.u_alpha[i] -= pair_barrier_[e];
+      if (!complete) consensus += pair_a_[e] * (agents[lists_.index[e]].p - ai.p);
     }
     if (complete) consensus = p_sum - static_cast<double>(n) * ai.p;
     terms.u_alpha[i] += params_.k_f1 * gradient + params_.k_f2 * consensus;

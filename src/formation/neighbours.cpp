@@ -32,35 +32,77 @@ void find_neighbours(std::span<const Eigen::Vector2d> q, double range, Neighbour
     return cy * nx + cx;
   };
 
-  // Counting sort of agents into cells.
-  std::vector<int> cell_start(static_cast<std::size_t>(nx) * ny + 1, 0);
-  std::vector<int> agent_cell(static_cast<std::size_t>(n));
+  // Counting sort of agents into cells (stable: ascending ids within a cell).
+  NeighbourLists::Grid& g = out.grid;
+  g.cell_start.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
+  g.agent_cell.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    agent_cell[i] = cell_of(q[i]);
-    ++cell_start[agent_cell[i] + 1];
+    g.agent_cell[i] = cell_of(q[i]);
+    ++g.cell_start[g.agent_cell[i] + 1];
   }
-  for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
-  std::vector<int> fill(cell_start.begin(), cell_start.end() - 1);
-  std::vector<int> sorted(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) sorted[fill[agent_cell[i]]++] = i;
+  for (std::size_t c = 1; c < g.cell_start.size(); ++c) g.cell_start[c] += g.cell_start[c - 1];
+  g.sorted.resize(static_cast<std::size_t>(n));
+  g.sorted_q.resize(static_cast<std::size_t>(n));
+  {
+    // Fill positions: cell_start shifted by one, restored by the fill itself.
+    for (int i = 0; i < n; ++i) {
+      const int slot = g.cell_start[g.agent_cell[i]]++;
+      g.sorted[slot] = i;
+      g.sorted_q[slot] = q[i];
+    }
+    for (std::size_t c = g.cell_start.size() - 1; c > 0; --c) g.cell_start[c] = g.cell_start[c - 1];
+    g.cell_start[0] = 0;
+  }
 
+  // Agents are visited cell by cell, so that the cells searched stay in cache (in id order the
+  // search was 2.7 times slower per agent at 4000 agents than at 1000), into lists by slot;
+  // then the lists are copied into id order.
   const double range2 = range * range;
-  for (int i = 0; i < n; ++i) {
-    const std::size_t first = out.index.size();
-    const int cx = agent_cell[i] % nx;
-    const int cy = agent_cell[i] / nx;
-    for (int gy = std::max(0, cy - 1); gy <= std::min(ny - 1, cy + 1); ++gy) {
-      for (int gx = std::max(0, cx - 1); gx <= std::min(nx - 1, cx + 1); ++gx) {
-        const int c = gy * nx + gx;
-        for (int s = cell_start[c]; s < cell_start[c + 1]; ++s) {
-          const int j = sorted[s];
-          if (j != i && (q[j] - q[i]).squaredNorm() < range2) out.index.push_back(j);
+  g.slot_offset.assign(static_cast<std::size_t>(n) + 1, 0);
+  std::size_t used = 0;
+  for (int c = 0; c < nx * ny; ++c) {
+    const int cx = c % nx;
+    const int cy = c / nx;
+    const int gx0 = std::max(0, cx - 1);
+    const int gx1 = std::min(nx - 1, cx + 1);
+    const int gy0 = std::max(0, cy - 1);
+    const int gy1 = std::min(ny - 1, cy + 1);
+    std::size_t candidates = 0;  // the same for every agent of the cell
+    for (int gy = gy0; gy <= gy1; ++gy) candidates += g.cell_start[gy * nx + gx1 + 1] - g.cell_start[gy * nx + gx0];
+    for (int slot = g.cell_start[c]; slot < g.cell_start[c + 1]; ++slot) {
+      if (g.slot_index.size() < used + candidates) g.slot_index.resize(2 * (used + candidates));
+      const std::size_t first = used;
+      const int i = g.sorted[slot];
+      const Eigen::Vector2d qi = g.sorted_q[slot];
+      // The three cells of a row are consecutive in cell order: one run of agents per row.
+      // Every candidate is written and kept only if it is a neighbour: no branch to mispredict
+      // (at 10,000 agents the branchy test cost more than half the search).
+      int* out_index = g.slot_index.data();
+      for (int gy = gy0; gy <= gy1; ++gy) {
+        const int end = g.cell_start[gy * nx + gx1 + 1];
+        for (int s = g.cell_start[gy * nx + gx0]; s < end; ++s) {
+          const int j = g.sorted[s];
+          out_index[used] = j;
+          used += static_cast<std::size_t>(((g.sorted_q[s] - qi).squaredNorm() < range2) & (j != i));
         }
       }
+      // Ascending order makes sums identical to the brute-force search's, bit for bit.
+      // Insertion sort: the lists are short (about six).
+      for (std::size_t a = first + 1; a < used; ++a) {
+        const int v = out_index[a];
+        std::size_t b = a;
+        for (; b > first && out_index[b - 1] > v; --b) out_index[b] = out_index[b - 1];
+        out_index[b] = v;
+      }
+      g.slot_offset[slot + 1] = static_cast<int>(used);
+      out.offset[i + 1] = g.slot_offset[slot + 1] - g.slot_offset[slot];
     }
-    // Ascending order makes sums identical to the brute-force search's, bit for bit.
-    std::sort(out.index.begin() + static_cast<std::ptrdiff_t>(first), out.index.end());
-    out.offset[i + 1] = static_cast<int>(out.index.size());
+  }
+  for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+  out.index.resize(used);
+  for (int slot = 0; slot < n; ++slot) {
+    std::copy(g.slot_index.begin() + g.slot_offset[slot], g.slot_index.begin() + g.slot_offset[slot + 1],
+              out.index.begin() + out.offset[g.sorted[slot]]);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "polyform/formation/barrier.hpp"
 #include "polyform/formation/sigma.hpp"
 
 namespace polyform {
@@ -189,6 +190,48 @@ TEST(FormationLaw, CompleteAdjacencyEqualsExplicitSum) {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     for (const auto& a : agents) sum += a.p - agents[i].p;
     EXPECT_LT((terms.u_alpha[i] - p.k_f2 * sum).norm(), 1e-12);
+  }
+}
+
+// compute_terms evaluates each pair once for both of its agents; the result must be the
+// per-entry definition (every agent's neighbours in ascending order, each term computed from
+// its own q_ij) to the last bit, barrier and consensus included, on lattices (exact ties of
+// coordinates) and on random sets.
+TEST(FormationLaw, PairsComputedOnceGiveThePerEntrySumsExactly) {
+  LawParams params;
+  params.barrier_range = 6.0;
+  params.k_barrier = 20.1;
+  for (const auto adjacency : {LawParams::Adjacency::Binary, LawParams::Adjacency::Bump}) {
+    params.adjacency = adjacency;
+    FormationLaw law(params);
+    std::vector<std::vector<Agent>> sets = {random_agents(400, 120.0, 3), random_agents(60, 15.0, 4)};
+    std::vector<Agent> grid(100);  // a 5 m square lattice: exact ties of coordinates
+    for (int i = 0; i < 100; ++i) {
+      const int row = i / 10;
+      grid[static_cast<std::size_t>(i)] = {Eigen::Vector2d(5.0 * (i % 10), 5.0 * row), Eigen::Vector2d(0.1 * i, 0.0)};
+    }
+    sets.push_back(grid);
+    for (const auto& agents : sets) {
+      FormationTerms terms;
+      law.compute_terms(agents, CentreState{}, {}, terms);
+      const Barrier barrier(params.barrier_range, params.k_barrier);
+      const double r = law.potentials().distances().r_m;
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
+        Eigen::Vector2d consensus = Eigen::Vector2d::Zero();
+        Eigen::Vector2d u = Eigen::Vector2d::Zero();
+        for (std::size_t j = 0; j < agents.size(); ++j) {
+          const Eigen::Vector2d q_ij = agents[j].q - agents[i].q;
+          if (j == i || !(q_ij.squaredNorm() < r * r)) continue;
+          gradient += law.pair_gradient(q_ij);
+          if (const double f = barrier.force(q_ij.norm()); f > 0.0) u -= f * q_ij.normalized();
+          consensus += law.potentials().a_ij(sigma_norm(q_ij, params.epsilon)) * (agents[j].p - agents[i].p);
+        }
+        u += params.k_f1 * gradient + params.k_f2 * consensus;
+        ASSERT_EQ(terms.u_alpha[i].x(), u.x()) << i;
+        ASSERT_EQ(terms.u_alpha[i].y(), u.y()) << i;
+      }
+    }
   }
 }
 

@@ -80,6 +80,12 @@ class FormationLaw {
   NeighbourLists lists_;
   std::vector<Eigen::Vector2d> positions_;
   FormationTerms terms_;
+  // Per neighbour-list entry (i, j): the pair's terms, computed once per pair (compute_terms).
+  std::vector<Eigen::Vector2d> pair_gradient_;  // phi_alpha(z) n_ij
+  std::vector<Eigen::Vector2d> pair_barrier_;   // the barrier's f q_ij / ||q_ij||, where f > 0
+  std::vector<char> pair_barrier_on_;
+  std::vector<double> pair_a_;  // a_ij(z)
+  std::vector<int> cursor_;     // per agent: its next entry below itself to fill
   std::unordered_map<int, RingReference> rings_;
 };
 

@@ -14,6 +14,16 @@ struct NeighbourLists {
   std::vector<int> offset;
   std::vector<int> index;
 
+  /// find_neighbours' working memory, kept so that a search allocates nothing once warm.
+  struct Grid {
+    std::vector<int> cell_start;            ///< agents of cell c: sorted[cell_start[c] .. cell_start[c+1])
+    std::vector<int> agent_cell;            ///< cell of agent i
+    std::vector<int> sorted;                ///< agent ids in cell order, ascending within a cell
+    std::vector<Eigen::Vector2d> sorted_q;  ///< their positions, in the same order
+    std::vector<int> slot_offset;           ///< the lists by slot (position in `sorted`)
+    std::vector<int> slot_index;
+  } grid;
+
   [[nodiscard]] std::span<const int> of(int i) const {
     return {index.data() + offset[i], static_cast<std::size_t>(offset[i + 1] - offset[i])};
   }
