@@ -40,6 +40,8 @@ BENCHMARK(BM_RenderReadback)
     ->Args({6, 0})
     ->Args({50, 0})
     ->Args({200, 0})
+    ->Args({1000, 0})
+    ->Args({10000, 0})
     ->Args({50, 4})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -177,4 +177,13 @@ std::optional<Eigen::Vector2d> project(const View& view, const Eigen::Vector3d& 
                          (0.5 - ny * 0.5) * static_cast<double>(view.height));
 }
 
+double pixels_per_metre(const View& view, const Eigen::Vector3d& world) {
+  // projection(1, 1) maps eye-space y to clip y: 2 / (top - bottom) for the orthographic camera,
+  // cot(fov_y / 2) for the perspective one, where it is divided by the depth as well.
+  const double half_height_px = 0.5 * static_cast<double>(view.height);
+  if (view.orthographic) return view.projection(1, 1) * half_height_px;
+  const double depth = -(view.view * world.homogeneous()).z();
+  return depth > 1e-9 ? view.projection(1, 1) * half_height_px / depth : 0.0;
+}
+
 }  // namespace polyform::render

@@ -143,7 +143,14 @@ void write_trajectory_figure(const std::filesystem::path& file, const Trajectory
     c.disc(px(o.x, o.y), o.radius * s, Rgba{196, 170, 140, 200});
     c.ring(px(o.x, o.y), o.radius * s, Rgba{120, 95, 70, 255}, 2.0);
   }
-  const double path_w = std::max(2.0, options.width / 500.0);
+  // A crowd's marks shrink with the room each robot has on the plot (the plot area shared out),
+  // so that ten thousand starts and ends do not merge into one blot; the legend and the goal
+  // keep the full size.
+  const double full_marker = std::max(5.0, options.width / 200.0);
+  const double room =
+      std::sqrt(frame.width * frame.height / static_cast<double>(std::max<std::size_t>(1, fig.robots.size())));
+  const double marker = std::min(full_marker, std::max(1.5, 0.2 * room));
+  const double path_w = std::min(std::max(2.0, options.width / 500.0), std::max(0.8, 0.08 * room));
   for (const RobotTrack& r : fig.robots) {
     std::vector<Eigen::Vector2d> pts;
     for (const TrackSample& sm : r.samples) {
@@ -160,7 +167,6 @@ void write_trajectory_figure(const std::filesystem::path& file, const Trajectory
     }
     c.polyline(poly, kBlack, 2.0, true, true);
   }
-  const double marker = std::max(5.0, options.width / 200.0);
   for (const RobotTrack& r : fig.robots) {
     const TrackSample* first = nullptr;
     const TrackSample* last = nullptr;
@@ -182,7 +188,7 @@ void write_trajectory_figure(const std::filesystem::path& file, const Trajectory
     }
     const Rgba colour = robot_colour(r.id);
     c.disc(px(first->x, first->y), marker, Rgba{255, 255, 255, 255});
-    c.ring(px(first->x, first->y), marker, colour, 2.0);
+    c.ring(px(first->x, first->y), marker, colour, std::min(2.0, 0.5 * marker));
     c.disc(px(last->x, last->y), marker, last->active ? colour : Rgba{128, 128, 128, 255});
     if (failed != nullptr) {
       cross(c, px(failed->x, failed->y), marker * 1.3, kBlack, 2.5);
@@ -190,8 +196,8 @@ void write_trajectory_figure(const std::filesystem::path& file, const Trajectory
   }
   if (fig.goal) {
     const Eigen::Vector2d g = px(fig.goal->x(), fig.goal->y());
-    c.ring(g, marker * 1.6, Rgba{200, 30, 30, 255}, 2.5);
-    cross(c, g, marker * 0.9, Rgba{200, 30, 30, 255}, 2.5);
+    c.ring(g, full_marker * 1.6, Rgba{200, 30, 30, 255}, 2.5);
+    cross(c, g, full_marker * 0.9, Rgba{200, 30, 30, 255}, 2.5);
   }
   draw_box(c, frame);
 
@@ -205,19 +211,21 @@ void write_trajectory_figure(const std::filesystem::path& file, const Trajectory
   const double ly = frame.top + 18.0;
   c.rect(frame.left + 4.0, frame.top + 4.0, 560.0 * font_px / 16.0, 28.0 * font_px / 16.0, Rgba{255, 255, 255, 220});
   auto legend = [&](const std::string& label) {
-    c.text(lx + marker + 6.0, ly, label, font_px, kBlack, Align::Start, Align::Centre);
-    lx += marker + 24.0 + font_px * 0.55 * static_cast<double>(label.size());
+    c.text(lx + full_marker + 6.0, ly, label, font_px, kBlack, Align::Start, Align::Centre);
+    lx += full_marker + 24.0 + font_px * 0.55 * static_cast<double>(label.size());
   };
-  c.ring({lx, ly}, marker, kBlack, 2.0);
+  c.ring({lx, ly}, full_marker, kBlack, 2.0);
   legend("start");
-  c.disc({lx, ly}, marker, kBlack);
+  c.disc({lx, ly}, full_marker, kBlack);
   legend("end");
-  cross(c, {lx, ly}, marker, kBlack, 2.5);
+  cross(c, {lx, ly}, full_marker, kBlack, 2.5);
   legend("failure");
-  c.polyline({{lx - marker, ly}, {lx + marker + 8.0, ly}}, kBlack, 2.0, false, true);
-  lx += 10.0;
-  legend("final polygon");
-  c.ring({lx, ly}, marker * 1.2, Rgba{200, 30, 30, 255}, 2.5);
+  if (fig.final_polygon.size() >= 2) {
+    c.polyline({{lx - full_marker, ly}, {lx + full_marker + 8.0, ly}}, kBlack, 2.0, false, true);
+    lx += 10.0;
+    legend("final polygon");
+  }
+  c.ring({lx, ly}, full_marker * 1.2, Rgba{200, 30, 30, 255}, 2.5);
   legend("goal");
   save(c, file, options);
 }

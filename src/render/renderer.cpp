@@ -13,8 +13,10 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "polyform/render/colours.hpp"
+#include "polyform/render/markers.hpp"
 #include "polyform/render/mesh.hpp"
 #include "polyform/render/overlay.hpp"
 #include "polyform/render/text.hpp"
@@ -88,7 +90,8 @@ struct Batch {
   }
 };
 
-constexpr int kBatchStride = 10;  // floats per batched vertex
+constexpr int kBatchStride = 10;          // floats per batched vertex
+constexpr double kTrailStepPixels = 2.0;  // shortest trail segment drawn, px
 
 /// A byte offset into the bound vertex buffer, in the pointer form the GL API asks for.
 const void* buffer_offset(std::size_t bytes) {
@@ -106,10 +109,13 @@ struct Renderer::Impl {
   View view;
   GLuint vbo = 0;
   GLuint stream_vbo = 0;
+  std::size_t stream_capacity = 0;  // bytes of stream_vbo's storage
   Batch batch;
   Mesh wheel_mesh = unit_cylinder(20);
   Mesh box_mesh = unit_box();
   Mesh shadow_mesh = unit_disc(20);
+  std::vector<double> robot_scale;  // per robot of the frame being drawn
+  std::vector<bool> robot_detailed;
   GLuint fbo = 0;
   GLuint colour_rb = 0;
   GLuint depth_rb = 0;
@@ -188,8 +194,14 @@ struct Renderer::Impl {
     }
     constexpr GLsizei stride = kBatchStride * sizeof(float);
     glBindBuffer(GL_ARRAY_BUFFER, stream_vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(batch.data.size() * sizeof(float)), batch.data.data(),
-                 GL_STREAM_DRAW);
+    // The buffer's storage is kept and grown, not re-allocated at every draw: for a thousand
+    // robots, fresh storage each time cost more in page faults than the drawing.
+    const std::size_t bytes = batch.data.size() * sizeof(float);
+    if (bytes > stream_capacity) {
+      stream_capacity = std::max(bytes, 2 * stream_capacity);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(stream_capacity), nullptr, GL_STREAM_DRAW);
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), batch.data.data());
     glVertexPointer(3, GL_FLOAT, stride, nullptr);
     glNormalPointer(GL_FLOAT, stride, buffer_offset(3 * sizeof(float)));
     glColorPointer(4, GL_FLOAT, stride, buffer_offset(6 * sizeof(float)));
@@ -357,13 +369,15 @@ struct Renderer::Impl {
   void draw_shadows(const SceneFrame& frame) {
     glEnable(GL_BLEND);
     glDepthMask(GL_FALSE);
-    for (const RobotView& r : frame.robots) {
+    for (std::size_t i = 0; i < frame.robots.size(); ++i) {
+      const RobotView& r = frame.robots[i];
+      const double k = robot_scale[i];
       const Eigen::Affine3d t = Eigen::Translation3d(r.x, r.y, 0.005) *
                                 Eigen::AngleAxisd(r.theta, Eigen::Vector3d::UnitZ()) *
-                                Eigen::Translation3d(r.body.chassis_offset, 0.0, 0.0) *
-                                Eigen::Scaling(0.62 * std::max(r.body.chassis_length, 2.0 * r.body.wheel_radius),
-                                               0.55 * (r.body.track_width + r.body.wheel_width), 1.0);
-      batch.add(shadow_mesh, t, Rgba{0, 0, 0, 255}, 1.0, 0.22);
+                                Eigen::Translation3d(k * r.body.chassis_offset, 0.0, 0.0) *
+                                Eigen::Scaling(0.62 * k * std::max(r.body.chassis_length, 2.0 * r.body.wheel_radius),
+                                               0.55 * k * (r.body.track_width + r.body.wheel_width), 1.0);
+      if (robot_detailed[i]) batch.add(shadow_mesh, t, Rgba{0, 0, 0, 255}, 1.0, 0.22);
     }
     flush(GL_TRIANGLES);
     glColor4d(0.0, 0.0, 0.0, 0.22);
@@ -393,9 +407,17 @@ struct Renderer::Impl {
                                     static_cast<float>(c.b) / 255.0F,
                                     static_cast<float>(0.12 + 0.78 * static_cast<double>(i) / n)};
       };
-      for (std::size_t i = 0; i + 1 < t.points.size(); ++i) {
-        batch.add_line({t.points[i].x(), t.points[i].y(), 0.02}, {t.points[i + 1].x(), t.points[i + 1].y(), 0.02},
-                       colour(i), colour(i + 1));
+      // Points closer than kTrailStepPixels on screen to the last one drawn are skipped: a
+      // zoomed-out swarm's trails are otherwise millions of sub-pixel segments.
+      const Eigen::Vector2d& newest = t.points.back();
+      const double ppm = pixels_per_metre(view, Eigen::Vector3d(newest.x(), newest.y(), 0.0));
+      const double step = ppm > 0.0 ? kTrailStepPixels / ppm : 0.0;
+      std::size_t from = 0;
+      for (std::size_t i = 1; i < t.points.size(); ++i) {
+        if (i + 1 < t.points.size() && (t.points[i] - t.points[from]).squaredNorm() < step * step) continue;
+        batch.add_line({t.points[from].x(), t.points[from].y(), 0.02}, {t.points[i].x(), t.points[i].y(), 0.02},
+                       colour(from), colour(i));
+        from = i;
       }
     }
     // Trails are many short segments: smoothed segment ends overlap and, translucent, show as
@@ -496,11 +518,14 @@ struct Renderer::Impl {
 
   void draw_robots(const SceneFrame& frame) {
     glEnable(GL_LIGHTING);
-    for (const RobotView& r : frame.robots) {
+    for (std::size_t i = 0; i < frame.robots.size(); ++i) {
+      const RobotView& r = frame.robots[i];
       const RobotBody& b = r.body;
       const Rgba c = r.active ? robot_colour(r.id) : failed_colour();
-      const Eigen::Affine3d pose =
-          Eigen::Translation3d(r.x, r.y, 0.0) * Eigen::AngleAxisd(r.theta, Eigen::Vector3d::UnitZ());
+      // Scaled about the axle midpoint on the ground when too small to see (robot_draw_scale).
+      const Eigen::Affine3d pose = Eigen::Translation3d(r.x, r.y, 0.0) *
+                                   Eigen::AngleAxisd(r.theta, Eigen::Vector3d::UnitZ()) *
+                                   Eigen::Scaling(robot_scale[i]);
       // Chassis, slightly below the top of the wheels.
       const double zc =
           std::max(b.wheel_radius + 0.5 * b.chassis_height - 0.35 * b.wheel_radius, 0.5 * b.chassis_height);
@@ -514,8 +539,10 @@ struct Renderer::Impl {
           pose * Eigen::Translation3d(b.chassis_offset + 0.32 * b.chassis_length, 0.0, zc + 0.52 * b.chassis_height) *
               Eigen::Scaling(0.28 * b.chassis_length, 0.6 * b.chassis_width, 0.06 * b.chassis_height),
           Rgba{245, 245, 245, 255});
-      // Wheels: axis along the body's y, in a dark shade of the robot's colour.
+      // Wheels: axis along the body's y, in a dark shade of the robot's colour; left out when
+      // the robot is a few pixels long.
       for (const double side : {-1.0, 1.0}) {
+        if (!robot_detailed[i]) break;
         batch.add(wheel_mesh,
                   pose * Eigen::Translation3d(0.0, side * 0.5 * b.track_width, b.wheel_radius) *
                       Eigen::AngleAxisd(std::numbers::pi / 2.0, Eigen::Vector3d::UnitX()) *
@@ -527,6 +554,18 @@ struct Renderer::Impl {
     glDisable(GL_LIGHTING);
   }
 
+  /// Each robot's draw scale and level of detail for this view (markers.hpp).
+  void size_robots(const SceneFrame& frame, const View& v) {
+    robot_scale.resize(frame.robots.size());
+    robot_detailed.resize(frame.robots.size());
+    for (std::size_t i = 0; i < frame.robots.size(); ++i) {
+      const RobotView& r = frame.robots[i];
+      const double ppm = pixels_per_metre(v, Eigen::Vector3d(r.x, r.y, 0.0));
+      robot_scale[i] = robot_draw_scale(r.body, ppm);
+      robot_detailed[i] = robot_extent(r.body) * robot_scale[i] * ppm >= kDetailedRobotPixels;
+    }
+  }
+
   const Image& render(const SceneFrame& frame, const View& v) {
     context->make_current(options.width, options.height);
     view = v;
@@ -534,6 +573,7 @@ struct Renderer::Impl {
     begin_meshes();
     // Markers stay visible when zoomed out: at least about 1.5% of the framed region.
     const double marker = std::max(1.0, 0.03 * v.half_size);
+    size_robots(frame, v);
     draw_ground(v);
     draw_shadows(frame);
     draw_trails(frame);
@@ -554,7 +594,9 @@ struct Renderer::Impl {
     check_gl("render");
     std::memcpy(image.rgba.data(), context->pixels(), image.rgba.size());
     if (options.robot_labels) {
-      draw_robot_labels(image, frame, v, label_font);
+      std::vector<PixelRect> reserved;
+      if (options.hud) reserved.push_back(hud_box(frame, hud_font));
+      draw_robot_labels(image, frame, v, label_font, reserved);
     }
     if (options.hud) {
       draw_hud(image, frame, hud_font);

@@ -43,7 +43,7 @@ std::vector<Eigen::Vector2d> polygon_ring(const std::vector<RobotView>& robots) 
       pts.emplace_back(r.x, r.y);
     }
   }
-  if (pts.size() < 2) {
+  if (pts.size() < 2 || pts.size() > kMaxPolygonRobots) {
     return {};
   }
   Eigen::Vector2d c = Eigen::Vector2d::Zero();

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace polyform::render {
 namespace {
 
@@ -46,6 +48,25 @@ TEST(PolygonRing, OrdersActiveRobotsByAngle) {
   EXPECT_EQ(ring[2], Eigen::Vector2d(0.0, 1.0));
   EXPECT_EQ(ring[3], Eigen::Vector2d(-1.0, 0.0));
   EXPECT_TRUE(polygon_ring({robots[0]}).empty());
+}
+
+// One polygon is meant up to kMaxPolygonRobots active robots; a larger swarm gets no ring (a
+// line through a thousand robots in angular order is a star, not a polygon).
+TEST(PolygonRing, OnlyUpToTheLargestPolygonOfTheGainRule) {
+  auto circle = [](std::size_t n) {
+    std::vector<RobotView> robots(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      robots[i].x = 50.0 * std::cos(0.1 * static_cast<double>(i));
+      robots[i].y = 50.0 * std::sin(0.1 * static_cast<double>(i));
+    }
+    return robots;
+  };
+  EXPECT_EQ(polygon_ring(circle(kMaxPolygonRobots)).size(), kMaxPolygonRobots);
+  EXPECT_TRUE(polygon_ring(circle(kMaxPolygonRobots + 1)).empty());
+  EXPECT_TRUE(polygon_ring(circle(1000)).empty());
+  auto one_failed = circle(kMaxPolygonRobots + 1);
+  one_failed[3].active = false;  // the ring counts active robots only
+  EXPECT_EQ(polygon_ring(one_failed).size(), kMaxPolygonRobots);
 }
 
 }  // namespace

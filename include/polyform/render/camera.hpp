@@ -62,4 +62,8 @@ struct View {
 /// point is behind the eye.
 [[nodiscard]] std::optional<Eigen::Vector2d> project(const View& view, const Eigen::Vector3d& world);
 
+/// Image pixels per metre of the ground plane near a world point, across the line of sight (the
+/// scale a small marker at that point is drawn at); 0 if the point is behind the eye.
+[[nodiscard]] double pixels_per_metre(const View& view, const Eigen::Vector3d& world);
+
 }  // namespace polyform::render

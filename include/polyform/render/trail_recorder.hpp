@@ -33,8 +33,14 @@ class TrailRecorder {
   std::map<int, std::deque<Point>> points_;
 };
 
+/// The most active robots a ring is drawn through: a formation of one polygon is meant up to
+/// here (the gain rule, `polyform gains`, covers N = 3 ... 30); a larger group is a swarm, and a
+/// line through all of it in angular order is a star of crossing lines, not a polygon.
+inline constexpr std::size_t kMaxPolygonRobots = 30;
+
 /// The active robots' positions in angular order about their centroid: the formation's ring
-/// (SceneFrame::polygon). Fewer than 2 active robots give an empty ring.
+/// (SceneFrame::polygon). Fewer than 2 or more than kMaxPolygonRobots active robots give an
+/// empty ring (none is drawn).
 [[nodiscard]] std::vector<Eigen::Vector2d> polygon_ring(const std::vector<RobotView>& robots);
 
 }  // namespace polyform::render
