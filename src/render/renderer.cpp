@@ -90,8 +90,9 @@ struct Batch {
   }
 };
 
-constexpr int kBatchStride = 10;          // floats per batched vertex
-constexpr double kTrailStepPixels = 2.0;  // shortest trail segment drawn, px
+constexpr int kBatchStride = 10;               // floats per batched vertex
+constexpr double kTrailStepPixels = 2.0;       // shortest trail segment drawn, px
+constexpr double kTrailTolerancePixels = 0.5;  // how far a trail drawn may stray from its points, px
 
 /// A byte offset into the bound vertex buffer, in the pointer form the GL API asks for.
 const void* buffer_offset(std::size_t bytes) {
@@ -407,17 +408,33 @@ struct Renderer::Impl {
                                     static_cast<float>(c.b) / 255.0F,
                                     static_cast<float>(0.12 + 0.78 * static_cast<double>(i) / n)};
       };
-      // Points closer than kTrailStepPixels on screen to the last one drawn are skipped: a
-      // zoomed-out swarm's trails are otherwise millions of sub-pixel segments.
-      const Eigen::Vector2d& newest = t.points.back();
+      // One segment per stretch that is straight to within kTrailTolerancePixels on screen
+      // (Reumann-Witkam): a zoomed-out swarm's trails are otherwise hundreds of thousands of
+      // sub-pixel segments, which cost llvmpipe more than everything else in the frame.
+      const std::vector<Eigen::Vector2d>& p = t.points;
+      const Eigen::Vector2d& newest = p.back();
       const double ppm = pixels_per_metre(view, Eigen::Vector3d(newest.x(), newest.y(), 0.0));
       const double step = ppm > 0.0 ? kTrailStepPixels / ppm : 0.0;
+      const double tolerance = ppm > 0.0 ? kTrailTolerancePixels / ppm : 0.0;
       std::size_t from = 0;
-      for (std::size_t i = 1; i < t.points.size(); ++i) {
-        if (i + 1 < t.points.size() && (t.points[i] - t.points[from]).squaredNorm() < step * step) continue;
-        batch.add_line({t.points[from].x(), t.points[from].y(), 0.02}, {t.points[i].x(), t.points[i].y(), 0.02},
-                       colour(from), colour(i));
-        from = i;
+      while (from + 1 < p.size()) {
+        std::size_t end = from + 1;  // the direction: the first point at least `step` on
+        while (end + 1 < p.size() && (p[end] - p[from]).squaredNorm() < step * step) ++end;
+        const Eigen::Vector2d d = p[end] - p[from];
+        const double length = d.norm();
+        if (length > 0.0) {
+          const Eigen::Vector2d dir = d / length;
+          double reach = length;  // how far along dir the segment goes (it never doubles back)
+          while (end + 1 < p.size()) {
+            const Eigen::Vector2d w = p[end + 1] - p[from];
+            const double along = w.dot(dir);
+            if (std::abs(w.x() * dir.y() - w.y() * dir.x()) > tolerance || along < reach) break;
+            reach = along;
+            ++end;
+          }
+        }
+        batch.add_line({p[from].x(), p[from].y(), 0.02}, {p[end].x(), p[end].y(), 0.02}, colour(from), colour(end));
+        from = end;
       }
     }
     // Trails are many short segments: smoothed segment ends overlap and, translucent, show as
