@@ -13,7 +13,7 @@ namespace polyform {
 Simulation::Simulation(const Experiment& experiment, std::unique_ptr<Plant> plant)
     : experiment_(experiment),
       plant_(std::move(plant)),
-      law_(experiment.law),
+      law_(make_law(experiment.law.name, experiment.law)),
       plan_limits_(resolve_plan_limits(experiment)) {
   if (experiment_.physics.feed == PhysicsSpec::Feed::Virtual && !plant_->ideal()) {
     reference_ = std::make_unique<PointMassPlant>();
@@ -93,7 +93,7 @@ void Simulation::collect_law_inputs() {
 void Simulation::step() {
   const double dt = experiment_.sim.dt;
   collect_law_inputs();
-  law_.compute(law_agents_, state_.centre, circles_, u_law_);
+  law_->compute(law_agents_, state_.centre, circles_, u_law_);
 
   const std::size_t n = state_.robots.size();
   state_.u.assign(n, Eigen::Vector2d::Zero());
@@ -179,7 +179,7 @@ Sample Simulation::sample() {
   }
 
   collect_law_inputs();
-  s.energy = law_.energy(law_agents_, state_.centre, circles_).H;
+  s.energy = law_->energy(law_agents_, state_.centre, circles_).H;
 
   if (reference_) {
     for (std::size_t id = 0; id < state_.robots.size(); ++id) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "polyform/formation/agents.hpp"
+#include "polyform/formation/law.hpp"
 #include "polyform/formation/law_params.hpp"
 #include "polyform/formation/neighbours.hpp"
 #include "polyform/formation/potentials.hpp"
@@ -29,29 +30,20 @@ struct RingReference {
   double R_ref = 0.0;  ///< radius the ring term pulls to: R - F_out / k_c1 (m)
 };
 
-/// The parts of H(q, p)   (paper (28); (15) without obstacles)
-struct Energy {
-  double V_alpha = 0.0;    ///< sum over pairs of psi_alpha(||q_j - q_i||_sigma)
-  double V_beta = 0.0;     ///< sum over agents and obstacles of psi_beta(||q_hat - q_i||_sigma)
-  double V_gamma = 0.0;    ///< 1/2 sum ||q_i - q_c||^2 (centre), 1/2 sum (rho_i - R_ref)^2 (ring)
-  double V_barrier = 0.0;  ///< collision barrier potentials (gain included), pairs and obstacles
-  double kinetic = 0.0;    ///< 1/2 sum ||p_i||^2
-  double H = 0.0;          ///< k_f1 V_alpha + k_o1 V_beta + k_c1 V_gamma + V_barrier + kinetic
-};
-
-class FormationLaw {
+/// The paper's law (Law "paper").
+class FormationLaw final : public Law {
  public:
   /// Throws std::invalid_argument if the ring option lacks side > 0 or k_c1 > 0.
   explicit FormationLaw(const LawParams& params);
 
   /// u_i for every agent   (paper (9)).
   void compute(std::span<const Agent> agents, const CentreState& centre, std::span<const Circle> obstacles,
-               std::vector<Eigen::Vector2d>& u);
+               std::vector<Eigen::Vector2d>& u) override;
   /// The same, term by term.
   void compute_terms(std::span<const Agent> agents, const CentreState& centre, std::span<const Circle> obstacles,
                      FormationTerms& terms);
   [[nodiscard]] Energy energy(std::span<const Agent> agents, const CentreState& centre,
-                              std::span<const Circle> obstacles);
+                              std::span<const Circle> obstacles) override;
 
   /// Outward radial component of the gradient part of u_alpha, k_f1 sum phi_alpha n_ij over the
   /// neighbours within sensing range, on a vertex of the regular N-gon of circumradius `radius`

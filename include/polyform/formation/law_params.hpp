@@ -3,9 +3,13 @@
 // simulation settings), with every reading of an ambiguous passage as an explicit option.
 // Defaults are the paper's printed values.
 
+#include <string>
+
 namespace polyform {
 
 struct LawParams {
+  /// Which law these parameters drive (law.hpp, make_law): "paper", the law of section 3.
+  std::string name = "paper";
   double epsilon = 2.0;  ///< sigma-norm parameter (dimensionless, > 0)
   double d = 20.0;       ///< desired inter-robot distance (m, or sigma-norm value; see distance_units)
   double r = 25.0;       ///< sensing range (m, or sigma-norm value; see distance_units)
@@ -69,6 +73,8 @@ struct LawParams {
   /// (beta-agent) of the robot's footprint radius. Ignore: it is left out of the law.
   enum class FailedRobots { Obstacle, Ignore };
   FailedRobots failed_robots = FailedRobots::Obstacle;
+
+  bool operator==(const LawParams&) const = default;
 };
 
 }  // namespace polyform

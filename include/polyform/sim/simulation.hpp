@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "polyform/experiment/experiment.hpp"
-#include "polyform/formation/formation_law.hpp"
+#include "polyform/formation/law.hpp"
 #include "polyform/models/plant.hpp"
 #include "polyform/sim/plan_limits.hpp"
 #include "polyform/sim/sample.hpp"
@@ -50,7 +50,7 @@ class Simulation {
   const Experiment& experiment_;
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Plant> reference_;  // virtual agents (virtual feed only)
-  FormationLaw law_;
+  std::unique_ptr<Law> law_;          // the law named by law.name
   PlanLimits plan_limits_;
   SimState state_;
   long total_steps_ = 0;
