@@ -1,9 +1,10 @@
 #pragma once
 // What an experiment is: immutable, validated once by load_experiment(). Every field has a
-// default (the member initializer) and a unit in its comment; docs/experiment-format.md is
-// the user-facing reference and must be kept in step with this file.
+// default (the member initializer); its key, unit, range and meaning are described once, in
+// the field walk of src/experiment/fields.cpp, which drives the reader, the writer and the docs.
 #include <Eigen/Core>
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@ namespace polyform {
 struct Pose2 {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m
   double theta = 0.0;                                  ///< rad, heading from +x
+
+  bool operator==(const Pose2&) const = default;
 };
 
 /// How the initial robots are placed.
@@ -31,6 +34,8 @@ struct Placement {
   double heading_value = 0.0;  ///< rad, used when heading == Fixed
   // Explicit: one pose per robot.
   std::vector<Pose2> poses;
+
+  bool operator==(const Placement&) const = default;
 };
 
 struct RobotsSpec {
@@ -42,12 +47,16 @@ struct RobotsSpec {
   Placement placement;
   /// The initial poses, resolved from `placement` by load_experiment (derived, not read).
   std::vector<Pose2> initial_poses;
+
+  bool operator==(const RobotsSpec&) const = default;
 };
 
 /// The goal point q_g, p_g. A moving goal follows q_g(t) = position + velocity * t.
 struct GoalSpec {
   Eigen::Vector2d position{80.0, 80.0};                ///< m
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s
+
+  bool operator==(const GoalSpec&) const = default;
 };
 
 /// Initial state of the centre point (q_c, p_c); the paper does not give it.
@@ -56,6 +65,8 @@ struct CentreSpec {
   Init init = Init::Centroid;                          ///< centroid of the initial robots, at rest
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, when init == Explicit
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s, when init == Explicit
+
+  bool operator==(const CentreSpec&) const = default;
 };
 
 /// A static vertical cylinder standing on the ground.
@@ -63,6 +74,8 @@ struct Obstacle {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< m
   double radius = 5.0;                               ///< m
   double height = 3.0;                               ///< m
+
+  bool operator==(const Obstacle&) const = default;
 };
 
 struct Event {
@@ -70,7 +83,10 @@ struct Event {
   Kind kind = Kind::Fail;
   double time = 0.0;  ///< s
   int robot = 0;      ///< Fail: the robot that stops. Join: the id it gets (count + k for the k-th join).
-  Pose2 pose;         ///< Join: where it enters, at rest
+  /// Join: where it enters, at rest; a theta of infinity (none given) faces the goal once loaded.
+  Pose2 pose{Eigen::Vector2d::Zero(), std::numeric_limits<double>::infinity()};
+
+  bool operator==(const Event&) const = default;
 };
 
 /// Which model moves the robots.
@@ -81,6 +97,8 @@ struct SimSpec {
   double dt = 1.0 / 60.0;      ///< s, control step (and the point-mass integration step)
   double duration = 150.0;     ///< s
   double sample_period = 0.1;  ///< s, output rows
+
+  bool operator==(const SimSpec&) const = default;
 };
 
 /// Physics options (used by the bullet model only).
@@ -100,6 +118,8 @@ struct PhysicsSpec {
   /// (to 1e-6 relative, so dt = 0.016666667 s at 240 Hz is 4); the one check `validate` and
   /// the Bullet plant both use.
   [[nodiscard]] std::optional<int> substeps(double dt) const;
+
+  bool operator==(const PhysicsSpec&) const = default;
 };
 
 /// What the plan (the ideal agents and the centre point) may ask of the robots. The paper's
@@ -125,6 +145,8 @@ struct PlanSpec {
   /// Centre point: |p_c'| <= centre_max_acceleration and |p_c| <= centre_max_speed (<= 0: none).
   double centre_max_acceleration = 0.0;  ///< m/s^2
   double centre_max_speed = 0.0;         ///< m/s
+
+  bool operator==(const PlanSpec&) const = default;
 };
 
 /// Rendering options (the render section).
@@ -140,6 +162,8 @@ struct RenderSpec {
   int png_compression = 1;      ///< zlib level 0..9
   bool figures = true;          ///< trajectories.png and plots.png
   double trail_seconds = 20.0;  ///< s of trail drawn behind each robot
+
+  bool operator==(const RenderSpec&) const = default;
 };
 
 struct Experiment {
@@ -158,6 +182,8 @@ struct Experiment {
 
   /// Robots that exist at some time: the initial ones plus one per Join event.
   [[nodiscard]] int total_robots() const;
+
+  bool operator==(const Experiment&) const = default;
 };
 
 }  // namespace polyform

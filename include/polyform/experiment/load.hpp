@@ -21,6 +21,4 @@ nlohmann::json to_json(const Experiment& experiment);
 /// overlap each other or the obstacles (ConfigError otherwise).
 void check_footprint(const Experiment& experiment, double radius);
 
-const char* to_string(ModelKind model);
-
 }  // namespace polyform

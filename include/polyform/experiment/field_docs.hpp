@@ -1,0 +1,12 @@
+#pragma once
+// The documenting visitor of the field walk (fields.hpp): the table of every experiment field
+// in docs/experiment-format.md is this function's output (tests/experiment/field_docs_test.cpp
+// fails when the two differ and rewrites the table with POLYFORM_DOCS_UPDATE=1).
+#include <string>
+
+namespace polyform {
+
+/// One Markdown table row per field: key, JSON pointer, type, default, unit, range, meaning.
+std::string field_table_markdown();
+
+}  // namespace polyform

@@ -1,0 +1,61 @@
+// The writing visitor of the field walk (fields.hpp): Experiment -> config.resolved.json, every
+// field written, so that loading the file gives the same experiment.
+#include <vector>
+
+#include "polyform/experiment/fields.hpp"
+#include "polyform/experiment/load.hpp"
+
+namespace polyform {
+namespace {
+
+class Writer final : public FieldVisitor {
+ public:
+  Writer() { objects_.emplace_back(nlohmann::json::object()); }
+
+  nlohmann::json take() { return std::move(objects_.front()); }
+
+  void number(const Field& f, double& v, const Range& /*range*/) override { put(f, v); }
+  void integer(const Field& f, int& v, int /*lo*/, int /*hi*/) override { put(f, v); }
+  void boolean(const Field& f, bool& v) override { put(f, v); }
+  void text(const Field& f, std::string& v) override { put(f, v); }
+  void vec2(const Field& f, Eigen::Vector2d& v) override { put(f, nlohmann::json::array({v.x(), v.y()})); }
+  void choice(const Field& f, std::size_t& index, std::span<const std::string_view> names) override {
+    put(f, std::string(names[index]));
+  }
+  void variant(const Field& f, const VariantField& v) override {
+    if (auto j = v.write()) put(f, std::move(*j));
+  }
+  void section(const Field& f, const std::function<void()>& body) override {
+    objects_.emplace_back(nlohmann::json::object());
+    body();
+    nlohmann::json done = std::move(objects_.back());
+    objects_.pop_back();
+    put(f, std::move(done));
+  }
+  void list(const Field& f, std::size_t& size, const std::function<void(std::size_t)>& element) override {
+    auto array = nlohmann::json::array();
+    for (std::size_t i = 0; i < size; ++i) {
+      objects_.emplace_back(nlohmann::json::object());
+      element(i);
+      array.push_back(std::move(objects_.back()));
+      objects_.pop_back();
+    }
+    put(f, std::move(array));
+  }
+
+ private:
+  void put(const Field& f, nlohmann::json value) { objects_.back()[std::string(f.key)] = std::move(value); }
+
+  std::vector<nlohmann::json> objects_;  // the object being written, innermost last
+};
+
+}  // namespace
+
+nlohmann::json to_json(const Experiment& experiment) {
+  Experiment e = experiment;  // the walk takes fields by reference; the writer changes none
+  Writer writer;
+  visit_experiment(writer, e);
+  return writer.take();
+}
+
+}  // namespace polyform
