@@ -30,6 +30,9 @@ const Choices<LawParams::FailedRobots> kFailed{
 const Choices<ModelKind> kModel{{{ModelKind::PointMass, "point-mass"}, {ModelKind::Bullet, "bullet"}}};
 const Choices<PhysicsSpec::Feed> kFeed{
     {{PhysicsSpec::Feed::Virtual, "virtual"}, {PhysicsSpec::Feed::Measured, "measured"}}};
+const Choices<PhysicsSpec::Islands> kIslands{{{PhysicsSpec::Islands::Indexed, "indexed"},
+                                              {PhysicsSpec::Islands::Bullet, "bullet"},
+                                              {PhysicsSpec::Islands::Merged, "merged"}}};
 const Choices<RenderSpec::Camera> kCamera{{{RenderSpec::Camera::Follow, "follow"},
                                            {RenderSpec::Camera::Fixed, "fixed"},
                                            {RenderSpec::Camera::TopDown, "top_down"}}};
@@ -316,6 +319,14 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
               "\"virtual\": the law runs on ideal agents that the robots track (DFL tracking); \"measured\": on the "
               "robots' measured states"},
              p.feed, kFeed);
+    v.choice({"islands", "",
+              "how the solve finds each island's joints: \"indexed\" (an index per step, O(N)); \"bullet\" "
+              "(Bullet's own scan, O(N^2), the same results); \"merged\" (one solver group: other trajectories)"},
+             p.islands, kIslands);
+    v.integer({"threads", "",
+               "threads stepping the world from 256 bodies on (not with islands \"bullet\"); any count gives the "
+               "same results"},
+              p.threads, 1, 64);
     v.number({"k_p", "1/s^2", "DFL tracking position gain (virtual feed)"}, p.k_p, kNonNegative);
     v.number({"k_d", "1/s", "DFL tracking velocity gain (virtual feed)"}, p.k_d, kNonNegative);
   });

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "polyform/physics/body_tag.hpp"
+#include "polyform/physics/island_dispatcher.hpp"
+#include "polyform/physics/island_world.hpp"
 
 namespace polyform {
 namespace {
@@ -26,12 +28,26 @@ std::unique_ptr<btRigidBody> make_static(btCollisionShape* shape, const btTransf
 BulletWorld::BulletWorld(const PhysicsSpec& spec)
     : time_step_(1.0 / spec.rate_hz), ground_friction_(spec.ground_friction), gravity_(spec.gravity) {
   if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz)) throw std::invalid_argument("physics rate must be > 0");
+  if (spec.threads < 1) throw std::invalid_argument("physics threads must be >= 1");
+  // Below this many bodies (or pairs) a step is too short to share out: 256 bodies take about
+  // 0.5 ms, a hand-over to the other threads some 10 to 50 us.
+  constexpr int kMinParallel = 256;
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
-  dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-  world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                                     configuration_.get());
+  if (spec.islands == PhysicsSpec::Islands::Bullet) {
+    dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
+    world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                       configuration_.get());
+  } else {
+    pool_ = std::make_unique<WorkerPool>(spec.threads);
+    dispatcher_ = std::make_unique<IslandDispatcher>(configuration_.get(), *pool_, kMinParallel);
+    world_ = std::make_unique<IslandWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), configuration_.get(),
+                                           *pool_, kMinParallel);
+  }
+  // Merged: one solver group for the whole world (no per-island scan, but another constraint
+  // order than split islands, so other trajectories).
+  world_->getSimulationIslandManager()->setSplitIslands(spec.islands != PhysicsSpec::Islands::Merged);
   world_->setGravity(btVector3(0.0, 0.0, -spec.gravity));
   auto& info = world_->getSolverInfo();
   info.m_numIterations = spec.solver_iterations;

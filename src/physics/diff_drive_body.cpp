@@ -13,9 +13,10 @@ namespace {
 
 btVector3 spin_axis(const btRigidBody& chassis) { return chassis.getWorldTransform().getBasis().getColumn(1); }
 
-void tag(btRigidBody& body, int id) {
+void tag(btRigidBody& body, int id, RobotPart part) {
   body.setUserIndex(static_cast<int>(BodyKind::Robot));
   body.setUserIndex2(id);
+  body.setUserIndex3(static_cast<int>(part));
   body.setActivationState(DISABLE_DEACTIVATION);
 }
 
@@ -58,7 +59,7 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id
   chassis_info.m_startWorldTransform = chassis_at;
   chassis_info.m_friction = model.chassis.friction;
   chassis_ = std::make_unique<btRigidBody>(chassis_info);
-  tag(*chassis_, id);
+  tag(*chassis_, id, RobotPart::Chassis);
 
   // Wheels: sphere contact (a single contact point under the axle), cylinder inertia with the
   // spin axis along the body's y.
@@ -69,7 +70,7 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id
     info.m_startWorldTransform = btTransform(basis, axle + basis * btVector3(0.0, side * b, 0.0));
     info.m_friction = model.wheels.friction;
     auto body = std::make_unique<btRigidBody>(info);
-    tag(*body, id);
+    tag(*body, id, RobotPart::Wheel);
     return body;
   };
   wheel_left_ = make_wheel(1.0);

@@ -107,6 +107,15 @@ struct PhysicsSpec {
   double gravity = 9.81;         ///< m/s^2
   double ground_friction = 1.0;  ///< Coulomb coefficient of the ground
   int solver_iterations = 10;
+  /// How Bullet's constraint solve finds each simulation island's joints: "indexed" (an index
+  /// built once per step; the default), "bullet" (Bullet's own scan, O(islands x joints), the
+  /// same results more slowly) or "merged" (islands not split: one solver group, other results).
+  enum class Islands { Indexed, Bullet, Merged };
+  Islands islands = Islands::Indexed;
+  /// Threads that step the world (the caller and threads - 1 workers) for the parts of a step
+  /// that are independent per item; any count gives the same results. Used from 256 bodies on,
+  /// and only with islands "indexed" or "merged".
+  int threads = 2;
   /// How the formation law is fed: "measured" (closed loop on the robots' states) or
   /// "virtual" (ideal double-integrator agents that the robots track, Oriolo's DFL tracking).
   enum class Feed { Measured, Virtual };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "polyform/experiment/experiment.hpp"
+#include "polyform/physics/worker_pool.hpp"
 
 class btBroadphaseInterface;
 class btCollisionDispatcher;
@@ -19,7 +20,7 @@ namespace polyform {
 
 class BulletWorld {
  public:
-  /// Uses rate_hz, gravity, ground_friction and solver_iterations of `spec`.
+  /// Uses rate_hz, gravity, ground_friction, solver_iterations, islands and threads of `spec`.
   explicit BulletWorld(const PhysicsSpec& spec);
   ~BulletWorld();
   BulletWorld(const BulletWorld&) = delete;
@@ -45,6 +46,7 @@ class BulletWorld {
   double ground_friction_;
   double gravity_;
   long steps_ = 0;
+  std::unique_ptr<WorkerPool> pool_;  // outlives the dispatcher and the world that use it
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;

@@ -1,0 +1,31 @@
+#pragma once
+// btCollisionDispatcher that runs the narrow phase of the robots' ground contacts on all the
+// threads of a WorkerPool. Such a pair (a wheel or a chassis on the static ground plane) only
+// updates its own contact manifold once its collision algorithm exists (the plane's bounds
+// contain every body, so a compound's child algorithms are never created or freed again), so
+// these pairs are independent. Pairs that may create or free algorithms or manifolds (new
+// pairs, robot-robot, robot-obstacle) are processed first, on the calling thread, in Bullet's
+// order, so the manifolds keep Bullet's order and the results are bit-identical. A wheel and its
+// own chassis (hinged, so Bullet never collides them) are skipped without Bullet's check.
+#include <btBulletDynamicsCommon.h>
+
+#include <vector>
+
+#include "polyform/physics/worker_pool.hpp"
+
+namespace polyform {
+
+class IslandDispatcher final : public btCollisionDispatcher {
+ public:
+  IslandDispatcher(btCollisionConfiguration* configuration, WorkerPool& pool, int min_parallel)
+      : btCollisionDispatcher(configuration), pool_(pool), min_parallel_(min_parallel) {}
+  void dispatchAllCollisionPairs(btOverlappingPairCache* pairs, const btDispatcherInfo& info,
+                                 btDispatcher* dispatcher) override;
+
+ private:
+  WorkerPool& pool_;
+  int min_parallel_;
+  std::vector<btBroadphasePair*> ground_;  // this step's ground pairs (storage kept)
+};
+
+}  // namespace polyform

@@ -1,0 +1,57 @@
+#include "polyform/physics/island_dispatcher.hpp"
+
+#include "polyform/physics/body_tag.hpp"
+
+namespace polyform {
+namespace {
+
+bool is_ground(const btBroadphaseProxy* proxy) {
+  const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+  return object->getUserIndex() == static_cast<int>(BodyKind::Ground);
+}
+
+// A wheel and the chassis it is hinged to: DiffDriveBody adds the hinge with collisions
+// between the two disabled, so Bullet's near callback would find needsCollision false and do
+// nothing.
+bool own_wheel(const btBroadphasePair& pair) {
+  const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+  const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+  constexpr int kRobot = static_cast<int>(BodyKind::Robot);
+  return pair.m_algorithm == nullptr && a->getUserIndex() == kRobot && b->getUserIndex() == kRobot &&
+         a->getUserIndex2() == b->getUserIndex2() && a->getUserIndex3() != b->getUserIndex3();
+}
+
+constexpr int kPairChunk = 128;  // pairs per hand-out
+
+}  // namespace
+
+void IslandDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairs, const btDispatcherInfo& info,
+                                                 btDispatcher* dispatcher) {
+  const int n = pairs->getNumOverlappingPairs();
+  if (n < min_parallel_ || pool_.threads() == 1) {
+    btCollisionDispatcher::dispatchAllCollisionPairs(pairs, info, dispatcher);
+    return;
+  }
+  // Bullet sorts the pairs first when asked for deterministic pairs; the pool is not used then.
+  if (info.m_deterministicOverlappingPairs) {
+    btCollisionDispatcher::dispatchAllCollisionPairs(pairs, info, dispatcher);
+    return;
+  }
+  btBroadphasePair* array = pairs->getOverlappingPairArrayPtr();
+  const btNearCallback near = getNearCallback();
+  ground_.clear();
+  for (int i = 0; i < n; ++i) {
+    btBroadphasePair& pair = array[i];
+    if (own_wheel(pair)) continue;
+    if (pair.m_algorithm != nullptr && (is_ground(pair.m_pProxy0) || is_ground(pair.m_pProxy1))) {
+      ground_.push_back(&pair);
+    } else {
+      near(pair, *this, info);
+    }
+  }
+  pool_.for_chunks(static_cast<int>(ground_.size()), kPairChunk, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) near(*ground_[static_cast<std::size_t>(i)], *this, info);
+  });
+}
+
+}  // namespace polyform
