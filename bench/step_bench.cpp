@@ -3,11 +3,14 @@
 // torques and nothing else. Robots stand on a 20 m grid, each tracking its own circle
 // (R 8 m, 4 m/s, virtual feed), so commands are nonzero and nobody touches.
 // Each repetition builds its world afresh, warms up for kWarmup control steps and times the
-// next kTimed. The baseline replays, in a fresh identical world, the torques a closed-loop run
-// produced for exactly those steps: Bullet does bit-identical work in both (checked: the final
-// poses must match exactly), so the difference is what the project adds.
-// Run: build-*/bench/step_bench [--benchmark_repetitions=N]; the table at the end gives
-// medians over repetitions, the spread (min..max) and the ratio.
+// next ones (120, or 30 from 5000 robots). The baseline replays, in a fresh identical world, the
+// torques a closed-loop run produced for exactly those steps: Bullet does bit-identical work in
+// both (checked: the final poses must match exactly), so the difference is what the project adds.
+// Every size runs with the default physics options ("default"); up to 1000 robots also with
+// Bullet's own island callback on one thread ("bullet islands", the settings before), in the
+// same run, as the baseline of the speed-up, and with the index on one thread.
+// Run: build-*/bench/step_bench [--benchmark_filter=...]; the tables at the end give medians
+// over repetitions, the spread (min..max), the ratio and the real-time factor.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -17,6 +20,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "polyform/formation/formation_law.hpp"
@@ -32,7 +36,26 @@ constexpr double kRadius = 8.0;    // m
 constexpr double kSpeed = 4.0;     // m/s
 constexpr double kSpacing = 20.0;  // m
 constexpr int kWarmup = 60;        // control steps before timing (1 s: past the start from rest)
-constexpr int kTimed = 120;        // control steps timed per repetition (2 s)
+
+// Control steps timed per repetition (2 s; 0.5 s for the largest worlds) and repetitions.
+int timed_steps(int n) { return n >= 5000 ? 30 : 120; }
+int repetitions(int n) { return n >= 10000 ? 2 : n >= 5000 ? 3 : 5; }
+
+// The physics options compared: 0 the defaults (island index, 2 threads), 1 Bullet's own
+// island callback on one thread (the settings before), 2 the island index on one thread.
+constexpr int kSettings = 3;
+const char* const kSettingName[kSettings] = {"default", "bullet islands", "indexed, 1 thread"};
+PhysicsSpec physics_spec(int setting) {
+  PhysicsSpec p;
+  if (setting == 1) p.islands = PhysicsSpec::Islands::Bullet;
+  if (setting == 2) p.threads = 1;
+  return p;
+}
+Experiment experiment_for(int setting) {
+  Experiment e;
+  e.physics = physics_spec(setting);
+  return e;
+}
 
 const RobotModel& robot_model() {
   static const RobotModel m = load_robot_model(robot_model_path("diff_drive"));
@@ -68,15 +91,16 @@ void fill_commands(std::vector<Command>& commands, int n, long step) {
   }
 }
 
-std::unique_ptr<BulletPlant> make_plant(int n) {
-  auto plant = std::make_unique<BulletPlant>(Experiment{}, robot_model());
+std::unique_ptr<BulletPlant> make_plant(int n, int setting) {
+  auto plant = std::make_unique<BulletPlant>(experiment_for(setting), robot_model());
   for (int i = 0; i < n; ++i) plant->add_robot(i, start(i, n));
   return plant;
 }
 
 void BM_ControlStep(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  auto plant = make_plant(n);
+  const int setting = static_cast<int>(state.range(1));
+  auto plant = make_plant(n, setting);
   std::vector<Command> commands(static_cast<std::size_t>(n));
   long step = 0;
   for (; step < kWarmup; ++step) {
@@ -91,20 +115,22 @@ void BM_ControlStep(benchmark::State& state) {
     contacts.clear();
   }
   state.counters["robots"] = n;
+  state.counters["setting"] = setting;
 }
 
 // The same world (same model, start poses, physics options) stepped with the wheel torques
 // the closed loop produced, replayed from a recording: no sensing, no control, no contacts.
 void BM_PhysicsOnly(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  const int setting = static_cast<int>(state.range(1));
   const auto nn = static_cast<std::size_t>(n);
   std::vector<double> torques;  // [step][robot][left, right]
   std::vector<RobotState> expected;
   {
-    auto plant = make_plant(n);
+    auto plant = make_plant(n, setting);
     std::vector<Command> commands(nn);
     std::vector<double> values;
-    for (long step = 0; step < kWarmup + kTimed; ++step) {
+    for (long step = 0; step < kWarmup + timed_steps(n); ++step) {
       fill_commands(commands, n, step);
       plant->advance(commands, kDt);
       for (int i = 0; i < n; ++i) {
@@ -116,7 +142,7 @@ void BM_PhysicsOnly(benchmark::State& state) {
     }
     plant->sense(expected);
   }
-  const Experiment experiment;
+  const Experiment experiment = experiment_for(setting);
   BulletWorld world(experiment.physics);
   std::vector<std::unique_ptr<DiffDriveBody>> bodies;
   bodies.reserve(nn);
@@ -141,6 +167,7 @@ void BM_PhysicsOnly(benchmark::State& state) {
   }
   if (!same) state.SkipWithError("the replay did not reproduce the closed-loop run");
   state.counters["robots"] = n;
+  state.counters["setting"] = setting;
 }
 
 // The formation law (u_alpha + u_beta + u_gamma with the grid neighbour search) for the same
@@ -162,21 +189,31 @@ void BM_FormationLaw(benchmark::State& state) {
     benchmark::DoNotOptimize(u.data());
   }
   state.counters["robots"] = n;
+  state.counters["setting"] = 0;
 }
 
-// The robot counts, repetitions and units every benchmark here shares.
-void sizes(benchmark::internal::Benchmark* b) {
-  for (int n : {6, 50, 200, 1000}) b->Arg(n);
-  b->Iterations(kTimed)->Repetitions(5)->Unit(benchmark::kMicrosecond)->UseRealTime();
-}
+constexpr int kSizes[] = {6, 50, 200, 1000, 5000, 10000};
 
-BENCHMARK(BM_FormationLaw)->Apply(sizes);
-BENCHMARK(BM_ControlStep)->Apply(sizes);
-BENCHMARK(BM_PhysicsOnly)->Apply(sizes);
+// Each size with its own iterations and repetitions; the old settings up to 1000 robots (they
+// are quadratic: 10,000 robots took 503 s per simulated second).
+void register_all() {
+  for (int n : kSizes) {
+    auto each = [n](benchmark::internal::Benchmark* b) {
+      b->Iterations(timed_steps(n))->Repetitions(repetitions(n))->Unit(benchmark::kMicrosecond)->UseRealTime();
+    };
+    each(benchmark::RegisterBenchmark("BM_FormationLaw", BM_FormationLaw)->Args({n, 0}));
+    for (int setting = 0; setting < kSettings; ++setting) {
+      if (setting > 0 && n > 1000) continue;
+      each(benchmark::RegisterBenchmark("BM_ControlStep", BM_ControlStep)->Args({n, setting}));
+      each(benchmark::RegisterBenchmark("BM_PhysicsOnly", BM_PhysicsOnly)->Args({n, setting}));
+    }
+  }
+}
 
 // Console output as usual, plus the per-repetition times kept for the summary.
 class Collector : public benchmark::ConsoleReporter {
  public:
+  using Key = std::tuple<std::string, int, int>;  // benchmark, robots, setting
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& r : runs) {
       if (r.run_type != Run::RT_Iteration || r.error_occurred) {
@@ -184,13 +221,14 @@ class Collector : public benchmark::ConsoleReporter {
         continue;
       }
       const auto n = static_cast<int>(r.counters.at("robots").value);
-      times[{r.run_name.function_name, n}].push_back(r.GetAdjustedRealTime());
-      cpu[{r.run_name.function_name, n}].push_back(r.GetAdjustedCPUTime());
+      const auto setting = static_cast<int>(r.counters.at("setting").value);
+      times[{r.run_name.function_name, n, setting}].push_back(r.GetAdjustedRealTime());
+      cpu[{r.run_name.function_name, n, setting}].push_back(r.GetAdjustedCPUTime());
     }
     ConsoleReporter::ReportRuns(runs);
   }
-  std::map<std::pair<std::string, int>, std::vector<double>> times;
-  std::map<std::pair<std::string, int>, std::vector<double>> cpu;
+  std::map<Key, std::vector<double>> times;
+  std::map<Key, std::vector<double>> cpu;
 };
 
 double median(std::vector<double> v) {
@@ -199,42 +237,98 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
+using Table = std::map<Collector::Key, std::vector<double>>;
+
+const std::vector<double>* find(const Table& t, const char* what, int n, int setting) {
+  const auto it = t.find({what, n, setting});
+  return it == t.end() ? nullptr : &it->second;
+}
+
+void print_step_table(const Table& table, const char* clock, int setting) {
+  std::printf("\n%s time per control step (us), %s\n%8s  %28s  %28s  %8s  %10s\n", clock, kSettingName[setting],
+              "robots", "control step (min..max)", "physics only (min..max)", "ratio", "real time");
+  for (int n : kSizes) {
+    const auto* a = find(table, "BM_ControlStep", n, setting);
+    const auto* b = find(table, "BM_PhysicsOnly", n, setting);
+    if (a == nullptr || b == nullptr) continue;
+    const double ma = median(*a);
+    const double mb = median(*b);
+    const auto [a_lo, a_hi] = std::minmax_element(a->begin(), a->end());
+    const auto [b_lo, b_hi] = std::minmax_element(b->begin(), b->end());
+    std::printf("%8d  %10.1f (%7.1f..%7.1f)  %10.1f (%7.1f..%7.1f)  %8.4f  %9.2fx\n", n, ma, *a_lo, *a_hi, mb, *b_lo,
+                *b_hi, ma / mb, kDt * 1e6 / ma);
+  }
+}
+
+// Real-time factor of the control step at each setting, its spread, and the speed-up of the
+// defaults over Bullet's own island callback, both measured in this run.
+void print_speedup(const Table& table) {
+  std::printf(
+      "\nspeed-up of the defaults over Bullet islands (wall, medians; real time (min..max))\n%8s  %24s  %24s  %8s  "
+      "%8s\n",
+      "robots", "real time, default", "real time, bullet isl.", "control", "physics");
+  for (int n : kSizes) {
+    const auto* a0 = find(table, "BM_ControlStep", n, 0);
+    const auto* a1 = find(table, "BM_ControlStep", n, 1);
+    const auto* b0 = find(table, "BM_PhysicsOnly", n, 0);
+    const auto* b1 = find(table, "BM_PhysicsOnly", n, 1);
+    if (a0 == nullptr || a1 == nullptr || b0 == nullptr || b1 == nullptr) continue;
+    const auto rt = [](const std::vector<double>& v, char* out) {
+      const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+      std::snprintf(out, 32, "%.2fx (%.2f..%.2f)", kDt * 1e6 / median(v), kDt * 1e6 / *hi, kDt * 1e6 / *lo);
+    };
+    char s0[32];
+    char s1[32];
+    rt(*a0, s0);
+    rt(*a1, s1);
+    std::printf("%8d  %24s  %24s  %7.2fx  %7.2fx\n", n, s0, s1, median(*a1) / median(*a0), median(*b1) / median(*b0));
+  }
+}
+
+// Physics cost per robot against N and N log N, relative to 1000 robots.
+void print_scaling(const Table& table) {
+  const auto* base = find(table, "BM_PhysicsOnly", 1000, 0);
+  if (base == nullptr) return;
+  const double t0 = median(*base);
+  std::printf(
+      "\nscaling of the physics step (default settings, wall), relative to 1000 robots\n%8s  %14s  %12s  %10s  %12s\n",
+      "robots", "physics (us)", "per robot", "t / t1000", "N log N ratio");
+  for (int n : kSizes) {
+    const auto* b = find(table, "BM_PhysicsOnly", n, 0);
+    if (b == nullptr) continue;
+    const double t = median(*b);
+    const double nlogn = (n * std::log(static_cast<double>(n))) / (1000.0 * std::log(1000.0));
+    std::printf("%8d  %14.1f  %10.3f us  %10.3f  %12.3f\n", n, t, t / n, t / t0, nlogn);
+  }
+}
+
 }  // namespace
 }  // namespace polyform
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  polyform::register_all();
   polyform::Collector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
-  for (const auto* table : {&collector.times, &collector.cpu}) {
-    std::printf("\n%s time per control step (us)\n%8s  %28s  %28s  %8s  %10s\n",
-                table == &collector.times ? "wall" : "CPU", "robots", "control step (min..max)",
-                "physics only (min..max)", "ratio", "real time");
-    for (int n : {6, 50, 200, 1000}) {
-      const auto a = table->find({"BM_ControlStep", n});
-      const auto b = table->find({"BM_PhysicsOnly", n});
-      if (a == table->end() || b == table->end()) continue;
-      const double ma = polyform::median(a->second);
-      const double mb = polyform::median(b->second);
-      const auto [a_lo, a_hi] = std::minmax_element(a->second.begin(), a->second.end());
-      const auto [b_lo, b_hi] = std::minmax_element(b->second.begin(), b->second.end());
-      std::printf("%8d  %10.1f (%7.1f..%7.1f)  %10.1f (%7.1f..%7.1f)  %8.4f  %9.2fx\n", n, ma, *a_lo, *a_hi, mb, *b_lo,
-                  *b_hi, ma / mb, polyform::kDt * 1e6 / ma);
-    }
+  for (int setting = 0; setting < polyform::kSettings; ++setting) {
+    polyform::print_step_table(collector.times, "wall", setting);
+    polyform::print_step_table(collector.cpu, "CPU", setting);
   }
   std::printf("(medians over repetitions; ratio = control step / physics only; real time = simulated / time)\n");
+  polyform::print_speedup(collector.times);
+  polyform::print_scaling(collector.times);
   std::printf("\nformation law per control step (wall, us)\n%8s  %28s  %22s\n", "robots", "law (min..max)",
               "(law + control) / physics");
-  for (int n : {6, 50, 200, 1000}) {
-    const auto l = collector.times.find({"BM_FormationLaw", n});
-    const auto a = collector.times.find({"BM_ControlStep", n});
-    const auto b = collector.times.find({"BM_PhysicsOnly", n});
-    if (l == collector.times.end() || a == collector.times.end() || b == collector.times.end()) continue;
-    const auto [lo, hi] = std::minmax_element(l->second.begin(), l->second.end());
-    const double ml = polyform::median(l->second);
+  for (int n : polyform::kSizes) {
+    const auto* l = polyform::find(collector.times, "BM_FormationLaw", n, 0);
+    const auto* a = polyform::find(collector.times, "BM_ControlStep", n, 0);
+    const auto* b = polyform::find(collector.times, "BM_PhysicsOnly", n, 0);
+    if (l == nullptr || a == nullptr || b == nullptr) continue;
+    const auto [lo, hi] = std::minmax_element(l->begin(), l->end());
+    const double ml = polyform::median(*l);
     std::printf("%8d  %10.1f (%7.1f..%7.1f)  %22.4f\n", n, ml, *lo, *hi,
-                (ml + polyform::median(a->second)) / polyform::median(b->second));
+                (ml + polyform::median(*a)) / polyform::median(*b));
   }
   benchmark::Shutdown();
   return 0;
