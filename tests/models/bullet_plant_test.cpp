@@ -17,6 +17,17 @@ namespace {
 
 constexpr double kDt = 1.0 / 60.0;
 
+// Half the default physics rate with twice the solver iterations: half the cost of a simulated
+// second at 1000 robots (bench/step_bench.cpp), the accuracy in docs/physics.md.
+PhysicsSpec swarm() {
+  PhysicsSpec p;
+  p.rate_hz = 120.0;
+  p.solver_iterations = 20;
+  return p;
+}
+
+void print_physics(const PhysicsSpec& p) { std::printf("%.0f Hz, %d iterations: ", p.rate_hz, p.solver_iterations); }
+
 using testing::model;
 using testing::pose;
 
@@ -40,8 +51,10 @@ struct Run {
   bool holding = false;
 };
 
-Run track(const ReferenceFn& ref, const Pose2& start, double duration, double transient) {
+// `physics`: the defaults (240 Hz, 10 solver iterations) or the swarm settings (swarm()).
+Run track(const ReferenceFn& ref, const Pose2& start, double duration, double transient, const PhysicsSpec& physics) {
   Experiment e;
+  e.physics = physics;
   BulletPlant plant(e, model());
   plant.add_robot(0, start);
   std::vector<RobotState> states;
@@ -117,7 +130,7 @@ void print(const char* what, const Run& r) {
 // R 30 m at 8 m/s needs 2.1 m/s^2 of the 3.9 m/s^2 cap for the circle itself. (R 20 m at
 // 8 m/s needs 3.2 m/s^2: from rest the lagging robot then has too little acceleration left to
 // catch up and orbits behind the reference with errors of tens of metres.)
-TEST(BulletPlant, TracksACircleFromRest) {
+void check_circle(const PhysicsSpec& physics) {
   const double R = 30.0;
   const double w = 8.0 / 30.0;
   auto ref = [&](double t) {
@@ -125,16 +138,18 @@ TEST(BulletPlant, TracksACircleFromRest) {
     const Eigen::Vector2d s(-std::sin(w * t), std::cos(w * t));
     return Reference{R * c, R * w * s, -R * w * w * c};
   };
-  const auto r = track(ref, pose(R, 0.0, std::numbers::pi / 2), 40.0, 15.0);
+  const auto r = track(ref, pose(R, 0.0, std::numbers::pi / 2), 40.0, 15.0, physics);
+  print_physics(physics);
   print("circle R 30 m, 8 m/s", r);
   ASSERT_TRUE(r.finite);
-  // Measured after 15 s: RMS 4.8 mm, max 5.2 mm. Asserted about 3x.
+  // Measured after 15 s: RMS 4.8 mm, max 5.2 mm (swarm settings: 9.2 mm, 10.3 mm). Asserted
+  // about 3x the default settings' figures.
   EXPECT_LT(r.rms_after, 0.015);
   EXPECT_LT(r.max_after, 0.02);
   expect_smooth(r);
 }
 
-TEST(BulletPlant, TracksAFigureEight) {
+void check_figure_eight(const PhysicsSpec& physics) {
   const double A = 30.0;
   const double w = 0.2;  // peak 8.5 m/s at the crossing
   auto ref = [&](double t) {
@@ -142,14 +157,23 @@ TEST(BulletPlant, TracksAFigureEight) {
     const double s2 = std::sin(2 * w * t), c2 = std::cos(2 * w * t);
     return Reference{{A * s1, 0.5 * A * s2}, {A * w * c1, A * w * c2}, {-A * w * w * s1, -2.0 * A * w * w * s2}};
   };
-  const auto r = track(ref, pose(0.0, 0.0, std::numbers::pi / 4), 50.0, 15.0);
+  const auto r = track(ref, pose(0.0, 0.0, std::numbers::pi / 4), 50.0, 15.0, physics);
+  print_physics(physics);
   print("figure-eight 60 x 30 m", r);
   ASSERT_TRUE(r.finite);
-  // Measured after 15 s (one period is 31.4 s): RMS 12.5 mm, max 19.3 mm. Asserted about 3x.
+  // Measured after 15 s (one period is 31.4 s): RMS 12.5 mm, max 19.3 mm (swarm settings:
+  // 16.4 mm, 23.0 mm). Asserted about 3x the default settings' figures.
   EXPECT_LT(r.rms_after, 0.04);
   EXPECT_LT(r.max_after, 0.06);
   expect_smooth(r);
 }
+
+// The accuracy figures of docs/physics.md at the default physics settings and, with the same
+// bounds, at the swarm settings (120 Hz, 20 solver iterations).
+TEST(BulletPlant, TracksACircleFromRest) { check_circle(PhysicsSpec{}); }
+TEST(BulletPlant, TracksACircleFromRestSwarm) { check_circle(swarm()); }
+TEST(BulletPlant, TracksAFigureEight) { check_figure_eight(PhysicsSpec{}); }
+TEST(BulletPlant, TracksAFigureEightSwarm) { check_figure_eight(swarm()); }
 
 // A smooth (quintic) rest-to-rest move of `length` along `direction`, over `T` seconds.
 ReferenceFn rest_to_rest(const Eigen::Vector2d& from, Eigen::Vector2d direction, double length, double T) {
@@ -163,26 +187,30 @@ ReferenceFn rest_to_rest(const Eigen::Vector2d& from, Eigen::Vector2d direction,
   };
 }
 
-TEST(BulletPlant, StartsFromRestAndStopsAtAPointSmoothly) {
+void check_rest_to_rest(const PhysicsSpec& physics) {
   // 40 m in 10 s (peak 7.5 m/s), starting at rest with xi = 0 and ending at rest.
   const auto ref = rest_to_rest({0.0, 0.0}, {1.0, 0.0}, 40.0, 10.0);
-  const auto r = track(ref, pose(0.0, 0.0, 0.0), 20.0, 12.0);
+  const auto r = track(ref, pose(0.0, 0.0, 0.0), 20.0, 12.0, physics);
+  print_physics(physics);
   print("rest-to-rest 40 m", r);
   std::printf("  final error %.4f m, speed %.2e m/s\n", (r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), r.last_v);
   ASSERT_TRUE(r.finite);
-  // Measured: 4.5 mm RMS after 12 s, at rest 4.7 mm from the point, holding (stop zone).
+  // Measured: 4.5 mm RMS after 12 s, at rest 4.7 mm from the point, holding (stop zone);
+  // swarm settings: 5.4 mm RMS, at rest 5.7 mm from the point.
   EXPECT_LT((r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), 0.01);
   EXPECT_LT(std::abs(r.last_v), 1e-3);
   EXPECT_TRUE(r.holding);
   expect_smooth(r);
 }
 
-// Measured: at rest 4.3 mm from the point; yaw rate below 0.5 m/s at most 0.48 rad/s.
-TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStops) {
+// Measured: at rest 4.3 mm from the point (swarm settings: 5.7 mm); yaw rate below 0.5 m/s at
+// most 0.48 rad/s (0.49).
+void check_sideways_start(const PhysicsSpec& physics) {
   // The goal lies 90 degrees to the left of the heading: the exact law would demand an
   // infinite yaw rate at t = 0. The robot must drive off forward and curve round.
   const auto ref = rest_to_rest({0.0, 0.0}, {0.0, 1.0}, 40.0, 10.0);
-  const auto r = track(ref, pose(0.0, 0.0, 0.0), 25.0, 15.0);
+  const auto r = track(ref, pose(0.0, 0.0, 0.0), 25.0, 15.0, physics);
+  print_physics(physics);
   print("sideways start, 40 m", r);
   std::printf("  final error %.4f m, speed %.2e m/s\n", (r.last.q - Eigen::Vector2d(0.0, 40.0)).norm(), r.last_v);
   ASSERT_TRUE(r.finite);
@@ -191,6 +219,11 @@ TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStops) {
   EXPECT_TRUE(r.holding);
   expect_smooth(r);
 }
+
+TEST(BulletPlant, StartsFromRestAndStopsAtAPointSmoothly) { check_rest_to_rest(PhysicsSpec{}); }
+TEST(BulletPlant, StartsFromRestAndStopsAtAPointSmoothlySwarm) { check_rest_to_rest(swarm()); }
+TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStops) { check_sideways_start(PhysicsSpec{}); }
+TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStopsSwarm) { check_sideways_start(swarm()); }
 
 // Measured feed with the paper's start-up demand (about 5 g) held for 6 s: the cap keeps the
 // robot's acceleration at what the model allows and xi never runs away from the real speed.
@@ -256,8 +289,9 @@ void drive_towards(BulletPlant& plant, const std::vector<Eigen::Vector2d>& targe
   }
 }
 
-TEST(BulletPlant, RecordsRobotAndObstacleContacts) {
+void check_contacts(const PhysicsSpec& physics) {
   Experiment e;
+  e.physics = physics;
   Obstacle o;
   o.centre = {0.0, 30.0};
   o.radius = 4.0;
@@ -288,7 +322,7 @@ TEST(BulletPlant, RecordsRobotAndObstacleContacts) {
   }
   // Measured: first robot-robot contact at 2.12 s, robot-obstacle at 2.30 s; the PD command keeps
   // pushing, so the bodies bounce and touch again (about ten onsets in 8 s). A contact that
-  // chattered every physics step would give hundreds (8 s = 1920 steps).
+  // chattered every physics step would give hundreds (8 s = 1920 steps at 240 Hz).
   EXPECT_GE(robot, 1);
   EXPECT_GE(obstacle, 1);
   EXPECT_LE(contacts.size(), 30u);
@@ -298,6 +332,9 @@ TEST(BulletPlant, RecordsRobotAndObstacleContacts) {
   plant.drain_contacts(contacts);
   EXPECT_TRUE(contacts.empty());  // drained
 }
+
+TEST(BulletPlant, RecordsRobotAndObstacleContacts) { check_contacts(PhysicsSpec{}); }
+TEST(BulletPlant, RecordsRobotAndObstacleContactsSwarm) { check_contacts(swarm()); }
 
 TEST(BulletPlant, FailedRobotBrakesToRestAndStays) {
   Experiment e;

@@ -44,10 +44,10 @@ TEST(DiffDriveBody, StartsAtRestWhereItWasPut) {
 // Tolerance: the only modelling differences are the wheels' penetration into the ground
 // (rolling radius r - delta, delta below 1 mm as asserted here) and solver residuals; the
 // acceleration scales as 1/r to first order, so 2 delta / r < 0.6 % bounds it; we allow 0.6 %.
-TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRate) {
+void check_straight(const PhysicsSpec& spec) {
   const auto m = model();
   const auto d = drive_model(m);
-  BulletWorld world(PhysicsSpec{});
+  BulletWorld world(spec);
   DiffDriveBody body(world, m, 0, pose(0.0, 0.0, 0.0));
   run(world, {&body}, 0.5);  // settle
   const double tau = 150.0;
@@ -66,9 +66,22 @@ TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRate) {
   EXPECT_LT(std::abs(s1.theta), 1e-3);
   EXPECT_LT(std::abs(s1.q.y()), 0.01);
   EXPECT_LT(body.joint_error(), 2e-3);
-  RecordProperty("accel_ratio", std::to_string(measured / predicted));
-  std::printf("straight: predicted %.5f m/s^2, measured %.5f (ratio %.5f), heading %.2e rad, y %.2e m, joint %.2e m\n",
-              predicted, measured, measured / predicted, s1.theta, s1.q.y(), body.joint_error());
+  ::testing::Test::RecordProperty("accel_ratio", std::to_string(measured / predicted));
+  std::printf(
+      "%.0f Hz, %d iterations, straight: predicted %.5f m/s^2, measured %.5f (ratio %.5f), heading %.2e rad, y %.2e m, "
+      "joint %.2e m\n",
+      spec.rate_hz, spec.solver_iterations, predicted, measured, measured / predicted, s1.theta, s1.q.y(),
+      body.joint_error());
+}
+
+// At the default physics settings and, with the same bounds, at the swarm settings (120 Hz,
+// 20 solver iterations; docs/physics.md).
+TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRate) { check_straight(PhysicsSpec{}); }
+TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRateSwarm) {
+  PhysicsSpec spec;
+  spec.rate_hz = 120.0;
+  spec.solver_iterations = 20;
+  check_straight(spec);
 }
 
 TEST(DiffDriveBody, NoHeadingDriftAtSpeed) {
