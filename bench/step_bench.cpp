@@ -8,7 +8,8 @@
 // both (checked: the final poses must match exactly), so the difference is what the project adds.
 // Every size runs with the default physics options ("default"); up to 1000 robots also with
 // Bullet's own island callback on one thread ("bullet islands", the settings before), in the
-// same run, as the baseline of the speed-up, and with the index on one thread.
+// same run, as the baseline of the speed-up, with the index on one thread, and at 120 Hz with
+// 20 solver iterations.
 // Run: build-*/bench/step_bench [--benchmark_filter=...]; the tables at the end give medians
 // over repetitions, the spread (min..max), the ratio and the real-time factor.
 #include <benchmark/benchmark.h>
@@ -41,14 +42,20 @@ constexpr int kWarmup = 60;        // control steps before timing (1 s: past the
 int timed_steps(int n) { return n >= 5000 ? 30 : 120; }
 int repetitions(int n) { return n >= 10000 ? 2 : n >= 5000 ? 3 : 5; }
 
-// The physics options compared: 0 the defaults (island index, 2 threads), 1 Bullet's own
-// island callback on one thread (the settings before), 2 the island index on one thread.
-constexpr int kSettings = 3;
-const char* const kSettingName[kSettings] = {"default", "bullet islands", "indexed, 1 thread"};
+// The physics options compared: 0 the defaults (island index, 2 threads, 240 Hz), 1 Bullet's
+// own island callback on one thread (the settings before), 2 the island index on one thread,
+// 3 the defaults at 120 Hz with 20 solver iterations (the fidelity-tested swarm rate,
+// docs/physics.md).
+constexpr int kSettings = 4;
+const char* const kSettingName[kSettings] = {"default", "bullet islands", "indexed, 1 thread", "120 Hz, 20 iterations"};
 PhysicsSpec physics_spec(int setting) {
   PhysicsSpec p;
   if (setting == 1) p.islands = PhysicsSpec::Islands::Bullet;
   if (setting == 2) p.threads = 1;
+  if (setting == 3) {
+    p.rate_hz = 120.0;
+    p.solver_iterations = 20;
+  }
   return p;
 }
 Experiment experiment_for(int setting) {
@@ -260,17 +267,17 @@ void print_step_table(const Table& table, const char* clock, int setting) {
   }
 }
 
-// Real-time factor of the control step at each setting, its spread, and the speed-up of the
-// defaults over Bullet's own island callback, both measured in this run.
-void print_speedup(const Table& table) {
+// Real-time factor of the control step at a setting, its spread, and its speed-up over Bullet's
+// own island callback, both measured in this run.
+void print_speedup(const Table& table, int setting) {
   std::printf(
-      "\nspeed-up of the defaults over Bullet islands (wall, medians; real time (min..max))\n%8s  %24s  %24s  %8s  "
+      "\nspeed-up of %s over Bullet islands (wall, medians; real time (min..max))\n%8s  %24s  %24s  %8s  "
       "%8s\n",
-      "robots", "real time, default", "real time, bullet isl.", "control", "physics");
+      kSettingName[setting], "robots", "real time", "real time, bullet isl.", "control", "physics");
   for (int n : kSizes) {
-    const auto* a0 = find(table, "BM_ControlStep", n, 0);
+    const auto* a0 = find(table, "BM_ControlStep", n, setting);
     const auto* a1 = find(table, "BM_ControlStep", n, 1);
-    const auto* b0 = find(table, "BM_PhysicsOnly", n, 0);
+    const auto* b0 = find(table, "BM_PhysicsOnly", n, setting);
     const auto* b1 = find(table, "BM_PhysicsOnly", n, 1);
     if (a0 == nullptr || a1 == nullptr || b0 == nullptr || b1 == nullptr) continue;
     const auto rt = [](const std::vector<double>& v, char* out) {
@@ -316,7 +323,8 @@ int main(int argc, char** argv) {
     polyform::print_step_table(collector.cpu, "CPU", setting);
   }
   std::printf("(medians over repetitions; ratio = control step / physics only; real time = simulated / time)\n");
-  polyform::print_speedup(collector.times);
+  polyform::print_speedup(collector.times, 0);
+  polyform::print_speedup(collector.times, 3);
   polyform::print_scaling(collector.times);
   std::printf("\nformation law per control step (wall, us)\n%8s  %28s  %22s\n", "robots", "law (min..max)",
               "(law + control) / physics");

@@ -1,5 +1,6 @@
-// A thousand Bullet robots end to end (configs/swarm_1000.json, 1 s of its 30): two runs give
-// the same bytes, and so does a run stepped on one thread instead of the default two.
+// A thousand Bullet robots end to end (configs/swarm_1000.json at its 120 Hz, 3 s of its 30: the
+// 2 s turn in place and 1 s of driving): two runs give the same bytes, and so does a run stepped
+// on one thread instead of the default two.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -47,7 +48,7 @@ TEST(BulletSwarm, ThousandRobotsAreDeterministicOnAnyThreadCount) {
   auto one = nlohmann::json::parse(read(config));
   one["physics"]["threads"] = 1;
   std::ofstream(dir / "one_thread.json") << one.dump();
-  const std::string common = " --no-render --duration 1 --out ";
+  const std::string common = " --no-render --duration 3 --out ";
   for (const auto& [args, out] : {std::pair{"'" + config + "'", "a"}, std::pair{"'" + config + "'", "b"},
                                   std::pair{std::string("one_thread.json"), "c"}}) {
     std::string command = "run ";
