@@ -22,4 +22,7 @@ polyform_test_module(render polyform_render)
 polyform_test_module(models polyform_models)
 polyform_test_module(sim polyform_sim)
 polyform_test_module(cli polyform_sim)
+# The run summary is the command's own code (src/cli/), tested directly.
+target_sources(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/src/cli/run_summary.cpp")
+target_include_directories(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")
 polyform_test_module(sweep polyform_sweep)

@@ -21,6 +21,7 @@
 #include "polyform/sim/output_size.hpp"
 #include "polyform/sim/run.hpp"
 #include "polyform/sim/simulation.hpp"
+#include "run_summary.hpp"
 #include "sweep_command.hpp"
 
 namespace {
@@ -59,12 +60,15 @@ Options for run:
   --no-render       no frames, video or figures (render.enabled = false)
   --width PX, --height PX, --fps F
                     frame size and frames per simulated second (render section)
+  --png-every S     a PNG frame every S simulated seconds (render.png_every,
+                    default 1; 0: every frame; the video has every frame)
   --quiet           no progress and no summary on the terminal
 
 Outputs in DIR: trajectory.csv, timeseries.csv, contacts.csv, metrics.json,
 config.resolved.json (docs/outputs.md describes every column and field), and
-unless --no-render: frames/frame_NNNNNN.png, video.mp4, trajectories.png,
-plots.png (docs/rendering.md). DIR is replaced only when the run succeeds.
+unless --no-render: frames/frame_NNNNNN.png (one per simulated second by
+default, named by video frame), video.mp4, trajectories.png, plots.png
+(docs/rendering.md). DIR is replaced only when the run succeeds.
 
 Exit codes: 0 ok; 2 bad input (experiment, model file, options, an output folder
 that is not polyform's or is being written by another run), nothing written;
@@ -83,6 +87,7 @@ struct Args {
   std::optional<long long> width;
   std::optional<long long> height;
   std::optional<double> fps;
+  std::optional<double> png_every;
   bool no_render = false;
   bool quiet = false;
 };
@@ -143,6 +148,8 @@ Args parse_args(const std::vector<std::string>& argv) {
       a.height = parse_integer(s, value());
     } else if (run && s == "--fps") {
       a.fps = parse_double(s, value());
+    } else if (run && s == "--png-every") {
+      a.png_every = parse_double(s, value());
     } else if (run && s == "--no-render") {
       a.no_render = true;
     } else if (run && s == "--quiet") {
@@ -184,20 +191,7 @@ void apply_overrides(nlohmann::json& doc, const Args& a) {
   if (a.width) section("render")["width"] = *a.width;
   if (a.height) section("render")["height"] = *a.height;
   if (a.fps) section("render")["fps"] = *a.fps;
-}
-
-void print_summary(const nlohmann::json& m, const fs::path& out) {
-  auto num = [&](const char* key, const char* unit) {
-    const auto& v = m[key];
-    return v.is_null() ? std::string("none") : (std::to_string(v.get<double>()) + unit);
-  };
-  std::cout << "wrote " << out.string() << "\n"
-            << "  shape " << m["shape_final"].get<std::string>() << ", polygon error " << num("polygon_error_final", "")
-            << ", formed at " << num("formation_time_s", " s") << "\n"
-            << "  min robot distance " << num("min_robot_distance_m", " m") << ", min obstacle clearance "
-            << num("min_obstacle_clearance_m", " m") << ", goal error " << num("goal_error_m", " m") << "\n"
-            << "  " << m["steps"].get<long>() << " steps, " << num("sim_time_s", " s") << " simulated in "
-            << num("wall_time_s", " s") << "\n";
+  if (a.png_every) section("render")["png_every"] = *a.png_every;
 }
 
 int run(const Args& a) {
@@ -220,8 +214,9 @@ int run(const Args& a) {
     std::cout << polyform::to_json(experiment).dump(2) << '\n';
     const polyform::OutputSize size = polyform::estimate_output_size(experiment);
     std::cerr << "polyform: valid; a run writes about " << polyform::format_bytes(size.total()) << " (CSV "
-              << polyform::format_bytes(size.csv_bytes) << ", PNG frames " << polyform::format_bytes(size.frame_bytes)
-              << ", video " << polyform::format_bytes(size.video_bytes) << ")\n";
+              << polyform::format_bytes(size.csv_bytes) << ", " << size.png_frames << " PNG frames "
+              << polyform::format_bytes(size.frame_bytes) << ", video " << polyform::format_bytes(size.video_bytes)
+              << ")\n";
     return kExitOk;
   }
   polyform::RunOptions options;
@@ -240,7 +235,7 @@ int run(const Args& a) {
   std::signal(SIGTERM, on_stop_signal);
   const nlohmann::json metrics = polyform::run_experiment(experiment, options);
   if (!a.quiet && tty) std::fprintf(stderr, "\n");
-  if (!a.quiet) print_summary(metrics, options.out_dir);
+  if (!a.quiet) std::cout << polyform::cli::run_summary(metrics, options.out_dir.string());
   return kExitOk;
 }
 

@@ -265,6 +265,10 @@ void visit_render(FieldVisitor& v, RenderSpec& r) {
   v.number({"fps", "1/s", "frames per simulated second (`--fps`)"}, r.fps, {0.0, 1000.0, true, false});
   v.choice({"camera", "", "\"follow\" (the group), \"fixed\" (everything), \"top_down\""}, r.camera, kCamera);
   v.boolean({"png_frames", "", "write `frames/frame_NNNNNN.png`"}, r.png_frames);
+  v.number({"png_every", "s",
+            "a PNG of the first frame at or after every multiple of this simulated time, named by its video frame "
+            "(`--png-every`); 0: every frame. The video has every frame"},
+           r.png_every, kNonNegative);
   v.boolean({"video", "", "write `video.mp4`"}, r.video);
   v.integer({"png_compression", "", "zlib level of the PNG frames"}, r.png_compression, 0, 9);
   v.boolean({"figures", "", "write `trajectories.png` and `plots.png`"}, r.figures);

@@ -27,6 +27,8 @@ struct FramePipeline::Impl {
   std::unique_ptr<FrameWriter> video_writer;
   std::chrono::steady_clock::time_point start;
   int frames = 0;
+  int pngs = 0;       // PNG frames written
+  long next_png = 0;  // the next PNG is due at next_png * png_every
   bool pinned = false;
   std::optional<Box2> followed;  // the following cameras' smoothed region
   double followed_time = 0.0;    // s
@@ -52,6 +54,9 @@ void FramePipeline::begin(const std::filesystem::path& out_dir, const FrameOptio
   }
   if (!(options.fps > 0.0)) {
     throw std::runtime_error("render fps must be positive");
+  }
+  if (!(options.png_every >= 0.0) || !std::isfinite(options.png_every)) {
+    throw std::runtime_error("png_every must be a finite number >= 0 s");
   }
   if (options.png_compression < 0 || options.png_compression > 9) {
     throw std::runtime_error("PNG compression level must be 0..9, got " + std::to_string(options.png_compression));
@@ -95,6 +100,8 @@ void FramePipeline::begin(const std::filesystem::path& out_dir, const FrameOptio
   }
   impl_->start = std::chrono::steady_clock::now();
   impl_->frames = 0;
+  impl_->pngs = 0;
+  impl_->next_png = 0;
   impl_->pinned = false;
   impl_->followed.reset();
   impl_->followed_time = 0.0;
@@ -130,13 +137,26 @@ void FramePipeline::add_frame(const SceneFrame& frame) {
       impl_->renderer->set_camera(smoothed);
     }
   }
+  // A PNG at the first frame at or after each multiple of png_every (frame times are nominal:
+  // index / fps, as the video plays them).
+  const double nominal = static_cast<double>(impl_->frames) / impl_->options.fps;
+  const double png_every = impl_->options.png_every;
+  const bool png_due = impl_->options.png_frames &&
+                       (png_every <= 0.0 || nominal >= static_cast<double>(impl_->next_png) * png_every - 1e-9);
+  if (!png_due && !impl_->video_writer) {
+    ++impl_->frames;  // nothing to draw this frame: no video, and no PNG due
+    impl_->report(FrameProgress::Stage::Rendering);
+    return;
+  }
   const Image& image = impl_->renderer->render(frame);
   std::optional<std::filesystem::path> png;
-  if (impl_->options.png_frames) {
+  if (png_due) {
     png = frame_path(impl_->frames);
+    ++impl_->pngs;
+    while (png_every > 0.0 && static_cast<double>(impl_->next_png) * png_every <= nominal + 1e-9) ++impl_->next_png;
   }
   try {
-    if (impl_->png_writer) {
+    if (png) {
       impl_->png_writer->push(image, std::move(png));
     }
     if (impl_->video_writer) {
@@ -187,6 +207,7 @@ void FramePipeline::abandon() {
 
 bool FramePipeline::active() const { return impl_->active; }
 int FramePipeline::frames() const { return impl_->frames; }
+int FramePipeline::png_frames() const { return impl_->pngs; }
 
 double FramePipeline::next_frame_time() const { return static_cast<double>(impl_->frames) / impl_->options.fps; }
 

@@ -25,12 +25,20 @@ OutputSize estimate_output_size(const Experiment& e) {
   const double row = e.sim.model == ModelKind::Bullet ? kTrajectoryRowBullet : kTrajectoryRowPointMass;
   out.csv_bytes = samples * (row * e.total_robots() + kTimeseriesRow);
   const RenderSpec& r = e.render;
-  if (r.enabled) {
-    const double frames = std::floor(e.sim.duration * r.fps) + 1.0;
+  if (r.enabled && (r.png_frames || r.video)) {  // else no frames are made (VisualOutput)
+    // Frame k shows k / fps (VisualOutput); a PNG is the first frame at or after each multiple of
+    // png_every (FramePipeline). With png_every above one frame interval, each multiple up to the
+    // last frame's time has its own frame; at or below it, every frame is a PNG.
+    out.frames = static_cast<long>(std::floor(e.sim.duration * r.fps + 1e-9)) + 1;
+    if (r.png_frames) {
+      const double last = static_cast<double>(out.frames - 1) / r.fps;
+      out.png_frames =
+          r.png_every * r.fps <= 1.0 ? out.frames : static_cast<long>(std::floor((last + 1e-9) / r.png_every)) + 1;
+    }
     const double pixels = static_cast<double>(r.width) * r.height;
-    if (r.png_frames)
-      out.frame_bytes = frames * pixels * (r.png_compression == 0 ? kRawBytesPerPixel : kPngBytesPerPixel);
-    if (r.video) out.video_bytes = frames * pixels * kVideoBytesPerPixel;
+    out.frame_bytes =
+        static_cast<double>(out.png_frames) * pixels * (r.png_compression == 0 ? kRawBytesPerPixel : kPngBytesPerPixel);
+    if (r.video) out.video_bytes = static_cast<double>(out.frames) * pixels * kVideoBytesPerPixel;
   }
   return out;
 }

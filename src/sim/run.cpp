@@ -49,10 +49,11 @@ void check_free_space(const Experiment& experiment, const fs::path& staging) {
   const OutputSize size = estimate_output_size(experiment);
   if (size.total() > static_cast<double>(space.available)) {
     throw OutputError("the outputs of this run would take about " + format_bytes(size.total()) + " (CSV " +
-                      format_bytes(size.csv_bytes) + ", PNG frames " + format_bytes(size.frame_bytes) + ") but only " +
+                      format_bytes(size.csv_bytes) + ", " + std::to_string(size.png_frames) + " PNG frames " +
+                      format_bytes(size.frame_bytes) + ") but only " +
                       format_bytes(static_cast<double>(space.available)) + " are free on the disk of " +
                       staging.parent_path().string() +
-                      "; shorten sim.duration, raise sim.sample_period, or render fewer frames");
+                      "; shorten sim.duration, raise sim.sample_period, or render fewer frames (render.png_every)");
   }
 }
 
@@ -176,6 +177,7 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
 
   nlohmann::json metrics = recorder.metrics(sim, wall());
   metrics["frames"] = visuals.frames();
+  metrics["png_frames"] = visuals.png_frames();
   write_json(staging / "metrics.json", metrics);
 
   out.commit();  // the earlier run is replaced only now that every new file is written and closed

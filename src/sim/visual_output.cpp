@@ -58,6 +58,7 @@ void VisualOutput::begin(const std::filesystem::path& dir) {
   options.camera.kind = camera_kind(r.camera);
   if (r.camera != RenderSpec::Camera::Follow) options.camera.framing = arena(experiment_);
   options.png_frames = r.png_frames;
+  options.png_every = r.png_every;
   options.video = r.video;
   options.png_compression = r.png_compression;
   pipeline_ = std::make_unique<render::FramePipeline>();
@@ -65,6 +66,7 @@ void VisualOutput::begin(const std::filesystem::path& dir) {
 }
 
 int VisualOutput::frames() const { return pipeline_ ? pipeline_->frames() : 0; }
+int VisualOutput::png_frames() const { return pipeline_ ? pipeline_->png_frames() : 0; }
 
 render::SceneFrame VisualOutput::scene(const Simulation& sim, double polygon_error) {
   const SimState& st = sim.state();

@@ -112,13 +112,44 @@ TEST(Cli, ARenderedRunWritesFramesVideoAndFigures) {
   const auto dir = testing::temp_dir("cli-render");
   const Result r = run_cli("run --model point-mass --duration 2 --width 320 --height 180 --fps 10 --out out", dir);
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* f :
-       {"video.mp4", "trajectories.png", "plots.png", "frames/frame_000000.png", "frames/frame_000020.png"}) {
+  // 2 s at 10 fps: 21 frames in the video, and by default a PNG of one frame per simulated second.
+  for (const char* f : {"video.mp4", "trajectories.png", "plots.png", "frames/frame_000000.png",
+                        "frames/frame_000010.png", "frames/frame_000020.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
   }
-  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "frames" / "frame_000021.png"));  // 2 s at 10 fps: 21 frames
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "frames" / "frame_000001.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "frames" / "frame_000021.png"));
   const auto m = read_json_file((dir / "out" / "metrics.json").string());
   EXPECT_EQ(m["frames"], 21);
+  EXPECT_EQ(m["png_frames"], 3);
+  EXPECT_NE(r.output.find("21 frames, 3 PNGs"), std::string::npos) << r.output;
+}
+
+TEST(Cli, PngEveryZeroWritesEveryFrame) {
+  const auto dir = testing::temp_dir("cli-png-every");
+  const Result r =
+      run_cli("run --model point-mass --duration 2 --width 320 --height 180 --fps 10 --png-every 0 --out out", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (int i = 0; i <= 20; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", i);
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / "frames" / name)) << name;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "frames" / "frame_000021.png"));
+  EXPECT_EQ(read_json_file((dir / "out" / "metrics.json").string())["png_frames"], 21);
+}
+
+TEST(Cli, TheSummaryReadsWell) {
+  const auto dir = testing::temp_dir("cli-summary");
+  const Result r = run_cli("run --model point-mass --no-render --out out", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  // The default hexagon on point masses (seed 1): formed at 14.7 s, no obstacles.
+  EXPECT_NE(r.output.find("  shape 6+0, polygon error "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(", formed at 14.7 s, side 20.00 m\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  closest robots 6.75 m apart at 0.0 s, no obstacles, goal error 0.19 m\n"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("none"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -94,7 +94,7 @@ json every_field_random() {
     "plan": {"max_acceleration": 2.5, "robot_fraction": 0.5, "ramp_time": 1, "max_speed": 5,
              "align_time": 1.5, "centre_max_acceleration": 0.4, "centre_max_speed": 3},
     "render": {"enabled": false, "width": 640, "height": 480, "fps": 24, "camera": "top_down",
-               "png_frames": false, "video": false, "png_compression": 3, "figures": false,
+               "png_frames": false, "png_every": 2, "video": false, "png_compression": 3, "figures": false,
                "trail_seconds": 10}
   })");
 }

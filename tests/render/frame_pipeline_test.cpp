@@ -128,6 +128,32 @@ TEST(FramePipeline, PngOnlyWritesNoVideo) {
   EXPECT_FALSE(std::filesystem::exists(dir / "video.mp4"));
 }
 
+TEST(FramePipeline, PngEveryWritesTheFirstFrameAtOrAfterEachMultiple) {
+  for (const bool video : {true, false}) {
+    const auto dir = testing::fresh_dir(video ? "pipeline_png_every_video" : "pipeline_png_every");
+    FrameOptions o;
+    o.width = 64;
+    o.height = 48;
+    o.fps = 12.0;
+    o.video = video;
+    o.png_every = 0.3;  // due at 0, 0.3, 0.6, 0.9 s: frames 0 (0 s), 4 (0.333 s), 8 (0.667 s), 11 (0.917 s)
+    FramePipeline pipeline;
+    pipeline.begin(dir, o);
+    for (int i = 0; i < 12; ++i) pipeline.add_frame(make_demo_scene(3, i / 12.0));
+    pipeline.finish();
+    EXPECT_EQ(pipeline.frames(), 12);
+    EXPECT_EQ(pipeline.png_frames(), 4);
+    for (int i = 0; i < 12; ++i) {
+      const bool written = i == 0 || i == 4 || i == 8 || i == 11;
+      EXPECT_EQ(std::filesystem::exists(pipeline.frame_path(i)), written) << i;
+    }
+    if (video) {
+      const auto info = probe(dir / "video.mp4");
+      EXPECT_EQ(info.count("nb_read_frames") ? info.at("nb_read_frames") : "", "12");  // the video has them all
+    }
+  }
+}
+
 TEST(FramePipeline, VideoOnlyWritesNoFrames) {
   const auto dir = testing::fresh_dir("pipeline_video_only");
   FrameOptions o;

@@ -158,15 +158,18 @@ struct PlanSpec {
   bool operator==(const PlanSpec&) const = default;
 };
 
-/// Rendering options (the render section).
+/// Rendering options (the render section). The defaults keep the default run (150 s of the
+/// hexagon) well under a minute and 50 MB here (README); 1280x720 at 30 fps with every PNG
+/// took 5x the time and 1.5 GB.
 struct RenderSpec {
   bool enabled = true;
-  int width = 1280;   ///< px
-  int height = 720;   ///< px
-  double fps = 30.0;  ///< frames per simulated second
+  int width = 854;    ///< px (480p)
+  int height = 480;   ///< px
+  double fps = 15.0;  ///< frames per simulated second
   enum class Camera { Follow, Fixed, TopDown };
   Camera camera = Camera::Follow;
   bool png_frames = true;       ///< write frames/frame_NNNNNN.png
+  double png_every = 1.0;       ///< s of simulated time between PNG frames; 0: every frame (the video has all)
   bool video = true;            ///< write video.mp4
   int png_compression = 1;      ///< zlib level 0..9
   bool figures = true;          ///< trajectories.png and plots.png

@@ -17,6 +17,7 @@ struct FrameOptions {
   double fps = 30.0;                      ///< frames per simulated second: the video plays in real time
   CameraOptions camera;                   ///< Fixed without framing: pinned to the first frame's content
   bool png_frames = true;                 ///< DIR/frames/frame_000000.png, ...
+  double png_every = 0.0;                 ///< s between PNGs (named by video frame index); 0: every frame
   bool video = true;                      ///< DIR/video.mp4 (H.264, yuv420p, even size), ffmpeg log in DIR/ffmpeg.log
   int png_compression = 1;                ///< zlib level 0..9
   int msaa_samples = 0;                   ///< anti-aliasing samples per pixel; 0: off (4 costs 2.5-4x the frame time)
@@ -58,6 +59,8 @@ class FramePipeline {
 
   [[nodiscard]] bool active() const;
   [[nodiscard]] int frames() const;
+  /// PNG files written (or queued) so far.
+  [[nodiscard]] int png_frames() const;
   /// Simulated time of the next frame to draw: the loop draws when time >= next_frame_time().
   [[nodiscard]] double next_frame_time() const;
   /// out_dir/frames/frame_NNNNNN.png

@@ -9,6 +9,8 @@
 namespace polyform {
 
 struct OutputSize {
+  long frames = 0;           ///< frames rendered (the video's), 0 without rendering
+  long png_frames = 0;       ///< of them, written as PNG files (render.png_every)
   double csv_bytes = 0.0;    ///< trajectory.csv + timeseries.csv
   double frame_bytes = 0.0;  ///< frames/*.png
   double video_bytes = 0.0;  ///< video.mp4
@@ -16,7 +18,7 @@ struct OutputSize {
 };
 
 /// Measured bytes per row and per pixel on the repository's configs (docs/outputs.md); an
-/// estimate, typically within 30 % of what a run writes.
+/// estimate, typically within 30 % of what a run writes. The frame counts are exact.
 OutputSize estimate_output_size(const Experiment& experiment);
 
 /// "254 kB", "1.2 GB": decimal units, two or three significant digits.

@@ -34,6 +34,7 @@ class VisualOutput {
 
   [[nodiscard]] bool enabled() const { return enabled_; }
   [[nodiscard]] int frames() const;
+  [[nodiscard]] int png_frames() const;
 
   /// The scene of the current state (drops trail points older than trail_seconds).
   [[nodiscard]] render::SceneFrame scene(const Simulation& sim, double polygon_error);
