@@ -15,6 +15,7 @@ set(POLYFORM_SANITIZE OFF CACHE STRING
 option(POLYFORM_FUZZ "Also build the libFuzzer harnesses fuzz_<name> (clang only; scripts/fuzz.sh)" OFF)
 option(POLYFORM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(POLYFORM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(POLYFORM_PYTHON "Build the polyform Python module when pybind11 is found (build/python)" ON)
 
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -52,10 +53,37 @@ if(POLYFORM_FUZZ)
   target_link_options(polyform_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The Python module links the static libraries into a shared object: they must be
+# position-independent (the same code, so the CLI and Python step identically).
+if(POLYFORM_PYTHON AND (POLYFORM_SANITIZE OR POLYFORM_FUZZ))
+  # An instrumented module would need the sanitizer runtime preloaded into python3; such a build
+  # has no `python` test either (a build with the module can leave it out with ctest -LE python).
+  message(STATUS "POLYFORM_SANITIZE / POLYFORM_FUZZ: no Python module")
+  set(POLYFORM_PYTHON OFF)
+endif()
+if(POLYFORM_PYTHON)
+  # Debian's python3, which has the numpy, pandas and pytest of scripts/install-deps.sh, rather
+  # than another python3 earlier in PATH (e.g. pyenv's); -DPython3_EXECUTABLE=... chooses another.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python3_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "pybind11 or the Python headers not found: no Python module (scripts/install-deps.sh installs them)")
+    set(POLYFORM_PYTHON OFF)
+  endif()
+endif()
+
 # Where assets (robot models, fonts) are found when no path is given.
 set(POLYFORM_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(src)
+if(POLYFORM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(POLYFORM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   enable_testing()

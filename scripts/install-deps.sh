@@ -13,7 +13,10 @@ packages=(
   ffmpeg                             # H.264 video
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # benchmarks
-  python3-matplotlib                 # figures of scripts/reproduce.py
+  python3-matplotlib                 # figures of scripts/reproduce.py and examples/analyse_run.py
+  pybind11-dev python3-dev           # the polyform Python module (python/)
+  python3-numpy python3-pandas       # its arrays; examples/analyse_run.py
+  python3-pytest                     # its tests (tests/python/)
   clang-14 libfuzzer-14-dev libclang-rt-14-dev  # fuzzing (scripts/fuzz.sh); ASan/TSan come with g++
 )
 as_root=()

@@ -26,3 +26,10 @@ polyform_test_module(cli polyform_sim)
 target_sources(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/src/cli/run_summary.cpp")
 target_include_directories(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")
 polyform_test_module(sweep polyform_sweep)
+
+# The Python module's tests (pytest, tests/python/), against build/python and the polyform binary.
+if(TARGET polyform_python)
+  add_test(NAME python COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/python")
+  set_tests_properties(python PROPERTIES LABELS python ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;POLYFORM_SOURCE_DIR=${PROJECT_SOURCE_DIR};POLYFORM_BINARY=$<TARGET_FILE:polyform>;MPLBACKEND=Agg")
+endif()

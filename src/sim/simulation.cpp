@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 
 #include "polyform/control/acceleration_cap.hpp"
 #include "polyform/metrics/polygon.hpp"
@@ -40,7 +41,8 @@ Simulation::Simulation(const Experiment& experiment, std::unique_ptr<Plant> plan
       state_.centre.p_c = experiment_.centre.velocity;
       break;
   }
-  state_.goal = experiment_.goal.position;
+  goal_origin_ = experiment_.goal.position;
+  state_.goal = goal_origin_;
   total_steps_ = std::lround(experiment_.sim.duration / experiment_.sim.dt);
   apply_events();
   sense();
@@ -61,6 +63,24 @@ void Simulation::apply_events() {
       if (reference_) reference_->add_robot(e.robot, e.pose);
     }
   }
+}
+
+void Simulation::set_goal(const Eigen::Vector2d& q) {
+  goal_origin_ = q - experiment_.goal.velocity * state_.t;
+  state_.goal = q;
+}
+
+void Simulation::fail(int id) {
+  if (id < 0 || static_cast<std::size_t>(id) >= state_.robots.size()) {
+    throw std::out_of_range("no robot " + std::to_string(id) + " (" + std::to_string(state_.robots.size()) +
+                            " robots have joined)");
+  }
+  if (!state_.robots[static_cast<std::size_t>(id)].active) {
+    throw std::invalid_argument("robot " + std::to_string(id) + " has already failed");
+  }
+  plant_->fail_robot(id);
+  if (reference_) reference_->fail_robot(id);
+  sense();  // as after a fail event: the state shows it inactive at once
 }
 
 void Simulation::sense() {
@@ -129,7 +149,7 @@ void Simulation::step() {
 
   ++state_.step;
   state_.t = static_cast<double>(state_.step) * dt;
-  state_.goal = experiment_.goal.position + experiment_.goal.velocity * state_.t;
+  state_.goal = goal_origin_ + experiment_.goal.velocity * state_.t;
   apply_events();
   sense();
   check_finite();

@@ -31,6 +31,14 @@ class Simulation {
   [[nodiscard]] bool done() const;
   [[nodiscard]] long total_steps() const { return total_steps_; }
 
+  /// Between steps (interactive use): the goal q_g is `q` from now on; a moving goal keeps its
+  /// velocity from there. The centre point's dynamics (paper (10)) take it from the next step.
+  void set_goal(const Eigen::Vector2d& q);
+  /// Between steps: robot `id` fails now, as a fail event at this time would make it.
+  /// Throws std::out_of_range for an id that has not joined, std::invalid_argument if it has
+  /// already failed.
+  void fail(int id);
+
   /// The output figures of the current state.
   [[nodiscard]] Sample sample();
 
@@ -54,6 +62,7 @@ class Simulation {
   PlanLimits plan_limits_;
   SimState state_;
   long total_steps_ = 0;
+  Eigen::Vector2d goal_origin_;  // q_g(t) = goal_origin_ + goal velocity * t (m)
 
   // Scratch reused every step (no allocation in the loop once warm).
   std::vector<Agent> law_agents_;

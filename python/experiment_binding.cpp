@@ -1,0 +1,96 @@
+// polyform.load and polyform.Experiment.
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "polyform/experiment/json_reader.hpp"
+#include "polyform/experiment/load.hpp"
+
+namespace py = pybind11;
+
+namespace polyform::python {
+
+nlohmann::json to_json_value(const py::handle& object) {
+  const py::object json = py::module_::import("json");
+  // allow_nan=False: JSON has no NaN, and nlohmann would refuse it with a less clear message.
+  const std::string text = py::str(json.attr("dumps")(object, py::arg("allow_nan") = false));
+  return nlohmann::json::parse(text);
+}
+
+py::object to_python(const nlohmann::json& value) { return py::module_::import("json").attr("loads")(value.dump()); }
+
+Experiment with_model(const Experiment& experiment, const std::optional<std::string>& model) {
+  Experiment e = experiment;
+  if (!model) return e;
+  if (*model == "bullet") {
+    e.sim.model = ModelKind::Bullet;
+  } else if (*model == "point-mass") {
+    e.sim.model = ModelKind::PointMass;
+  } else {
+    throw py::value_error("model: expected \"bullet\" or \"point-mass\", got \"" + *model + "\"");
+  }
+  return e;
+}
+
+namespace {
+
+const char* model_name(ModelKind m) { return m == ModelKind::PointMass ? "point-mass" : "bullet"; }
+
+PyExperiment load(const py::object& source) {
+  if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__")) {
+    const std::string path = py::str(py::module_::import("os").attr("fspath")(source));
+    const nlohmann::json doc = read_json_file(path);
+    return {std::make_shared<const Experiment>(load_experiment(doc, path))};
+  }
+  if (!py::isinstance<py::dict>(source)) {
+    throw py::type_error("polyform.load expects a file path or a dict, got " +
+                         std::string(py::str(py::type::of(source).attr("__name__"))));
+  }
+  nlohmann::json doc;
+  try {
+    doc = to_json_value(source);
+  } catch (const py::error_already_set& e) {
+    // e.g. a value json cannot write (a set, NaN): say so as bad input.
+    throw py::value_error(std::string("(document): not JSON: ") + e.what());
+  }
+  return {std::make_shared<const Experiment>(load_experiment(doc))};
+}
+
+}  // namespace
+
+void bind_experiment(py::module_& m) {
+  py::class_<PyExperiment>(m, "Experiment", R"(A validated experiment (immutable); make one with polyform.load().
+
+Every field, its default and unit: docs/experiment-format.md. to_dict() gives the fully
+resolved experiment (what config.resolved.json holds).)")
+      .def_property_readonly(
+          "name", [](const PyExperiment& e) { return e.experiment->name; }, "the experiment's name")
+      .def_property_readonly(
+          "description", [](const PyExperiment& e) { return e.experiment->description; }, "its description")
+      .def_property_readonly(
+          "model", [](const PyExperiment& e) { return model_name(e.experiment->sim.model); },
+          "sim.model: \"bullet\" or \"point-mass\"")
+      .def_property_readonly(
+          "dt", [](const PyExperiment& e) { return e.experiment->sim.dt; }, "sim.dt: the control step (s)")
+      .def_property_readonly(
+          "duration", [](const PyExperiment& e) { return e.experiment->sim.duration; }, "sim.duration (s)")
+      .def_property_readonly(
+          "robots", [](const PyExperiment& e) { return e.experiment->total_robots(); },
+          "robots that exist at some time: the initial ones plus one per join event")
+      .def(
+          "to_dict", [](const PyExperiment& e) { return to_python(to_json(*e.experiment)); },
+          "The fully resolved experiment as a dict; polyform.load(d) of it gives the same run.")
+      .def("__repr__", [](const PyExperiment& e) {
+        return "<polyform.Experiment '" + e.experiment->name + "': " + std::to_string(e.experiment->total_robots()) +
+               " robots, " + model_name(e.experiment->sim.model) + ">";
+      });
+
+  m.def("load", &load, py::arg("source"), R"(Loads and validates an experiment.
+
+source: a path to an experiment JSON file (str or os.PathLike), or a dict with the same
+content (a missing field takes its default, docs/experiment-format.md).
+Raises ValueError on bad input; the message holds the file (if any) and the JSON path,
+e.g. "/obstacles/0/radius: expected a number > 0 (m), got -2".
+Returns a polyform.Experiment.)");
+}
+
+}  // namespace polyform::python
