@@ -50,7 +50,7 @@ def test_a_folder_that_is_not_an_output_is_refused_and_kept(tmp_path):
 
 def test_ctrl_c_stops_a_long_step_between_two_steps():
     sim = polyform.Simulation(polyform.load({"sim": {"duration": 150.0}}), model="bullet")
-    timer = sigint_in(0.3)
+    timer = sigint_in(1.0)  # well after step() has begun, however busy the machine
     try:
         with pytest.raises(KeyboardInterrupt):
             sim.step(10**8)  # hours of wall time unless the signal stops it
@@ -66,7 +66,7 @@ def test_ctrl_c_stops_a_long_step_between_two_steps():
 def test_ctrl_c_stops_run_at_a_sample_keeping_the_partial_folder(tmp_path):
     out = tmp_path / "long"
     experiment = polyform.load({"sim": {"duration": 3000.0}, "render": {"enabled": False}})  # Bullet: minutes
-    timer = sigint_in(0.5)
+    timer = sigint_in(1.0)
     try:
         with pytest.raises(KeyboardInterrupt, match=r"interrupted by SIGINT at t = [0-9.]+ s; .*long\.partial"):
             polyform.run(experiment, out=str(out))
