@@ -156,8 +156,9 @@ def test_set_goal_and_fail_between_steps():
     assert np.array_equal(sim.positions[3], failed_at)  # a failed point mass stops at once and stays
 
 
-def test_stepping_releases_the_gil():
-    sim = polyform.Simulation(polyform.load(config_doc("hexagon", sim={"duration": 150.0})), model="bullet")
+def ticks_during(call) -> tuple[int, float]:
+    """Ticks a Python thread counted in the middle 80 % of call() (with the GIL held through
+    the call, it could count none there), and the call's wall time."""
     ticks = []
     stop = threading.Event()
 
@@ -170,14 +171,24 @@ def test_stepping_releases_the_gil():
     try:
         time.sleep(0.05)
         start = time.perf_counter()
-        sim.step(4000)  # about 67 s simulated: 0.3-1 s of wall time
+        call()
         end = time.perf_counter()
     finally:
         stop.set()
         thread.join()
-    # With the GIL held through step(), the counting thread could not run at all between start
-    # and end; it ticks all through the middle of the step when the GIL is released.
     margin = 0.1 * (end - start)
-    inside = [t for t in ticks if start + margin < t < end - margin]
-    assert end - start > 0.1
-    assert len(inside) > 1000, (len(inside), end - start)
+    return len([t for t in ticks if start + margin < t < end - margin]), end - start
+
+
+def test_stepping_releases_the_gil():
+    sim = polyform.Simulation(polyform.load(config_doc("hexagon", sim={"duration": 150.0})), model="bullet")
+    inside, wall = ticks_during(lambda: sim.step(4000))  # about 67 s simulated: 0.3-1 s of wall time
+    assert wall > 0.1
+    assert inside > 1000, (inside, wall)
+
+
+def test_run_releases_the_gil(tmp_path):
+    experiment = polyform.load(config_doc("hexagon", sim={"duration": 100.0}))  # Bullet, no pictures
+    inside, wall = ticks_during(lambda: polyform.run(experiment, out=str(tmp_path / "run")))
+    assert wall > 0.1
+    assert inside > 1000, (inside, wall)
