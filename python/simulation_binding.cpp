@@ -2,6 +2,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -20,6 +21,7 @@ namespace {
 const char* with_name(Contact::With w) { return w == Contact::With::Robot ? "robot" : "obstacle"; }
 
 constexpr std::chrono::milliseconds kSignalCheck{100};
+constexpr const char* kBusy = "this Simulation is stepping in another thread; wait for its step() to return";
 
 class PySimulation {
  public:
@@ -32,6 +34,11 @@ class PySimulation {
   // two steps (KeyboardInterrupt; the simulation is whole and can step on).
   void step(long n) {
     if (n < 0) throw py::value_error("step: n must be >= 0, got " + std::to_string(n));
+    if (stepping_.exchange(true)) throw std::runtime_error(kBusy);
+    const struct Done {
+      std::atomic<bool>& flag;
+      ~Done() { flag.store(false); }
+    } clear_on_return{stepping_};
     const py::gil_scoped_release release;
     auto next_check = std::chrono::steady_clock::now() + kSignalCheck;
     for (long k = 0; k < n; ++k) {
@@ -47,11 +54,11 @@ class PySimulation {
     }
   }
 
-  [[nodiscard]] double t() const { return sim_->state().t; }
-  [[nodiscard]] long steps() const { return sim_->state().step; }
-  [[nodiscard]] bool done() const { return sim_->done(); }
-  [[nodiscard]] long total_steps() const { return sim_->total_steps(); }
-  [[nodiscard]] std::string model() const { return std::string(sim_->plant().name()); }
+  [[nodiscard]] double t() const { return sim().state().t; }
+  [[nodiscard]] long steps() const { return sim().state().step; }
+  [[nodiscard]] bool done() const { return sim().done(); }
+  [[nodiscard]] long total_steps() const { return sim().total_steps(); }
+  [[nodiscard]] std::string model() const { return std::string(sim().plant().name()); }
 
   [[nodiscard]] py::array_t<double> positions() const {
     return vectors([](const RobotState& r) { return r.q; });
@@ -60,24 +67,24 @@ class PySimulation {
     return vectors([](const RobotState& r) { return r.p; });
   }
   [[nodiscard]] py::array_t<double> headings() const {
-    const auto& robots = sim_->state().robots;
+    const auto& robots = sim().state().robots;
     py::array_t<double> out(static_cast<py::ssize_t>(robots.size()));
     auto v = out.mutable_unchecked<1>();
     for (std::size_t i = 0; i < robots.size(); ++i) v(static_cast<py::ssize_t>(i)) = robots[i].theta;
     return out;
   }
   [[nodiscard]] py::array_t<bool> active() const {
-    const auto& robots = sim_->state().robots;
+    const auto& robots = sim().state().robots;
     py::array_t<bool> out(static_cast<py::ssize_t>(robots.size()));
     auto v = out.mutable_unchecked<1>();
     for (std::size_t i = 0; i < robots.size(); ++i) v(static_cast<py::ssize_t>(i)) = robots[i].active;
     return out;
   }
-  [[nodiscard]] py::array_t<double> centre() const { return point(sim_->state().centre.q_c); }
-  [[nodiscard]] py::array_t<double> goal() const { return point(sim_->state().goal); }
+  [[nodiscard]] py::array_t<double> centre() const { return point(sim().state().centre.q_c); }
+  [[nodiscard]] py::array_t<double> goal() const { return point(sim().state().goal); }
 
   [[nodiscard]] py::dict sample() {
-    const Sample s = sim_->sample();
+    const Sample s = sim().sample();
     py::dict d;
     d["t"] = s.t;
     d["polygon_error"] = s.polygon_error;
@@ -95,6 +102,7 @@ class PySimulation {
   }
 
   [[nodiscard]] py::list contacts() const {
+    (void)sim();  // not while another thread steps: contacts_ is being filled
     py::list out;
     for (const auto& c : contacts_) {
       py::dict d;
@@ -109,14 +117,14 @@ class PySimulation {
 
   void set_goal(double x, double y) {
     if (!std::isfinite(x) || !std::isfinite(y)) throw py::value_error("set_goal: x and y must be finite numbers");
-    sim_->set_goal({x, y});
+    sim().set_goal({x, y});
   }
-  void fail(int id) { sim_->fail(id); }
+  void fail(int id) { sim().fail(id); }
 
  private:
   template <class Get>
   [[nodiscard]] py::array_t<double> vectors(Get get) const {
-    const auto& robots = sim_->state().robots;
+    const auto& robots = sim().state().robots;
     py::array_t<double> out({static_cast<py::ssize_t>(robots.size()), py::ssize_t{2}});
     auto v = out.mutable_unchecked<2>();
     for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -134,10 +142,22 @@ class PySimulation {
     return out;
   }
 
+  // While one Python thread is in step() (without the GIL), another must not read or change the
+  // simulation: it gets a RuntimeError rather than a torn state.
+  [[nodiscard]] const Simulation& sim() const {
+    if (stepping_.load()) throw std::runtime_error(kBusy);
+    return *sim_;
+  }
+  [[nodiscard]] Simulation& sim() {
+    if (stepping_.load()) throw std::runtime_error(kBusy);
+    return *sim_;
+  }
+
   // The simulation keeps a reference to the experiment: declared first, destroyed last.
   std::unique_ptr<const Experiment> experiment_;
   std::unique_ptr<Simulation> sim_;
   std::vector<Contact> contacts_;
+  std::atomic<bool> stepping_{false};
 };
 
 }  // namespace

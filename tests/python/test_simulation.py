@@ -192,3 +192,31 @@ def test_run_releases_the_gil(tmp_path):
     inside, wall = ticks_during(lambda: polyform.run(experiment, out=str(tmp_path / "run")))
     assert wall > 0.1
     assert inside > 1000, (inside, wall)
+
+
+def test_a_simulation_stepping_in_another_thread_refuses_other_use():
+    sim = polyform.Simulation(polyform.load(config_doc("hexagon", sim={"duration": 150.0})), model="bullet")
+    started = threading.Event()
+    errors = []
+
+    def step():
+        started.set()
+        try:
+            sim.step(9000)  # the whole 150 s: a few seconds of wall time
+        except Exception as e:  # noqa: BLE001 (reported by the assertion below)
+            errors.append(e)
+
+    thread = threading.Thread(target=step)
+    thread.start()
+    started.wait()
+    time.sleep(0.2)
+    try:
+        for use in (lambda: sim.positions, lambda: sim.t, lambda: sim.sample(), lambda: sim.step(1),
+                    lambda: sim.set_goal(0.0, 0.0), lambda: sim.fail(0), lambda: sim.contacts):
+            with pytest.raises(RuntimeError, match="stepping in another thread"):
+                use()
+    finally:
+        thread.join()
+    assert errors == []
+    assert sim.steps == 9000 and sim.done  # none of the refused calls changed anything
+    assert sim.active.all()
