@@ -1,5 +1,6 @@
 #include "polyform/sim/output_size.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -11,9 +12,13 @@ namespace {
 constexpr double kTrajectoryRowBullet = 200.0;  // bytes
 constexpr double kTrajectoryRowPointMass = 141.0;
 constexpr double kTimeseriesRow = 175.0;
-// PNG frames at zlib level 1: 1.2 GB for 4501 frames of 1280 x 720 (0.29 bytes per pixel);
-// level 0 stores the RGB bytes as they are. The H.264 video is about 0.01 bytes per pixel.
-constexpr double kPngBytesPerPixel = 0.3;
+// PNG frames at zlib level 1, the default hexagon's frames of every simulated second measured
+// (kB a frame): 121 at 640 x 360, 203 at 854 x 480, 271 at 1280 x 720, 449 at 1920 x 1080. The
+// grid, labels and text keep their size in pixels, so a frame costs a fixed part plus a part per
+// pixel (least squares over the four: within 23 % of each), and never more than its raw bytes.
+// Level 0 stores the RGB bytes as they are. The H.264 video is about 0.01 bytes per pixel.
+constexpr double kPngFrameBytes = 110e3;
+constexpr double kPngBytesPerPixel = 0.166;
 constexpr double kRawBytesPerPixel = 3.0;
 constexpr double kVideoBytesPerPixel = 0.01;
 
@@ -36,8 +41,9 @@ OutputSize estimate_output_size(const Experiment& e) {
           r.png_every * r.fps <= 1.0 ? out.frames : static_cast<long>(std::floor((last + 1e-9) / r.png_every)) + 1;
     }
     const double pixels = static_cast<double>(r.width) * r.height;
-    out.frame_bytes =
-        static_cast<double>(out.png_frames) * pixels * (r.png_compression == 0 ? kRawBytesPerPixel : kPngBytesPerPixel);
+    const double raw = pixels * kRawBytesPerPixel;
+    const double png = r.png_compression == 0 ? raw : std::min(raw, kPngFrameBytes + pixels * kPngBytesPerPixel);
+    out.frame_bytes = static_cast<double>(out.png_frames) * png;
     if (r.video) out.video_bytes = static_cast<double>(out.frames) * pixels * kVideoBytesPerPixel;
   }
   return out;

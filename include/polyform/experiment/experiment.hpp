@@ -160,7 +160,7 @@ struct PlanSpec {
 
 /// Rendering options (the render section). The defaults keep the default run (150 s of the
 /// hexagon) well under a minute and 50 MB here (README); 1280x720 at 30 fps with every PNG
-/// took 5x the time and 1.5 GB.
+/// took 6x the time and 1.26 GB.
 struct RenderSpec {
   bool enabled = true;
   int width = 854;    ///< px (480p)
