@@ -150,7 +150,7 @@ void BM_PhysicsOnly(benchmark::State& state) {
     plant->sense(expected);
   }
   const Experiment experiment = experiment_for(setting);
-  BulletWorld world(experiment.physics);
+  BulletWorld world(world_spec(experiment.physics));
   std::vector<std::unique_ptr<DiffDriveBody>> bodies;
   bodies.reserve(nn);
   for (int i = 0; i < n; ++i) bodies.push_back(std::make_unique<DiffDriveBody>(world, robot_model(), i, start(i, n)));

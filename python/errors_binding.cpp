@@ -1,6 +1,6 @@
 // The module's exceptions: polyform's C++ errors as Python exceptions holding their messages.
 #include "bindings.hpp"
-#include "polyform/experiment/config_error.hpp"
+#include "polyform/json/config_error.hpp"
 #include "polyform/sim/output_error.hpp"
 #include "polyform/sim/run.hpp"
 #include "polyform/sim/simulation.hpp"

@@ -2,7 +2,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/json_reader.hpp"
 #include "polyform/experiment/load.hpp"
 
 namespace py = pybind11;

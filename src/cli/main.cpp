@@ -13,8 +13,8 @@
 
 #include "arguments.hpp"
 #include "gains_command.hpp"
-#include "polyform/experiment/config_error.hpp"
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/config_error.hpp"
+#include "polyform/json/json_reader.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/sim/compare.hpp"
 #include "polyform/sim/output_error.hpp"

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "arguments.hpp"
-#include "polyform/experiment/config_error.hpp"
+#include "polyform/json/config_error.hpp"
 #include "polyform/sweep/slurm.hpp"
 #include "polyform/sweep/summary.hpp"
 #include "polyform/sweep/sweep.hpp"

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "polyform/experiment/fields.hpp"
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/json_reader.hpp"
 
 namespace polyform {
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "polyform/experiment/field_reader.hpp"
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/json_reader.hpp"
 #include "polyform/experiment/placement.hpp"
 #include "polyform/formation/potentials.hpp"
 

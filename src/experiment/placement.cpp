@@ -5,8 +5,8 @@
 #include <numbers>
 #include <random>
 
-#include "polyform/experiment/config_error.hpp"
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/config_error.hpp"
+#include "polyform/json/json_reader.hpp"
 #include "polyform/experiment/spacing_grid.hpp"
 
 namespace polyform {

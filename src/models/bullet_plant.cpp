@@ -27,6 +27,23 @@ UnicycleCommand align_command(const Eigen::Vector2d& to, double theta) {
 
 }  // namespace
 
+WorldSpec world_spec(const PhysicsSpec& physics) {
+  WorldSpec w;
+  w.rate_hz = physics.rate_hz;
+  w.gravity = physics.gravity;
+  w.ground_friction = physics.ground_friction;
+  w.solver_iterations = physics.solver_iterations;
+  switch (physics.islands) {
+    case PhysicsSpec::Islands::Indexed: w.islands = WorldSpec::Islands::Indexed; break;
+    case PhysicsSpec::Islands::Bullet: w.islands = WorldSpec::Islands::Bullet; break;
+    case PhysicsSpec::Islands::Merged: w.islands = WorldSpec::Islands::Merged; break;
+  }
+  w.threads = physics.threads;
+  return w;
+}
+
+CylinderSpec cylinder_spec(const Obstacle& obstacle) { return {obstacle.centre, obstacle.radius, obstacle.height}; }
+
 BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model)
     : model_(model),
       physics_(experiment.physics),
@@ -35,9 +52,9 @@ BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model)
       limits_(acceleration_limits(drive_, traction_model(model, physics_.ground_friction, physics_.gravity),
                                   model.controller.acceleration_margin)),
       footprint_radius_(polyform::footprint_radius(model)),
-      world_(std::make_unique<BulletWorld>(physics_)) {
+      world_(std::make_unique<BulletWorld>(world_spec(physics_))) {
   for (std::size_t k = 0; k < experiment.obstacles.size(); ++k) {
-    world_->add_obstacle(experiment.obstacles[k], static_cast<int>(k));
+    world_->add_obstacle(cylinder_spec(experiment.obstacles[k]), static_cast<int>(k));
   }
 }
 

@@ -25,7 +25,7 @@ std::unique_ptr<btRigidBody> make_static(btCollisionShape* shape, const btTransf
 
 }  // namespace
 
-BulletWorld::BulletWorld(const PhysicsSpec& spec)
+BulletWorld::BulletWorld(const WorldSpec& spec)
     : time_step_(1.0 / spec.rate_hz), ground_friction_(spec.ground_friction), gravity_(spec.gravity) {
   if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz)) throw std::invalid_argument("physics rate must be > 0");
   if (spec.threads < 1) throw std::invalid_argument("physics threads must be >= 1");
@@ -35,7 +35,7 @@ BulletWorld::BulletWorld(const PhysicsSpec& spec)
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-  if (spec.islands == PhysicsSpec::Islands::Bullet) {
+  if (spec.islands == WorldSpec::Islands::Bullet) {
     dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
     world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
                                                        configuration_.get());
@@ -47,7 +47,7 @@ BulletWorld::BulletWorld(const PhysicsSpec& spec)
   }
   // Merged: one solver group for the whole world (no per-island scan, but another constraint
   // order than split islands, so other trajectories).
-  world_->getSimulationIslandManager()->setSplitIslands(spec.islands != PhysicsSpec::Islands::Merged);
+  world_->getSimulationIslandManager()->setSplitIslands(spec.islands != WorldSpec::Islands::Merged);
   world_->setGravity(btVector3(0.0, 0.0, -spec.gravity));
   auto& info = world_->getSolverInfo();
   info.m_numIterations = spec.solver_iterations;
@@ -64,7 +64,7 @@ BulletWorld::~BulletWorld() {
   for (auto it = static_bodies_.rbegin(); it != static_bodies_.rend(); ++it) world_->removeRigidBody(it->get());
 }
 
-void BulletWorld::add_obstacle(const Obstacle& obstacle, int index) {
+void BulletWorld::add_obstacle(const CylinderSpec& obstacle, int index) {
   const double r = obstacle.radius;
   const double half_h = 0.5 * obstacle.height;
   shapes_.push_back(std::make_unique<btCylinderShapeZ>(btVector3(r, r, half_h)));

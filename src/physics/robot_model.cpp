@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/json_reader.hpp"
 
 #ifndef POLYFORM_ASSET_DIR
 #error "POLYFORM_ASSET_DIR must be defined by the build"

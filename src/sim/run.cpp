@@ -5,7 +5,7 @@
 #include <csignal>
 #include <cstdio>
 
-#include "polyform/experiment/config_error.hpp"
+#include "polyform/json/config_error.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/models/bullet_plant.hpp"
 #include "polyform/models/point_mass_plant.hpp"

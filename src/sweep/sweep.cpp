@@ -1,6 +1,6 @@
 #include "polyform/sweep/sweep.hpp"
 
-#include "polyform/experiment/config_error.hpp"
+#include "polyform/json/config_error.hpp"
 #include "polyform/sweep/progress.hpp"
 #include "polyform/sweep/summary.hpp"
 

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "polyform/experiment/config_error.hpp"
+#include "polyform/json/config_error.hpp"
 #include "polyform/sim/output_dir.hpp"
 
 namespace polyform::sweep {

@@ -8,8 +8,8 @@
 #include <optional>
 #include <set>
 
-#include "polyform/experiment/config_error.hpp"
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/config_error.hpp"
+#include "polyform/json/json_reader.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/physics/robot_model.hpp"
 #include "polyform/render/video_encoder.hpp"

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <string>
 
-#include "polyform/experiment/config_error.hpp"
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/config_error.hpp"
+#include "polyform/json/json_reader.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/experiment/placement.hpp"
 

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "polyform/experiment/config_error.hpp"
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/config_error.hpp"
+#include "polyform/json/json_reader.hpp"
 
 namespace polyform {
 namespace {

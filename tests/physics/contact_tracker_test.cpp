@@ -26,7 +26,7 @@ void run(BulletWorld& world, const std::vector<DiffDriveBody*>& bodies, double s
 }
 
 TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherAreRecorded) {
-  BulletWorld world(PhysicsSpec{});
+  BulletWorld world(WorldSpec{});
   ContactTracker tracker;
   DiffDriveBody a(world, model(), 0, pose(-4.0, 0.0, 0.0));
   DiffDriveBody b(world, model(), 1, pose(4.0, 0.0, std::numbers::pi));
@@ -57,10 +57,10 @@ TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherAreRecorded) {
 }
 
 TEST(ContactTracker, RobotDrivenAtAnObstacleRecordsItsIndex) {
-  BulletWorld world(PhysicsSpec{});
-  Obstacle far;
+  BulletWorld world(WorldSpec{});
+  CylinderSpec far;
   far.centre = {100.0, 100.0};
-  Obstacle wall;
+  CylinderSpec wall;
   wall.centre = {10.0, 0.0};
   wall.radius = 3.0;
   world.add_obstacle(far, 0);

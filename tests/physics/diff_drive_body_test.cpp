@@ -24,7 +24,7 @@ void run(BulletWorld& world, const std::vector<DiffDriveBody*>& bodies, double s
 }
 
 TEST(DiffDriveBody, StartsAtRestWhereItWasPut) {
-  BulletWorld world(PhysicsSpec{});
+  BulletWorld world(WorldSpec{});
   DiffDriveBody body(world, model(), 0, pose(3.0, -2.0, 0.7));
   auto s = body.state();
   EXPECT_NEAR(s.q.x(), 3.0, 1e-12);
@@ -44,7 +44,7 @@ TEST(DiffDriveBody, StartsAtRestWhereItWasPut) {
 // Tolerance: the only modelling differences are the wheels' penetration into the ground
 // (rolling radius r - delta, delta below 1 mm as asserted here) and solver residuals; the
 // acceleration scales as 1/r to first order, so 2 delta / r < 0.6 % bounds it; we allow 0.6 %.
-void check_straight(const PhysicsSpec& spec) {
+void check_straight(const WorldSpec& spec) {
   const auto m = model();
   const auto d = drive_model(m);
   BulletWorld world(spec);
@@ -76,16 +76,16 @@ void check_straight(const PhysicsSpec& spec) {
 
 // At the default physics settings and, with the same bounds, at the swarm settings (120 Hz,
 // 20 solver iterations; docs/physics.md).
-TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRate) { check_straight(PhysicsSpec{}); }
+TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRate) { check_straight(WorldSpec{}); }
 TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRateSwarm) {
-  PhysicsSpec spec;
+  WorldSpec spec;
   spec.rate_hz = 120.0;
   spec.solver_iterations = 20;
   check_straight(spec);
 }
 
 TEST(DiffDriveBody, NoHeadingDriftAtSpeed) {
-  BulletWorld world(PhysicsSpec{});
+  BulletWorld world(WorldSpec{});
   DiffDriveBody body(world, model(), 0, pose(0.0, 0.0, 0.5));
   body.set_wheel_torques(250.0, 250.0);
   run(world, {&body}, 4.0);  // to about 15.9 m/s
@@ -113,7 +113,7 @@ TEST(DiffDriveBody, NoHeadingDriftAtSpeed) {
 TEST(DiffDriveBody, OppositeTorquesSpinInPlaceAsTheModelPredicts) {
   const auto m = model();
   const auto d = drive_model(m);
-  BulletWorld world(PhysicsSpec{});
+  BulletWorld world(WorldSpec{});
   DiffDriveBody body(world, m, 0, pose(0.0, 0.0, 0.0));
   run(world, {&body}, 0.5);
   const double T = 60.0;
@@ -147,7 +147,7 @@ TEST(DiffDriveBody, OppositeTorquesSpinInPlaceAsTheModelPredicts) {
 }
 
 TEST(DiffDriveBody, BrakeStopsAndHoldsARobot) {
-  BulletWorld world(PhysicsSpec{});
+  BulletWorld world(WorldSpec{});
   DiffDriveBody body(world, model(), 0, pose(0.0, 0.0, 0.0));
   body.set_wheel_torques(200.0, 200.0);
   run(world, {&body}, 3.0);

@@ -31,12 +31,12 @@ struct Outcome {
 // eight loners that turn, one robot driven at an obstacle, and 80 more loners on a grid, so that
 // the world has more than the 256 bodies from which a step is shared out; torques change every
 // 0.25 s.
-Outcome run(PhysicsSpec::Islands islands, int threads) {
-  PhysicsSpec spec;
+Outcome run(WorldSpec::Islands islands, int threads) {
+  WorldSpec spec;
   spec.islands = islands;
   spec.threads = threads;
   BulletWorld world(spec);
-  Obstacle obstacle;
+  CylinderSpec obstacle;
   obstacle.centre = {0.0, -40.0};
   obstacle.radius = 3.0;
   world.add_obstacle(obstacle, 0);
@@ -102,8 +102,8 @@ void expect_identical(const Outcome& a, const Outcome& b) {
 }
 
 TEST(IslandWorld, BitIdenticalToBulletsOwnIslandCallbackOnAnyNumberOfThreads) {
-  const auto stock = run(PhysicsSpec::Islands::Bullet, 1);
-  const auto indexed = run(PhysicsSpec::Islands::Indexed, 1);
+  const auto stock = run(WorldSpec::Islands::Bullet, 1);
+  const auto indexed = run(WorldSpec::Islands::Indexed, 1);
   // The scenario does what it is meant to: pairs collide (islands of two robots) and one robot
   // hits the obstacle.
   EXPECT_GE(stock.islands_max_robots, 2);
@@ -113,13 +113,13 @@ TEST(IslandWorld, BitIdenticalToBulletsOwnIslandCallbackOnAnyNumberOfThreads) {
   EXPECT_GE(robot_contacts, 8);
   EXPECT_GE(obstacle_contacts, 1);
   expect_identical(stock, indexed);
-  expect_identical(stock, run(PhysicsSpec::Islands::Indexed, 2));
-  expect_identical(stock, run(PhysicsSpec::Islands::Indexed, 3));
+  expect_identical(stock, run(WorldSpec::Islands::Indexed, 2));
+  expect_identical(stock, run(WorldSpec::Islands::Indexed, 3));
 }
 
 TEST(IslandWorld, MergedIslandsAreDeterministicToo) {
-  const auto a = run(PhysicsSpec::Islands::Merged, 1);
-  const auto b = run(PhysicsSpec::Islands::Merged, 2);
+  const auto a = run(WorldSpec::Islands::Merged, 1);
+  const auto b = run(WorldSpec::Islands::Merged, 2);
   expect_identical(a, b);
   EXPECT_GE(a.contacts.size(), 9u);
 }

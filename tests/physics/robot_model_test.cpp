@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "polyform/experiment/config_error.hpp"
+#include "polyform/json/config_error.hpp"
 
 namespace polyform {
 namespace {

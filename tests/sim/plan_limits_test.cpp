@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "polyform/experiment/config_error.hpp"
+#include "polyform/json/config_error.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/models/point_mass_plant.hpp"
 #include "polyform/sim/simulation.hpp"

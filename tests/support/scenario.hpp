@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/json_reader.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/sim/run.hpp"
 

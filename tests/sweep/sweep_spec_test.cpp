@@ -6,7 +6,7 @@
 
 #include <set>
 
-#include "polyform/experiment/config_error.hpp"
+#include "polyform/json/config_error.hpp"
 #include "sweep/sweep_support.hpp"
 
 namespace polyform::sweep {

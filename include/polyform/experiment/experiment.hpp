@@ -9,17 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "polyform/control/pose2.hpp"
 #include "polyform/formation/law_params.hpp"
 
 namespace polyform {
-
-/// A robot's pose on the ground plane.
-struct Pose2 {
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m
-  double theta = 0.0;                                  ///< rad, heading from +x
-
-  bool operator==(const Pose2&) const = default;
-};
 
 /// How the initial robots are placed.
 struct Placement {

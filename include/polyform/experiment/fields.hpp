@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "polyform/experiment/experiment.hpp"
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/json_reader.hpp"
 
 namespace polyform {
 

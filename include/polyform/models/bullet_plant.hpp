@@ -18,6 +18,10 @@
 
 namespace polyform {
 
+/// The physics layer's specs of an experiment's physics options and obstacles.
+WorldSpec world_spec(const PhysicsSpec& physics);
+CylinderSpec cylinder_spec(const Obstacle& obstacle);
+
 class BulletPlant final : public Plant {
  public:
   /// Builds the world with the experiment's physics options and obstacles; robots come with

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "polyform/experiment/experiment.hpp"
+#include "polyform/physics/world_spec.hpp"
 #include "polyform/physics/worker_pool.hpp"
 
 class btBroadphaseInterface;
@@ -21,13 +21,13 @@ namespace polyform {
 class BulletWorld {
  public:
   /// Uses rate_hz, gravity, ground_friction, solver_iterations, islands and threads of `spec`.
-  explicit BulletWorld(const PhysicsSpec& spec);
+  explicit BulletWorld(const WorldSpec& spec);
   ~BulletWorld();
   BulletWorld(const BulletWorld&) = delete;
   BulletWorld& operator=(const BulletWorld&) = delete;
 
   /// A static vertical cylinder standing on the ground, tagged as obstacle `index`.
-  void add_obstacle(const Obstacle& obstacle, int index);
+  void add_obstacle(const CylinderSpec& obstacle, int index);
   /// One fixed step of 1 / rate_hz.
   void step();
 

@@ -7,7 +7,7 @@
 
 #include <memory>
 
-#include "polyform/experiment/experiment.hpp"
+#include "polyform/control/pose2.hpp"
 #include "polyform/physics/robot_model.hpp"
 
 class btCompoundShape;

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "polyform/experiment/config_error.hpp"
+#include "polyform/json/config_error.hpp"
 
 namespace polyform {
 

@@ -1,4 +1,4 @@
-#include "polyform/experiment/json_reader.hpp"
+#include "polyform/json/json_reader.hpp"
 
 #include <cmath>
 #include <fstream>

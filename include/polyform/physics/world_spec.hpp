@@ -1,0 +1,29 @@
+#pragma once
+// What the physics layer needs to build a world and its obstacles: its own small specs, built
+// by the bullet plant from an experiment (the physics layer knows nothing of experiments).
+#include <Eigen/Core>
+
+namespace polyform {
+
+struct WorldSpec {
+  double rate_hz = 240.0;        ///< physics steps per second
+  double gravity = 9.81;         ///< m/s^2
+  double ground_friction = 1.0;  ///< Coulomb coefficient of the ground (and of obstacles)
+  int solver_iterations = 10;
+  /// How the solve finds each simulation island's joints: an index built once per step
+  /// (Indexed), Bullet's own O(islands x joints) scan with the same results (Bullet), or
+  /// islands not split, one solver group (Merged: other results).
+  enum class Islands { Indexed, Bullet, Merged };
+  Islands islands = Islands::Indexed;
+  /// Threads stepping the world (the caller and threads - 1 workers); any count, same results.
+  int threads = 2;
+};
+
+/// A static vertical cylinder standing on the ground.
+struct CylinderSpec {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< m
+  double radius = 5.0;                               ///< m
+  double height = 3.0;                               ///< m
+};
+
+}  // namespace polyform

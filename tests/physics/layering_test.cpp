@@ -1,0 +1,33 @@
+// The physics layer knows nothing of experiments, plants, the loop or pictures: it gets its own
+// specs (world_spec.hpp), built by the bullet plant. This reads every physics source for the
+// includes that would break that.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Layering, PhysicsIncludesNothingFromTheLayersAboveIt) {
+  const fs::path root(POLYFORM_SOURCE_DIR);
+  const std::vector<std::string> forbidden{"polyform/experiment/", "polyform/models/", "polyform/sim/",
+                                           "polyform/render/", "polyform/sweep/"};
+  int files = 0;
+  for (const fs::path& dir : {root / "src/physics", root / "include/polyform/physics"}) {
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      std::ifstream in(entry.path());
+      ++files;
+      for (std::string line; std::getline(in, line);) {
+        if (!line.starts_with("#include")) continue;
+        for (const auto& f : forbidden) EXPECT_EQ(line.find(f), std::string::npos) << entry.path() << ": " << line;
+      }
+    }
+  }
+  EXPECT_GT(files, 10);
+}
+
+}  // namespace
