@@ -45,9 +45,10 @@ int repetitions(int n) { return n >= 10000 ? 2 : n >= 5000 ? 3 : 5; }
 // The physics options compared: 0 the defaults (island index, 2 threads, 240 Hz), 1 Bullet's
 // own island callback on one thread (the settings before), 2 the island index on one thread,
 // 3 the defaults at 120 Hz with 20 solver iterations (the fidelity-tested swarm rate,
-// docs/physics.md).
-constexpr int kSettings = 4;
-const char* const kSettingName[kSettings] = {"default", "bullet islands", "indexed, 1 thread", "120 Hz, 20 iterations"};
+// docs/physics.md), 4 at 180 Hz with 15 iterations (every fidelity measure within 1.5x).
+constexpr int kSettings = 5;
+const char* const kSettingName[kSettings] = {"default", "bullet islands", "indexed, 1 thread", "120 Hz, 20 iterations",
+                                             "180 Hz, 15 iterations"};
 PhysicsSpec physics_spec(int setting) {
   PhysicsSpec p;
   if (setting == 1) p.islands = PhysicsSpec::Islands::Bullet;
@@ -55,6 +56,10 @@ PhysicsSpec physics_spec(int setting) {
   if (setting == 3) {
     p.rate_hz = 120.0;
     p.solver_iterations = 20;
+  }
+  if (setting == 4) {
+    p.rate_hz = 180.0;
+    p.solver_iterations = 15;
   }
   return p;
 }
