@@ -37,23 +37,7 @@ class Reader final : public FieldVisitor {
   }
   void choice(const Field& f, std::size_t& index, std::span<const std::string_view> names) override {
     require(f);
-    const auto* j = top().raw(f.key);
-    if (j == nullptr) return;
-    std::string list;
-    for (const auto name : names) {
-      list += list.empty() ? "\"" : ", \"";
-      list += name;
-      list += '"';
-    }
-    if (!j->is_string()) throw top().error(f.key, "expected one of " + list + ", got " + json_type_name(*j));
-    const auto s = j->get<std::string>();
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == s) {
-        index = i;
-        return;
-      }
-    }
-    throw top().error(f.key, "expected one of " + list + ", got \"" + s + "\"");
+    index = top().choice(f.key, index, names);
   }
   void variant(const Field& f, const VariantField& v) override {
     require(f);

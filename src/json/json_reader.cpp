@@ -130,16 +130,19 @@ std::string JsonObject::string(std::string_view key, std::string fallback) {
   return v->get<std::string>();
 }
 
-std::string JsonObject::choice(std::string_view key, std::string fallback,
-                               std::initializer_list<std::string_view> options) {
-  std::string list;
-  for (auto o : options) list += (list.empty() ? "\"" : ", \"") + std::string(o) + "\"";
+std::size_t JsonObject::choice(std::string_view key, std::size_t fallback, std::span<const std::string_view> options) {
   const auto* v = find(key);
   if (v == nullptr) return fallback;
+  std::string list;
+  for (const auto o : options) {
+    list += list.empty() ? "\"" : ", \"";
+    list += o;
+    list += '"';
+  }
   if (!v->is_string()) throw error(key, "expected one of " + list + ", got " + json_type_name(*v));
-  auto s = v->get<std::string>();
-  for (auto o : options) {
-    if (s == o) return s;
+  const auto s = v->get<std::string>();
+  for (std::size_t i = 0; i < options.size(); ++i) {
+    if (options[i] == s) return i;
   }
   throw error(key, "expected one of " + list + ", got \"" + s + "\"");
 }

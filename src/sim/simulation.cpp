@@ -41,8 +41,8 @@ Simulation::Simulation(const Experiment& experiment, std::unique_ptr<Plant> plan
       state_.centre.p_c = experiment_.centre.velocity;
       break;
   }
-  goal_origin_ = experiment_.goal.position;
-  state_.goal = goal_origin_;
+  state_.goal_origin = experiment_.goal.position;
+  state_.goal = state_.goal_origin;
   total_steps_ = std::lround(experiment_.sim.duration / experiment_.sim.dt);
   apply_events();
   sense();
@@ -66,7 +66,7 @@ void Simulation::apply_events() {
 }
 
 void Simulation::set_goal(const Eigen::Vector2d& q) {
-  goal_origin_ = q - experiment_.goal.velocity * state_.t;
+  state_.goal_origin = q - experiment_.goal.velocity * state_.t;
   state_.goal = q;
 }
 
@@ -149,7 +149,7 @@ void Simulation::step() {
 
   ++state_.step;
   state_.t = static_cast<double>(state_.step) * dt;
-  state_.goal = goal_origin_ + experiment_.goal.velocity * state_.t;
+  state_.goal = state_.goal_origin + experiment_.goal.velocity * state_.t;
   apply_events();
   sense();
   check_finite();

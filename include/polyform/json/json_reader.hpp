@@ -4,9 +4,10 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include <initializer_list>
+#include <cstddef>
 #include <limits>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -38,8 +39,8 @@ class JsonObject {
   int integer(std::string_view key, int fallback, int lo, int hi);
   bool boolean(std::string_view key, bool fallback);
   std::string string(std::string_view key, std::string fallback);
-  /// A string that must be one of `options`.
-  std::string choice(std::string_view key, std::string fallback, std::initializer_list<std::string_view> options);
+  /// The index in `options` of the string at `key`, which must be one of them; `fallback` when absent.
+  std::size_t choice(std::string_view key, std::size_t fallback, std::span<const std::string_view> options);
   Eigen::Vector2d vec2(std::string_view key, Eigen::Vector2d fallback);
   /// A nested object (an empty one when absent).
   JsonObject object(std::string_view key);

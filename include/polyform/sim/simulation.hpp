@@ -62,7 +62,6 @@ class Simulation {
   PlanLimits plan_limits_;
   SimState state_;
   long total_steps_ = 0;
-  Eigen::Vector2d goal_origin_;  // q_g(t) = goal_origin_ + goal velocity * t (m)
 
   // Scratch reused every step (no allocation in the loop once warm).
   std::vector<Agent> law_agents_;
