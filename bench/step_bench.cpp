@@ -56,6 +56,7 @@ PhysicsSpec physics_spec(int setting) {
   if (setting == 3) {
     p.rate_hz = 120.0;
     p.solver_iterations = 20;
+    p.joint_erp = 0.3;
   }
   if (setting == 4) {
     p.rate_hz = 180.0;

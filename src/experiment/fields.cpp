@@ -319,6 +319,12 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
     v.number({"gravity", "m/s^2", "gravity"}, p.gravity, kPositive);
     v.number({"ground_friction", "", "Coulomb coefficient of the ground"}, p.ground_friction, kPositive);
     v.integer({"solver_iterations", "", "Bullet's constraint solver iterations"}, p.solver_iterations, 1, 1000);
+    v.integer({"friction_directions", "",
+               "Coulomb friction directions per contact: 2 (isotropic) or 1 (Bullet's default: along each step's "
+               "slip only, wheels creep sideways in turns)"},
+              p.friction_directions, 1, 2);
+    v.number({"joint_erp", "", "fraction of a hinge's position error corrected per physics step (Bullet's ERP)"},
+             p.joint_erp, {0.0, 1.0, true, false});
     v.choice({"feed", "",
               "\"virtual\": the law runs on ideal agents that the robots track (DFL tracking); \"measured\": on the "
               "robots' measured states"},

@@ -33,6 +33,8 @@ WorldSpec world_spec(const PhysicsSpec& physics) {
   w.gravity = physics.gravity;
   w.ground_friction = physics.ground_friction;
   w.solver_iterations = physics.solver_iterations;
+  w.friction_directions = physics.friction_directions;
+  w.joint_erp = physics.joint_erp;
   switch (physics.islands) {
     case PhysicsSpec::Islands::Indexed: w.islands = WorldSpec::Islands::Indexed; break;
     case PhysicsSpec::Islands::Bullet: w.islands = WorldSpec::Islands::Bullet; break;

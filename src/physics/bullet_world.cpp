@@ -29,6 +29,10 @@ BulletWorld::BulletWorld(const WorldSpec& spec)
     : time_step_(1.0 / spec.rate_hz), ground_friction_(spec.ground_friction), gravity_(spec.gravity) {
   if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz)) throw std::invalid_argument("physics rate must be > 0");
   if (spec.threads < 1) throw std::invalid_argument("physics threads must be >= 1");
+  if (spec.friction_directions != 1 && spec.friction_directions != 2)
+    throw std::invalid_argument("physics friction directions must be 1 or 2");
+  if (!(spec.joint_erp > 0.0 && spec.joint_erp <= 1.0))
+    throw std::invalid_argument("physics joint ERP must be in (0, 1]");
   // Below this many bodies (or pairs) a step is too short to share out: 256 bodies take about
   // 0.5 ms, a hand-over to the other threads some 10 to 50 us.
   constexpr int kMinParallel = 256;
@@ -52,6 +56,10 @@ BulletWorld::BulletWorld(const WorldSpec& spec)
   auto& info = world_->getSolverInfo();
   info.m_numIterations = spec.solver_iterations;
   info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;  // deterministic constraint order
+  // One direction (Bullet's default) constrains each contact only along that step's slip, so
+  // the other tangent is free for the step: a turning robot's wheels creep sideways.
+  if (spec.friction_directions == 2) info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  info.m_erp = spec.joint_erp;  // joints only: contacts use m_erp2 with split impulse
 
   shapes_.push_back(std::make_unique<btStaticPlaneShape>(btVector3(0.0, 0.0, 1.0), 0.0));
   btTransform at;

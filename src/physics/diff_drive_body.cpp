@@ -7,6 +7,7 @@
 
 #include "polyform/physics/body_tag.hpp"
 #include "polyform/physics/bullet_world.hpp"
+#include "polyform/physics/wheel_hinge.hpp"
 
 namespace polyform {
 namespace {
@@ -79,8 +80,7 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id
   const btVector3 y_axis(0.0, 1.0, 0.0);
   auto make_hinge = [&](btRigidBody& wheel, double side) {
     const btVector3 pivot_in_chassis(-axle_to_com_, side * b, -axle_below_com_);
-    return std::make_unique<btHingeConstraint>(*chassis_, wheel, pivot_in_chassis, btVector3(0.0, 0.0, 0.0), y_axis,
-                                               y_axis);
+    return std::make_unique<WheelHinge>(*chassis_, wheel, pivot_in_chassis, btVector3(0.0, 0.0, 0.0), y_axis, y_axis);
   };
   hinge_left_ = make_hinge(*wheel_left_, 1.0);
   hinge_right_ = make_hinge(*wheel_right_, -1.0);

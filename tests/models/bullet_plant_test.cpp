@@ -17,12 +17,14 @@ namespace {
 
 constexpr double kDt = 1.0 / 60.0;
 
-// Half the default physics rate with twice the solver iterations: half the cost of a simulated
-// second at 1000 robots (bench/step_bench.cpp), the accuracy in docs/physics.md.
+// Half the default physics rate with twice the solver iterations and a stiffer joint correction
+// (configs/swarm_1000.json): real time at 1000 robots (bench/step_bench.cpp), the accuracy in
+// docs/physics.md.
 PhysicsSpec swarm() {
   PhysicsSpec p;
   p.rate_hz = 120.0;
   p.solver_iterations = 20;
+  p.joint_erp = 0.3;
   return p;
 }
 
@@ -110,7 +112,7 @@ Run track(const ReferenceFn& ref, const Pose2& start, double duration, double tr
 // Shared by every run that starts from rest: no torque spikes after the first control step
 // (the first one steps from 0 to the command), no pivoting at low speed, no joint drift.
 // Measured: torque steps 8 to 47 N m per control step after the first, yaw rate below
-// 0.5 m/s at most 0.49 rad/s (the DFL bound |xi| / min_turn_radius), joint error under 0.5 mm.
+// 0.5 m/s at most 0.49 rad/s (the DFL bound |xi| / min_turn_radius), joint error under 0.75 mm.
 void expect_smooth(const Run& r) {
   EXPECT_TRUE(r.finite);
   EXPECT_LE(r.max_torque_step_after_first, 0.25 * model().motor.torque_limit);  // 87.5 N m per 1/60 s
@@ -142,8 +144,8 @@ void check_circle(const PhysicsSpec& physics) {
   print_physics(physics);
   print("circle R 30 m, 8 m/s", r);
   ASSERT_TRUE(r.finite);
-  // Measured after 15 s: RMS 4.8 mm, max 5.2 mm (swarm settings: 9.2 mm, 10.3 mm). Asserted
-  // about 3x the default settings' figures.
+  // Measured after 15 s: RMS 3.0 mm, max 3.0 mm (swarm settings: 6.1 mm, 6.1 mm; with one
+  // friction direction 4.8 and 5.2 mm). Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.015);
   EXPECT_LT(r.max_after, 0.02);
   expect_smooth(r);
@@ -161,8 +163,8 @@ void check_figure_eight(const PhysicsSpec& physics) {
   print_physics(physics);
   print("figure-eight 60 x 30 m", r);
   ASSERT_TRUE(r.finite);
-  // Measured after 15 s (one period is 31.4 s): RMS 12.5 mm, max 19.3 mm (swarm settings:
-  // 16.4 mm, 23.0 mm). Asserted about 3x the default settings' figures.
+  // Measured after 15 s (one period is 31.4 s): RMS 10.2 mm, max 16.2 mm (swarm settings:
+  // 11.0 mm, 17.5 mm; with one friction direction 12.5 and 19.3 mm). Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.04);
   EXPECT_LT(r.max_after, 0.06);
   expect_smooth(r);
@@ -195,16 +197,16 @@ void check_rest_to_rest(const PhysicsSpec& physics) {
   print("rest-to-rest 40 m", r);
   std::printf("  final error %.4f m, speed %.2e m/s\n", (r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), r.last_v);
   ASSERT_TRUE(r.finite);
-  // Measured: 4.5 mm RMS after 12 s, at rest 4.7 mm from the point, holding (stop zone);
-  // swarm settings: 5.4 mm RMS, at rest 5.7 mm from the point.
+  // Measured: 4.4 mm RMS after 12 s, at rest 4.4 mm from the point, holding (stop zone);
+  // swarm settings: 5.4 mm RMS, at rest 5.4 mm from the point.
   EXPECT_LT((r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), 0.01);
   EXPECT_LT(std::abs(r.last_v), 1e-3);
   EXPECT_TRUE(r.holding);
   expect_smooth(r);
 }
 
-// Measured: at rest 4.3 mm from the point (swarm settings: 5.7 mm); yaw rate below 0.5 m/s at
-// most 0.48 rad/s (0.49).
+// Measured: at rest 4.3 mm from the point (swarm settings: 5.2 mm); yaw rate below 0.5 m/s at
+// most 0.49 rad/s (0.49).
 void check_sideways_start(const PhysicsSpec& physics) {
   // The goal lies 90 degrees to the left of the heading: the exact law would demand an
   // infinite yaw rate at t = 0. The robot must drive off forward and curve round.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "polyform/physics/bullet_world.hpp"
@@ -25,8 +26,22 @@ void run(BulletWorld& world, const std::vector<DiffDriveBody*>& bodies, double s
   }
 }
 
-TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherAreRecorded) {
-  BulletWorld world(WorldSpec{});
+void print_onsets(const char* what, const WorldSpec& spec, const std::vector<ContactOnset>& out) {
+  std::printf("%.0f Hz, %d iterations, %s: %zu onsets, first at %.3f s\n", spec.rate_hz, spec.solver_iterations, what,
+              out.size(), out.empty() ? -1.0 : out[0].time);
+}
+
+// The swarm settings of docs/physics.md (configs/swarm_1000.json): contacts must be found there too.
+WorldSpec swarm() {
+  WorldSpec spec;
+  spec.rate_hz = 120.0;
+  spec.solver_iterations = 20;
+  spec.joint_erp = 0.3;
+  return spec;
+}
+
+void check_two_robots(const WorldSpec& spec) {
+  BulletWorld world(spec);
   ContactTracker tracker;
   DiffDriveBody a(world, model(), 0, pose(-4.0, 0.0, 0.0));
   DiffDriveBody b(world, model(), 1, pose(4.0, 0.0, std::numbers::pi));
@@ -43,6 +58,7 @@ TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherAreRecorded) {
   // Measured: the first impact at 1.85 s, then the chassis bounce apart on their hinged wheels and
   // the motors, still pushing, make a second impact at 2.25 s. A contact that chattered every
   // physics step would give hundreds.
+  print_onsets("head-on", spec, out);
   ASSERT_GE(out.size(), 1u);
   EXPECT_LE(out.size(), 3u);
   for (const auto& c : out) {
@@ -53,11 +69,14 @@ TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherAreRecorded) {
   // Both noses start 4 - 1.3 = 2.7 m from x = 0; at a = 2 tau/(r M_e) = 1.587 m/s^2 they meet
   // at sqrt(2 * 2.7 / 1.587) = 1.84 s.
   EXPECT_NEAR(out[0].time, 1.84, 0.05);
-  EXPECT_EQ(world.steps(), 720);
+  EXPECT_EQ(world.steps(), std::lround(3.0 * spec.rate_hz));
 }
 
-TEST(ContactTracker, RobotDrivenAtAnObstacleRecordsItsIndex) {
-  BulletWorld world(WorldSpec{});
+TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherAreRecorded) { check_two_robots(WorldSpec{}); }
+TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherAreRecordedSwarm) { check_two_robots(swarm()); }
+
+void check_obstacle(const WorldSpec& spec) {
+  BulletWorld world(spec);
   CylinderSpec far;
   far.centre = {100.0, 100.0};
   CylinderSpec wall;
@@ -72,6 +91,7 @@ TEST(ContactTracker, RobotDrivenAtAnObstacleRecordsItsIndex) {
   std::vector<ContactOnset> out;
   tracker.drain(out);
   // Measured: impact at 2.68 s, a bounce, a second impact at 3.05 s.
+  print_onsets("into an obstacle", spec, out);
   ASSERT_GE(out.size(), 1u);
   EXPECT_LE(out.size(), 3u);
   for (const auto& c : out) {
@@ -82,6 +102,9 @@ TEST(ContactTracker, RobotDrivenAtAnObstacleRecordsItsIndex) {
   // Nose at 1.3 m, obstacle face at 7 m: 5.7 m at 1.587 m/s^2 takes 2.68 s.
   EXPECT_NEAR(out[0].time, 2.68, 0.05);
 }
+
+TEST(ContactTracker, RobotDrivenAtAnObstacleRecordsItsIndex) { check_obstacle(WorldSpec{}); }
+TEST(ContactTracker, RobotDrivenAtAnObstacleRecordsItsIndexSwarm) { check_obstacle(swarm()); }
 
 }  // namespace
 }  // namespace polyform

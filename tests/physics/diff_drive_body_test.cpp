@@ -81,6 +81,7 @@ TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRateSwarm) {
   WorldSpec spec;
   spec.rate_hz = 120.0;
   spec.solver_iterations = 20;
+  spec.joint_erp = 0.3;
   check_straight(spec);
 }
 
@@ -105,11 +106,13 @@ TEST(DiffDriveBody, NoHeadingDriftAtSpeed) {
 // Opposite torques +-T: at v = 0 the model gives J_e omega' = 2 b T / r. With the centre of
 // mass d ahead of the axle the coupled model also pushes the axle forward, M_e v' = m_d omega^2
 // (the prototype's "a spin is not a spin"), and slows the spin by m_d v omega / J_e.
-// Measured: omega follows the uncoupled J_e omega' = 2bT/r to 1e-4 (the coupling would slow it
-// by 1.3 % at 1 s; Bullet lets the axle creep sideways at about 2 cm/s instead of providing the
-// full lateral force), and the forward drift matches the coupled model to 3 %. Asserted:
-// omega within 0.5 % of the uncoupled value (half the coupling effect), the drift within 10 %
-// of the coupled model's and under 0.1 m while the robot turns more than 0.6 rad.
+// Measured: omega follows the coupled model to 6e-4 (1.23051 against 1.23127 rad/s at 1 s; the
+// uncoupled J_e omega' = 2bT/r gives 1.3 % more), and the forward drift matches it to 1 %.
+// (With one friction direction, physics.friction_directions = 1, Bullet let the axle creep
+// sideways at about 2 cm/s instead of providing the full lateral force, and omega followed the
+// uncoupled value to 1e-4.) Asserted: omega within 0.5 % of the coupled model's (less than half
+// the coupling effect, so the uncoupled value fails), the drift within 10 % of it and under
+// 0.1 m while the robot turns more than 0.6 rad.
 TEST(DiffDriveBody, OppositeTorquesSpinInPlaceAsTheModelPredicts) {
   const auto m = model();
   const auto d = drive_model(m);
@@ -136,7 +139,7 @@ TEST(DiffDriveBody, OppositeTorquesSpinInPlaceAsTheModelPredicts) {
   }
   const auto s1 = body.state();
   const double uncoupled = 2.0 * d.b * T / (d.r * d.J_e);
-  EXPECT_NEAR(s1.omega / uncoupled, 1.0, 0.005) << s1.omega << " vs " << uncoupled;
+  EXPECT_NEAR(s1.omega / omega, 1.0, 0.005) << s1.omega << " vs " << omega << " (uncoupled " << uncoupled << ")";
   EXPECT_GT(s1.theta - s0.theta, 0.6);
   const double moved = (s1.q - s0.q).norm();
   EXPECT_NEAR(moved / drift.norm(), 1.0, 0.1) << moved << " vs " << drift.norm();

@@ -78,7 +78,9 @@ TEST(PaperResultScenariosBullet, ObstaclePassKeepsOutOfTheObstacleButTwoRobotsTo
   const auto m = bullet("paper_result_obstacle");
   EXPECT_GT(num(m, "min_obstacle_clearance_m"), 0.0);
   EXPECT_EQ(m["obstacle_contacts"], 0);
-  EXPECT_EQ(m["robot_contacts"], 1);  // squeezed beside the obstacle (see the config's description)
+  // Squeezed beside the obstacle (see the config's description): robots 3 and 4 touch at 14.9 s
+  // and again at 16.1 s (once, at the first, with one friction direction).
+  EXPECT_EQ(m["robot_contacts"], 2);
   EXPECT_EQ(m["shape_final"], "6+0");
   // With the measured feed the same pass has no contact (measured: closest 4.05 m).
   const auto measured = bullet("paper_result_obstacle", "measured");

@@ -100,6 +100,12 @@ struct PhysicsSpec {
   double gravity = 9.81;         ///< m/s^2
   double ground_friction = 1.0;  ///< Coulomb coefficient of the ground
   int solver_iterations = 10;
+  /// Coulomb friction directions per contact: 2 (both tangent directions, isotropic: a rolling
+  /// wheel holds sideways) or 1 (Bullet's default: only along each step's slip, so wheels creep
+  /// sideways in a turn by an amount that grows with the physics step).
+  int friction_directions = 2;
+  /// Fraction of a joint's position error corrected per physics step (Bullet's ERP).
+  double joint_erp = 0.2;
   /// How Bullet's constraint solve finds each simulation island's joints: "indexed" (an index
   /// built once per step; the default), "bullet" (Bullet's own scan, O(islands x joints), the
   /// same results more slowly) or "merged" (islands not split: one solver group, other results).

@@ -11,7 +11,6 @@
 #include "polyform/physics/robot_model.hpp"
 
 class btCompoundShape;
-class btHingeConstraint;
 class btRigidBody;
 class btSphereShape;
 class btBoxShape;
@@ -19,6 +18,7 @@ class btBoxShape;
 namespace polyform {
 
 class BulletWorld;
+class WheelHinge;
 
 /// The robot as read back from the physics engine.
 struct DiffDriveState {
@@ -73,8 +73,8 @@ class DiffDriveBody {
   std::unique_ptr<btRigidBody> chassis_;
   std::unique_ptr<btRigidBody> wheel_left_;
   std::unique_ptr<btRigidBody> wheel_right_;
-  std::unique_ptr<btHingeConstraint> hinge_left_;
-  std::unique_ptr<btHingeConstraint> hinge_right_;
+  std::unique_ptr<WheelHinge> hinge_left_;
+  std::unique_ptr<WheelHinge> hinge_right_;
 };
 
 }  // namespace polyform

@@ -10,6 +10,9 @@ struct WorldSpec {
   double gravity = 9.81;         ///< m/s^2
   double ground_friction = 1.0;  ///< Coulomb coefficient of the ground (and of obstacles)
   int solver_iterations = 10;
+  /// Coulomb friction directions per contact: 2 (isotropic) or 1 (Bullet's default, along the slip only).
+  int friction_directions = 2;
+  double joint_erp = 0.2;  ///< fraction of a joint's position error corrected per step
   /// How the solve finds each simulation island's joints: an index built once per step
   /// (Indexed), Bullet's own O(islands x joints) scan with the same results (Bullet), or
   /// islands not split, one solver group (Merged: other results).
