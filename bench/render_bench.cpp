@@ -1,4 +1,4 @@
-// Frames per second of the render library at 1280x720: render + readback for 6, 50 and 200
+// Frames per second of the render library at 1280x720: render + readback for 6 to 10,000
 // robots, and the whole FramePipeline with PNG writing (zlib level 1 and 6) and with video
 // streaming into ffmpeg. The "fps" counter is the figure to read. LP_NUM_THREADS sets
 // llvmpipe's rasteriser threads (default: one per CPU).
@@ -88,6 +88,7 @@ BENCHMARK(BM_PipelineVideo)
     ->Arg(6)
     ->Arg(50)
     ->Arg(200)
+    ->Arg(1000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);

@@ -6,10 +6,10 @@
 // next ones (120, or 30 from 5000 robots). The baseline replays, in a fresh identical world, the
 // torques a closed-loop run produced for exactly those steps: Bullet does bit-identical work in
 // both (checked: the final poses must match exactly), so the difference is what the project adds.
-// Every size runs with the default physics options ("default"); up to 1000 robots also with
-// Bullet's own island callback on one thread ("bullet islands", the settings before), in the
-// same run, as the baseline of the speed-up, with the index on one thread, and at 120 Hz with
-// 20 solver iterations.
+// Every size runs with the default physics options ("default") and the swarm settings
+// ("swarm"); up to 1000 robots also with Bullet's own island callback on one thread ("bullet
+// islands", the settings before), in the same run, as the baseline of the speed-up, with the
+// index on one thread, and at the swarm settings with the caster as a contact.
 // Run: build-*/bench/step_bench [--benchmark_filter=...]; the tables at the end give medians
 // over repetitions, the spread (min..max), the ratio and the real-time factor.
 #include <benchmark/benchmark.h>
@@ -44,23 +44,21 @@ int repetitions(int n) { return n >= 10000 ? 2 : n >= 5000 ? 3 : 5; }
 
 // The physics options compared: 0 the defaults (island index, 2 threads, 240 Hz), 1 Bullet's
 // own island callback on one thread (the settings before), 2 the island index on one thread,
-// 3 the defaults at 120 Hz with 20 solver iterations (the fidelity-tested swarm rate,
-// docs/physics.md), 4 at 180 Hz with 15 iterations (every fidelity measure within 1.5x).
+// 3 the swarm settings (configs/swarm_1000.json: 120 Hz, 18 solver iterations, joint ERP 0.3,
+// the caster as a one-row support; fidelity in docs/physics.md), 4 the same with the caster as
+// a collision contact (what the support saves).
 constexpr int kSettings = 5;
-const char* const kSettingName[kSettings] = {"default", "bullet islands", "indexed, 1 thread", "120 Hz, 20 iterations",
-                                             "180 Hz, 15 iterations"};
+const char* const kSettingName[kSettings] = {"default", "bullet islands", "indexed, 1 thread", "swarm",
+                                             "swarm, caster contact"};
 PhysicsSpec physics_spec(int setting) {
   PhysicsSpec p;
   if (setting == 1) p.islands = PhysicsSpec::Islands::Bullet;
   if (setting == 2) p.threads = 1;
-  if (setting == 3) {
+  if (setting >= 3) {
     p.rate_hz = 120.0;
-    p.solver_iterations = 20;
+    p.solver_iterations = 18;
     p.joint_erp = 0.3;
-  }
-  if (setting == 4) {
-    p.rate_hz = 180.0;
-    p.solver_iterations = 15;
+    p.caster = setting == 3 ? PhysicsSpec::Caster::Support : PhysicsSpec::Caster::Contact;
   }
   return p;
 }
@@ -216,7 +214,7 @@ void register_all() {
     };
     each(benchmark::RegisterBenchmark("BM_FormationLaw", BM_FormationLaw)->Args({n, 0}));
     for (int setting = 0; setting < kSettings; ++setting) {
-      if (setting > 0 && n > 1000) continue;
+      if (setting > 0 && setting != 3 && n > 1000) continue;  // the defaults and the swarm at every size
       each(benchmark::RegisterBenchmark("BM_ControlStep", BM_ControlStep)->Args({n, setting}));
       each(benchmark::RegisterBenchmark("BM_PhysicsOnly", BM_PhysicsOnly)->Args({n, setting}));
     }
@@ -299,15 +297,14 @@ void print_speedup(const Table& table, int setting) {
 }
 
 // Physics cost per robot against N and N log N, relative to 1000 robots.
-void print_scaling(const Table& table) {
-  const auto* base = find(table, "BM_PhysicsOnly", 1000, 0);
+void print_scaling(const Table& table, int setting) {
+  const auto* base = find(table, "BM_PhysicsOnly", 1000, setting);
   if (base == nullptr) return;
   const double t0 = median(*base);
-  std::printf(
-      "\nscaling of the physics step (default settings, wall), relative to 1000 robots\n%8s  %14s  %12s  %10s  %12s\n",
-      "robots", "physics (us)", "per robot", "t / t1000", "N log N ratio");
+  std::printf("\nscaling of the physics step (%s, wall), relative to 1000 robots\n%8s  %14s  %12s  %10s  %12s\n",
+              kSettingName[setting], "robots", "physics (us)", "per robot", "t / t1000", "N log N ratio");
   for (int n : kSizes) {
-    const auto* b = find(table, "BM_PhysicsOnly", n, 0);
+    const auto* b = find(table, "BM_PhysicsOnly", n, setting);
     if (b == nullptr) continue;
     const double t = median(*b);
     const double nlogn = (n * std::log(static_cast<double>(n))) / (1000.0 * std::log(1000.0));
@@ -331,7 +328,8 @@ int main(int argc, char** argv) {
   std::printf("(medians over repetitions; ratio = control step / physics only; real time = simulated / time)\n");
   polyform::print_speedup(collector.times, 0);
   polyform::print_speedup(collector.times, 3);
-  polyform::print_scaling(collector.times);
+  polyform::print_scaling(collector.times, 0);
+  polyform::print_scaling(collector.times, 3);
   std::printf("\nformation law per control step (wall, us)\n%8s  %28s  %22s\n", "robots", "law (min..max)",
               "(law + control) / physics");
   for (int n : polyform::kSizes) {

@@ -33,6 +33,8 @@ const Choices<PhysicsSpec::Feed> kFeed{
 const Choices<PhysicsSpec::Islands> kIslands{{{PhysicsSpec::Islands::Indexed, "indexed"},
                                               {PhysicsSpec::Islands::Bullet, "bullet"},
                                               {PhysicsSpec::Islands::Merged, "merged"}}};
+const Choices<PhysicsSpec::Caster> kCaster{
+    {{PhysicsSpec::Caster::Contact, "contact"}, {PhysicsSpec::Caster::Support, "support"}}};
 const Choices<RenderSpec::Camera> kCamera{{{RenderSpec::Camera::Follow, "follow"},
                                            {RenderSpec::Camera::Fixed, "fixed"},
                                            {RenderSpec::Camera::TopDown, "top_down"}}};
@@ -325,6 +327,10 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
               p.friction_directions, 1, 2);
     v.number({"joint_erp", "", "fraction of a hinge's position error corrected per physics step (Bullet's ERP)"},
              p.joint_erp, {0.0, 1.0, true, false});
+    v.choice({"caster", "",
+              "the caster ball: \"contact\" (a frictionless sphere of the chassis, a collision contact) or "
+              "\"support\" (the same frictionless point support as one constraint row on the flat ground; faster)"},
+             p.caster, kCaster);
     v.choice({"feed", "",
               "\"virtual\": the law runs on ideal agents that the robots track (DFL tracking); \"measured\": on the "
               "robots' measured states"},

@@ -35,6 +35,7 @@ WorldSpec world_spec(const PhysicsSpec& physics) {
   w.solver_iterations = physics.solver_iterations;
   w.friction_directions = physics.friction_directions;
   w.joint_erp = physics.joint_erp;
+  w.caster = physics.caster == PhysicsSpec::Caster::Support ? WorldSpec::Caster::Support : WorldSpec::Caster::Contact;
   switch (physics.islands) {
     case PhysicsSpec::Islands::Indexed: w.islands = WorldSpec::Islands::Indexed; break;
     case PhysicsSpec::Islands::Bullet: w.islands = WorldSpec::Islands::Bullet; break;

@@ -7,6 +7,7 @@
 
 #include "polyform/physics/body_tag.hpp"
 #include "polyform/physics/bullet_world.hpp"
+#include "polyform/physics/caster_support.hpp"
 #include "polyform/physics/wheel_hinge.hpp"
 
 namespace polyform {
@@ -38,25 +39,32 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id
   const btMatrix3x3 basis(yaw);
   const btVector3 axle(pose.position.x(), pose.position.y(), r);  // axle midpoint, world frame
 
-  // Chassis: box centred on its centre of mass, plus the caster ball at its contact point.
+  // Chassis: box centred on its centre of mass, plus the caster ball at its contact point (a
+  // child shape, or the support constraint below: then the box alone, which covers the ball).
   const double l = model.chassis.length;
   const double w = model.chassis.width;
   const double h = model.chassis.height;
+  const bool support = world.caster() == WorldSpec::Caster::Support;
+  const btVector3 caster_centre(model.caster.position - axle_to_com_, 0.0, model.caster.radius - z_c);
   box_ = std::make_unique<btBoxShape>(btVector3(0.5 * l, 0.5 * w, 0.5 * h));
-  caster_ = std::make_unique<btSphereShape>(model.caster.radius);
-  chassis_shape_ = std::make_unique<btCompoundShape>(false, 2);
-  btTransform local;
-  local.setIdentity();
-  chassis_shape_->addChildShape(local, box_.get());
-  local.setOrigin(btVector3(model.caster.position - axle_to_com_, 0.0, model.caster.radius - z_c));
-  chassis_shape_->addChildShape(local, caster_.get());
+  btCollisionShape* chassis_shape = box_.get();
+  if (!support) {
+    caster_ = std::make_unique<btSphereShape>(model.caster.radius);
+    chassis_shape_ = std::make_unique<btCompoundShape>(false, 2);
+    btTransform local;
+    local.setIdentity();
+    chassis_shape_->addChildShape(local, box_.get());
+    local.setOrigin(caster_centre);
+    chassis_shape_->addChildShape(local, caster_.get());
+    chassis_shape = chassis_shape_.get();
+  }
   // btCompoundShape::calculateLocalInertia uses the bounding box: the box's inertia by hand
   // (the caster ball is massless).
   const double m_c = model.chassis.mass;
   const btVector3 chassis_inertia(m_c * (w * w + h * h) / 12.0, m_c * (l * l + h * h) / 12.0,
                                   m_c * (l * l + w * w) / 12.0);
   btTransform chassis_at(basis, axle + basis * btVector3(axle_to_com_, 0.0, axle_below_com_));
-  btRigidBody::btRigidBodyConstructionInfo chassis_info(m_c, nullptr, chassis_shape_.get(), chassis_inertia);
+  btRigidBody::btRigidBodyConstructionInfo chassis_info(m_c, nullptr, chassis_shape, chassis_inertia);
   chassis_info.m_startWorldTransform = chassis_at;
   chassis_info.m_friction = model.chassis.friction;
   chassis_ = std::make_unique<btRigidBody>(chassis_info);
@@ -84,6 +92,7 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id
   };
   hinge_left_ = make_hinge(*wheel_left_, 1.0);
   hinge_right_ = make_hinge(*wheel_right_, -1.0);
+  if (support) caster_support_ = std::make_unique<CasterSupport>(*chassis_, caster_centre, model.caster.radius);
 
   auto& dyn = world_.dynamics();
   dyn.addRigidBody(chassis_.get());
@@ -91,10 +100,12 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id
   dyn.addRigidBody(wheel_right_.get());
   dyn.addConstraint(hinge_left_.get(), true);  // no collisions between a wheel and its chassis
   dyn.addConstraint(hinge_right_.get(), true);
+  if (caster_support_) dyn.addConstraint(caster_support_.get(), false);  // the ground is not a body here
 }
 
 DiffDriveBody::~DiffDriveBody() {
   auto& dyn = world_.dynamics();
+  if (caster_support_) dyn.removeConstraint(caster_support_.get());
   dyn.removeConstraint(hinge_right_.get());
   dyn.removeConstraint(hinge_left_.get());
   dyn.removeRigidBody(wheel_right_.get());

@@ -17,14 +17,15 @@ namespace {
 
 constexpr double kDt = 1.0 / 60.0;
 
-// Half the default physics rate with twice the solver iterations and a stiffer joint correction
-// (configs/swarm_1000.json): real time at 1000 robots (bench/step_bench.cpp), the accuracy in
-// docs/physics.md.
+// Half the default physics rate with 1.8 times the solver iterations, a stiffer joint correction and
+// the caster as a one-row support (configs/swarm_1000.json): real time at 1000 robots
+// (bench/step_bench.cpp), the accuracy in docs/physics.md.
 PhysicsSpec swarm() {
   PhysicsSpec p;
   p.rate_hz = 120.0;
-  p.solver_iterations = 20;
+  p.solver_iterations = 18;
   p.joint_erp = 0.3;
+  p.caster = PhysicsSpec::Caster::Support;
   return p;
 }
 
@@ -144,7 +145,7 @@ void check_circle(const PhysicsSpec& physics) {
   print_physics(physics);
   print("circle R 30 m, 8 m/s", r);
   ASSERT_TRUE(r.finite);
-  // Measured after 15 s: RMS 3.0 mm, max 3.0 mm (swarm settings: 6.1 mm, 6.1 mm; with one
+  // Measured after 15 s: RMS 3.0 mm, max 3.0 mm (swarm settings: 6.0 mm, 6.0 mm; with one
   // friction direction 4.8 and 5.2 mm). Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.015);
   EXPECT_LT(r.max_after, 0.02);
@@ -164,14 +165,14 @@ void check_figure_eight(const PhysicsSpec& physics) {
   print("figure-eight 60 x 30 m", r);
   ASSERT_TRUE(r.finite);
   // Measured after 15 s (one period is 31.4 s): RMS 10.2 mm, max 16.2 mm (swarm settings:
-  // 11.0 mm, 17.5 mm; with one friction direction 12.5 and 19.3 mm). Asserted about 3x the latter.
+  // 11.0 mm, 17.6 mm; with one friction direction 12.5 and 19.3 mm). Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.04);
   EXPECT_LT(r.max_after, 0.06);
   expect_smooth(r);
 }
 
 // The accuracy figures of docs/physics.md at the default physics settings and, with the same
-// bounds, at the swarm settings (120 Hz, 20 solver iterations).
+// bounds, at the swarm settings (configs/swarm_1000.json).
 TEST(BulletPlant, TracksACircleFromRest) { check_circle(PhysicsSpec{}); }
 TEST(BulletPlant, TracksACircleFromRestSwarm) { check_circle(swarm()); }
 TEST(BulletPlant, TracksAFigureEight) { check_figure_eight(PhysicsSpec{}); }
@@ -198,7 +199,7 @@ void check_rest_to_rest(const PhysicsSpec& physics) {
   std::printf("  final error %.4f m, speed %.2e m/s\n", (r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), r.last_v);
   ASSERT_TRUE(r.finite);
   // Measured: 4.4 mm RMS after 12 s, at rest 4.4 mm from the point, holding (stop zone);
-  // swarm settings: 5.4 mm RMS, at rest 5.4 mm from the point.
+  // swarm settings: 5.3 mm RMS, at rest 5.3 mm from the point.
   EXPECT_LT((r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), 0.01);
   EXPECT_LT(std::abs(r.last_v), 1e-3);
   EXPECT_TRUE(r.holding);

@@ -35,8 +35,9 @@ void print_onsets(const char* what, const WorldSpec& spec, const std::vector<Con
 WorldSpec swarm() {
   WorldSpec spec;
   spec.rate_hz = 120.0;
-  spec.solver_iterations = 20;
+  spec.solver_iterations = 18;
   spec.joint_erp = 0.3;
+  spec.caster = WorldSpec::Caster::Support;
   return spec;
 }
 

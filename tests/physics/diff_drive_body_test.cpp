@@ -75,13 +75,14 @@ void check_straight(const WorldSpec& spec) {
 }
 
 // At the default physics settings and, with the same bounds, at the swarm settings (120 Hz,
-// 20 solver iterations; docs/physics.md).
+// 18 solver iterations, joint ERP 0.3, caster support; docs/physics.md).
 TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRate) { check_straight(WorldSpec{}); }
 TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRateSwarm) {
   WorldSpec spec;
   spec.rate_hz = 120.0;
-  spec.solver_iterations = 20;
+  spec.solver_iterations = 18;
   spec.joint_erp = 0.3;
+  spec.caster = WorldSpec::Caster::Support;
   check_straight(spec);
 }
 

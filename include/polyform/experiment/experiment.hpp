@@ -106,6 +106,11 @@ struct PhysicsSpec {
   int friction_directions = 2;
   /// Fraction of a joint's position error corrected per physics step (Bullet's ERP).
   double joint_erp = 0.2;
+  /// The caster ball: "contact" (a frictionless sphere of the chassis touching the ground, a
+  /// collision contact) or "support" (the same frictionless point support as one constraint
+  /// row on the flat ground: fewer rows per robot, no contact of its own).
+  enum class Caster { Contact, Support };
+  Caster caster = Caster::Contact;
   /// How Bullet's constraint solve finds each simulation island's joints: "indexed" (an index
   /// built once per step; the default), "bullet" (Bullet's own scan, O(islands x joints), the
   /// same results more slowly) or "merged" (islands not split: one solver group, other results).

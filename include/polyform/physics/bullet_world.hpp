@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "polyform/physics/world_spec.hpp"
 #include "polyform/physics/worker_pool.hpp"
+#include "polyform/physics/world_spec.hpp"
 
 class btBroadphaseInterface;
 class btCollisionDispatcher;
@@ -36,6 +36,7 @@ class BulletWorld {
   [[nodiscard]] long steps() const { return steps_; }
   [[nodiscard]] double ground_friction() const { return ground_friction_; }
   [[nodiscard]] double gravity() const { return gravity_; }
+  [[nodiscard]] WorldSpec::Caster caster() const { return caster_; }
 
   [[nodiscard]] btDiscreteDynamicsWorld& dynamics() { return *world_; }
   [[nodiscard]] const btDiscreteDynamicsWorld& dynamics() const { return *world_; }
@@ -45,6 +46,7 @@ class BulletWorld {
   double time_step_;
   double ground_friction_;
   double gravity_;
+  WorldSpec::Caster caster_;
   long steps_ = 0;
   std::unique_ptr<WorkerPool> pool_;  // outlives the dispatcher and the world that use it
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;

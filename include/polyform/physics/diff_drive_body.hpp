@@ -18,6 +18,7 @@ class btBoxShape;
 namespace polyform {
 
 class BulletWorld;
+class CasterSupport;
 class WheelHinge;
 
 /// The robot as read back from the physics engine.
@@ -75,6 +76,7 @@ class DiffDriveBody {
   std::unique_ptr<btRigidBody> wheel_right_;
   std::unique_ptr<WheelHinge> hinge_left_;
   std::unique_ptr<WheelHinge> hinge_right_;
+  std::unique_ptr<CasterSupport> caster_support_;  // physics.caster "support" only
 };
 
 }  // namespace polyform

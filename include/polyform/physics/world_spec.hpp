@@ -13,6 +13,10 @@ struct WorldSpec {
   /// Coulomb friction directions per contact: 2 (isotropic) or 1 (Bullet's default, along the slip only).
   int friction_directions = 2;
   double joint_erp = 0.2;  ///< fraction of a joint's position error corrected per step
+  /// Robots' caster ball: a collision contact of the chassis (Contact) or a one-row support on
+  /// the ground plane (Support, physics/caster_support.hpp).
+  enum class Caster { Contact, Support };
+  Caster caster = Caster::Contact;
   /// How the solve finds each simulation island's joints: an index built once per step
   /// (Indexed), Bullet's own O(islands x joints) scan with the same results (Bullet), or
   /// islands not split, one solver group (Merged: other results).
