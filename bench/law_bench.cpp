@@ -1,7 +1,8 @@
 // The point-mass half of issue 9, in robot-steps per second.
-// - BM_LawLattice: the formation law alone (FormationLaw::compute: neighbour grid, u_alpha with
-//   the barrier, u_gamma) on N agents in a formed alpha-lattice: a triangular lattice of side
-//   d = 20 m with the sensing range r = 25 m, so an inside agent has six neighbours.
+// - BM_LawLattice: the formation law alone (FormationLaw::compute: Verlet neighbour lists,
+//   u_alpha with the barrier, u_gamma) on N agents in a formed alpha-lattice: a triangular
+//   lattice of side d = 20 m with the sensing range r = 25 m, so an inside agent has six
+//   neighbours; the agents move every step. BM_LawLatticeFrozen: the same, never moving.
 // - BM_PointMassStep: Simulation::step() on configs/swarm_points_<N>.json (point masses, the
 //   printed lattice gains), after a 10 s warm-up from the config's random start.
 // - BM_Sample: Simulation::sample() (polygon fit, shape, minimum pair distance, energy) on the
@@ -9,6 +10,8 @@
 // Counters: robot_steps_per_s (robots x iterations / wall time) and mean_neighbours (the
 // sensing graph's mean degree). Run: build/bench/law_bench [--benchmark_repetitions=5].
 #include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <memory>
@@ -50,12 +53,60 @@ std::vector<Agent> lattice(int n, double side) {
   return agents;
 }
 
-void BM_LawLattice(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
+LawParams lattice_params() {
   LawParams params;  // the printed law: d = 20 m, r = 25 m
   params.k_c1 = 0.001;
   params.barrier_range = 6.0;
   params.k_barrier = 20.1;
+  return params;
+}
+
+// The law keeps its neighbour lists across calls (a Verlet list), so here the agents move as
+// 60 Hz steps move them, q += p dt, each on a circle of radius 2.5 m at 2 m/s (phases at random):
+// pair distances change by up to 5 m, so some pairs cross the 25 m range, and the lists are searched
+// again about every 75 steps (counter grid_searches_per_step), more often than in the swarms
+// (every 30-300 steps). mean_neighbours: the mean over the calls.
+void BM_LawLattice(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const LawParams params = lattice_params();
+  FormationLaw law(params);
+  std::vector<Agent> agents = lattice(n, params.d);
+  CentreState centre;
+  centre.q_c = agents[agents.size() / 2].q;
+  std::vector<Eigen::Vector2d> u;
+  constexpr double kDt = 1.0 / 60.0;                 // s
+  constexpr double kSpeed = 2.0;                     // m/s
+  constexpr double kTurn = 0.8;                      // rad/s: circles of kSpeed / kTurn = 2.5 m
+  for (std::size_t i = 0; i < agents.size(); ++i) {  // each circle's centre on the lattice
+    const double phase = 1.7 * static_cast<double>(i);
+    agents[i].q += kSpeed / kTurn * Eigen::Vector2d(std::sin(phase), -std::cos(phase));
+    agents[i].p = kSpeed * Eigen::Vector2d(std::cos(phase), std::sin(phase));
+  }
+  // p turns by kTurn dt each step: a rotation, not a cos and sin per agent (which would cost
+  // a third of the law itself).
+  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(kTurn * kDt).toRotationMatrix();
+  double neighbour_entries = 0.0;
+  for (auto _ : state) {
+    for (Agent& a : agents) {
+      a.p = turn * a.p;
+      a.q += a.p * kDt;
+    }
+    law.compute(agents, centre, {}, u);
+    benchmark::DoNotOptimize(u.data());
+    neighbour_entries += static_cast<double>(law.neighbours().index.size());
+  }
+  state.counters["robot_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * n, benchmark::Counter::kIsRate);
+  state.counters["mean_neighbours"] = neighbour_entries / (static_cast<double>(state.iterations()) * n);
+  state.counters["grid_searches_per_step"] =
+      static_cast<double>(law.verlet().searches()) / static_cast<double>(law.verlet().calls());
+}
+BENCHMARK(BM_LawLattice)->ArgName("robots")->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// The same law on agents that never move (its lists are then searched once).
+void BM_LawLatticeFrozen(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const LawParams params = lattice_params();
   FormationLaw law(params);
   const std::vector<Agent> agents = lattice(n, params.d);
   CentreState centre;
@@ -71,7 +122,7 @@ void BM_LawLattice(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * n, benchmark::Counter::kIsRate);
   state.counters["mean_neighbours"] = mean_degree(q, params.r);
 }
-BENCHMARK(BM_LawLattice)->ArgName("robots")->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_LawLatticeFrozen)->ArgName("robots")->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // The neighbour search alone on N agents scattered uniformly at the lattice's density (one
 // per 346 m^2, about seven neighbours within 25 m each).

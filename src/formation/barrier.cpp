@@ -5,11 +5,6 @@
 
 namespace polyform {
 
-double Barrier::force(double s) const {
-  if (!on() || s >= d_b_) return 0.0;
-  return k_ * (d_b_ / std::max(s, kMinGap) - 1.0);
-}
-
 double Barrier::potential(double s) const {
   if (!on() || s >= d_b_) return 0.0;
   const double g = std::max(s, kMinGap);

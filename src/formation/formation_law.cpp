@@ -11,19 +11,54 @@ namespace polyform {
 namespace {
 // Closer than this to q_c the ring term's direction e_i is undefined: its force term is zero.
 constexpr double kRingCentreRadius = 1e-9;  // m
+// Verlet skin, as a fraction of the sensing range r: at the swarms' speeds (at most 1-3 m/s)
+// the grid is searched about every 100 steps, and there are (1.2)^2 = 1.44 times as many
+// candidates as neighbours at uniform density to filter each step.
+constexpr double kSkinPerRange = 0.2;
+// pair_flags_: within range at this step; and the barrier acts.
+constexpr char kNeighbour = 1;
+constexpr char kBarrierOn = 2;
 }  // namespace
 
-FormationLaw::FormationLaw(const LawParams& params) : params_(params), potentials_(params) {
+FormationLaw::FormationLaw(const LawParams& params)
+    : params_(params), potentials_(params), verlet_(kSkinPerRange * potentials_.distances().r_m) {
   if (params_.gamma == LawParams::Gamma::Ring) {
     if (!(params_.side > 0.0)) throw std::invalid_argument("law: gamma \"ring\" needs side > 0 (m)");
     if (!(params_.k_c1 > 0.0)) throw std::invalid_argument("law: gamma \"ring\" needs k_c1 > 0");
   }
 }
 
-void FormationLaw::update_neighbours(std::span<const Agent> agents) {
+void FormationLaw::copy_positions(std::span<const Agent> agents) {
   positions_.resize(agents.size());
   for (std::size_t i = 0; i < agents.size(); ++i) positions_[i] = agents[i].q;
-  find_neighbours(positions_, potentials_.distances().r_m, lists_);
+}
+
+void FormationLaw::update_neighbours(std::span<const Agent> agents) {
+  copy_positions(agents);
+  verlet_.update(positions_, potentials_.distances().r_m, lists_);
+}
+
+void FormationLaw::pair_candidates() {
+  // Number the candidate pairs in the order compute_terms meets them (agent i, then its
+  // candidates j > i ascending), and give both entries (i, j) and (j, i) the pair's number:
+  // list j holds its candidates below j in ascending order, and they come here in that order.
+  const NeighbourLists& candidates = verlet_.candidates();
+  const std::size_t n = candidates.offset.size() - 1;
+  candidate_pair_.resize(candidates.index.size());
+  first_above_.resize(n);
+  cursor_.assign(candidates.offset.begin(), candidates.offset.end() - 1);
+  int pairs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    int e = cursor_[i];  // past the entries below i, numbered at their agents' turns
+    first_above_[i] = e;
+    for (; e < candidates.offset[i + 1]; ++e) {
+      candidate_pair_[e] = pairs;
+      candidate_pair_[cursor_[candidates.index[e]]++] = pairs;
+      ++pairs;
+    }
+  }
+  pair_count_ = static_cast<std::size_t>(pairs);
+  paired_search_ = verlet_.searches();
 }
 
 Eigen::Vector2d FormationLaw::n_ij(const Eigen::Vector2d& q_ij) const {
@@ -82,7 +117,7 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
   terms.u_alpha.assign(n, Eigen::Vector2d::Zero());
   terms.u_beta.assign(n, Eigen::Vector2d::Zero());
   terms.u_gamma.assign(n, Eigen::Vector2d::Zero());
-  update_neighbours(agents);
+  copy_positions(agents);
   const double eps = params_.epsilon;
   const bool complete = params_.adjacency == LawParams::Adjacency::Complete;
   Eigen::Vector2d p_sum = Eigen::Vector2d::Zero();
@@ -94,48 +129,89 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
   const double R_ref = ring ? ring_reference(static_cast<int>(n)).R_ref : 0.0;
   const Barrier barrier(params_.barrier_range, params_.k_barrier);
 
-  // Each pair's terms once, for both of its list entries: phi_alpha, n_ij, the barrier and a_ij
-  // are symmetric in (i, j) and their vectors change sign exactly, so agent i's sums below,
-  // taken in its list's order, are the same numbers as computing every entry afresh.
-  const std::size_t entries = lists_.index.size();
-  pair_gradient_.resize(entries);
-  pair_barrier_.resize(entries);
-  pair_barrier_on_.assign(entries, 0);
-  pair_a_.resize(entries);
-  cursor_.assign(lists_.offset.begin(), lists_.offset.end() - 1);
+  // Verlet candidates (a superset of the neighbours, refreshed by the grid only when needed);
+  // each candidate pair's terms are computed once, at the turn of its lower agent, and used by
+  // both: phi_alpha, n_ij, the barrier and a_ij are symmetric in (i, j) and their vectors
+  // change sign exactly, so agent i's sums below, taken over its neighbours in ascending order,
+  // are the same numbers as computing every entry of find_neighbours' lists afresh.
+  verlet_.refresh(positions_, potentials_.distances().r_m);
+  if (verlet_.searches() != paired_search_) pair_candidates();
+  const NeighbourLists& candidates = verlet_.candidates();
+  const double range2 = potentials_.distances().r_m * potentials_.distances().r_m;
+  pair_q_.resize(pair_count_);
+  pair_norm2_.resize(pair_count_);
+  pair_norm_.resize(pair_count_);
+  pair_z_.resize(pair_count_);
+  pair_bump_.resize(pair_count_);
+  pair_gradient_.resize(pair_count_);
+  pair_barrier_.resize(pair_count_);
+  pair_flags_.resize(pair_count_);
+  pair_a_.resize(pair_count_);
+  lists_.offset.resize(n + 1);
+  lists_.index.resize(candidates.index.size());
+  lists_.offset[0] = 0;
+  int listed = 0;
+
+  // Every pair's distance first, then all the bumps' cosines in a row (libm's cos is half the
+  // law's time; a loop of nothing else keeps it busy), then the rest of each pair's terms.
   for (std::size_t i = 0; i < n; ++i) {
-    for (int e = lists_.offset[i]; e < lists_.offset[i + 1]; ++e) {
-      const int j = lists_.index[e];
-      if (static_cast<std::size_t>(j) < i) continue;
-      // The entry (j, i): list j holds its neighbours below j in ascending order, and they come
-      // here in that order.
-      const int r = cursor_[j]++;
-      const Eigen::Vector2d q_ij = agents[j].q - agents[i].q;
-      const double norm = q_ij.norm();
-      const double z = sigma_norm(norm, eps);
-      pair_gradient_[e] = pair_gradient(q_ij, z);
-      pair_gradient_[r] = -pair_gradient_[e];
-      if (barrier.on()) {
-        if (const double f = barrier.force(norm); f > 0.0) {
-          pair_barrier_[e] = f * q_ij.normalized();
-          pair_barrier_[r] = -pair_barrier_[e];
-          pair_barrier_on_[e] = pair_barrier_on_[r] = 1;
-        }
-      }
-      pair_a_[e] = pair_a_[r] = complete ? 0.0 : potentials_.a_ij(z);
+    for (int e = first_above_[i]; e < candidates.offset[i + 1]; ++e) {
+      const int k = candidate_pair_[e];
+      const Eigen::Vector2d q_ij = agents[candidates.index[e]].q - agents[i].q;
+      const double norm2 = q_ij.squaredNorm();
+      pair_flags_[k] = norm2 < range2 ? kNeighbour : 0;  // find_neighbours' test
+      pair_q_[k] = q_ij;
+      pair_norm2_[k] = norm2;
+      const double norm = std::sqrt(norm2);  // q_ij.norm()
+      pair_norm_[k] = norm;
+      pair_z_[k] = sigma_norm(norm, eps);
     }
+  }
+  for (std::size_t k = 0; k < pair_count_; ++k) {
+    if (pair_flags_[k] != 0) pair_bump_[k] = potentials_.bump_alpha(pair_z_[k]);
   }
 
   for (std::size_t i = 0; i < n; ++i) {
     const Agent& ai = agents[i];
+    const int end = candidates.offset[i + 1];
+    // The pairs with the agents above i (those below were done at their turn).
+    for (int e = first_above_[i]; e < end; ++e) {
+      const int k = candidate_pair_[e];
+      if (pair_flags_[k] == 0) continue;  // not a neighbour at this step
+      const Eigen::Vector2d& q_ij = pair_q_[k];
+      const double norm2 = pair_norm2_[k];
+      const double norm = pair_norm_[k];
+      const double z = pair_z_[k];
+      // pair_gradient(q_ij, z), with ||q_ij||^2 and the bump known.
+      const Eigen::Vector2d n_ij = params_.n_ij == LawParams::PairDirection::SigmaGradient
+                                       ? Eigen::Vector2d(q_ij / std::sqrt(1.0 + eps * norm2))
+                                       : (norm > 0.0 ? Eigen::Vector2d(q_ij / norm) : Eigen::Vector2d::Zero());
+      pair_gradient_[k] = potentials_.phi_alpha(z, pair_bump_[k]) * n_ij;
+      if (barrier.on()) {
+        if (const double f = barrier.force(norm); f > 0.0) {
+          pair_barrier_[k] = f * (norm2 > 0.0 ? Eigen::Vector2d(q_ij / norm) : q_ij);  // q_ij.normalized()
+          pair_flags_[k] |= kBarrierOn;
+        }
+      }
+      pair_a_[k] = complete ? 0.0 : potentials_.a_ij(z);
+    }
+
     // u_alpha = k_f1 sum phi_alpha(||q_j - q_i||_s) n_ij + k_f2 sum a_ij (p_j - p_i)   (12)
     Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
     Eigen::Vector2d consensus = Eigen::Vector2d::Zero();
-    for (int e = lists_.offset[i]; e < lists_.offset[i + 1]; ++e) {
-      gradient += pair_gradient_[e];
-      if (pair_barrier_on_[e] != 0) terms.u_alpha[i] -= pair_barrier_[e];
-      if (!complete) consensus += pair_a_[e] * (agents[lists_.index[e]].p - ai.p);
+    for (int e = candidates.offset[i]; e < end; ++e) {
+      const int k = candidate_pair_[e];
+      const char flags = pair_flags_[k];
+      if (flags == 0) continue;
+      const int j = candidates.index[e];
+      lists_.index[listed++] = j;
+      // Below i the pair's terms are those seen from j: -phi n_ji = phi n_ij, exactly.
+      const bool below = e < first_above_[i];
+      gradient += below ? Eigen::Vector2d(-pair_gradient_[k]) : pair_gradient_[k];
+      if ((flags & kBarrierOn) != 0) terms.u_alpha[i] -= below ? Eigen::Vector2d(-pair_barrier_[k]) : pair_barrier_[k];
+      if (!complete) consensus += pair_a_[k] * (agents[j].p - ai.p);
     }
+    lists_.offset[i + 1] = listed;
     if (complete) consensus = p_sum - static_cast<double>(n) * ai.p;
     terms.u_alpha[i] += params_.k_f1 * gradient + params_.k_f2 * consensus;
 
@@ -171,6 +247,7 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
       if (rho >= kRingCentreRadius) terms.u_gamma[i] -= params_.k_c1 * (rho - R_ref) / rho * from_centre;
     }
   }
+  lists_.index.resize(static_cast<std::size_t>(listed));
 }
 
 Energy FormationLaw::energy(std::span<const Agent> agents, const CentreState& centre,

@@ -118,4 +118,48 @@ void find_neighbours_brute_force(std::span<const Eigen::Vector2d> q, double rang
   }
 }
 
+bool VerletNeighbours::stale(std::span<const Eigen::Vector2d> q, double range) const {
+  if (range != range_ || q.size() != searched_.size()) return true;
+  // Half the skin, less a margin far above the rounding of the squared-distance tests (which
+  // grows with the coordinates' magnitude as well as with the range).
+  double magnitude = 0.0;
+  double moved2 = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    magnitude = std::max(magnitude, q[i].cwiseAbs().maxCoeff());
+    moved2 = std::max(moved2, (q[i] - searched_[i]).squaredNorm());
+  }
+  const double allowed = 0.5 * skin_ - 1e-9 * (range + skin_ + magnitude);
+  return !(allowed > 0.0 && moved2 <= allowed * allowed);  // a NaN position searches again
+}
+
+bool VerletNeighbours::refresh(std::span<const Eigen::Vector2d> q, double range) {
+  ++calls_;
+  if (!stale(q, range)) return false;
+  ++searches_;
+  range_ = range;
+  searched_.assign(q.begin(), q.end());
+  find_neighbours(q, range + skin_, candidates_);
+  return true;
+}
+
+void VerletNeighbours::update(std::span<const Eigen::Vector2d> q, double range, NeighbourLists& out) {
+  refresh(q, range);
+  const int n = static_cast<int>(q.size());
+  const double range2 = range * range;
+  out.offset.resize(static_cast<std::size_t>(n) + 1);
+  out.index.resize(candidates_.index.size());
+  out.offset[0] = 0;
+  int used = 0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& qi = q[i];
+    for (int e = candidates_.offset[i]; e < candidates_.offset[i + 1]; ++e) {
+      const int j = candidates_.index[e];
+      out.index[used] = j;
+      used += static_cast<int>((q[j] - qi).squaredNorm() < range2);  // find_neighbours' test, branch-free
+    }
+    out.offset[i + 1] = used;
+  }
+  out.index.resize(static_cast<std::size_t>(used));
+}
+
 }  // namespace polyform

@@ -43,22 +43,11 @@ Potentials::Potentials(const LawParams& params) : params_(params), dist_(law_dis
                                     dist_.d_beta, kTableIntervals);
 }
 
-double Potentials::phi_alpha(double z) const { return phi_alpha_of(z, dist_, params_.h_alpha); }
-
 double Potentials::psi_alpha(double z) const { return int_phi_alpha_(z) - int_phi_alpha_(dist_.r_alpha); }
 
 double Potentials::phi_beta(double z) const { return phi_beta_of(z, dist_, params_.h_beta); }
 
 double Potentials::psi_beta(double z) const { return int_phi_beta_(z) - int_phi_beta_(dist_.d_beta); }
-
-double Potentials::a_ij(double z) const {
-  switch (params_.adjacency) {
-    case LawParams::Adjacency::Binary: return z < dist_.r_alpha ? 1.0 : 0.0;
-    case LawParams::Adjacency::Bump: return rho_h(z / dist_.r_alpha, params_.h_alpha);
-    case LawParams::Adjacency::Complete: return 1.0;
-  }
-  return 0.0;
-}
 
 double Potentials::b_ik(double z) const { return rho_h(z / dist_.d_beta, params_.h_beta); }
 

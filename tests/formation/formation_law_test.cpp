@@ -235,6 +235,56 @@ TEST(FormationLaw, PairsComputedOnceGiveThePerEntrySumsExactly) {
   }
 }
 
+// The law keeps its neighbour lists across calls (a Verlet list). Over many steps of motion that
+// makes pairs enter and leave the range, agents joining and leaving, its outputs must be those of
+// a law that searches the grid afresh (a new one each step) to the last bit, and its lists the
+// brute-force search's.
+TEST(FormationLaw, ReusedNeighbourListsGiveTheFreshSearchsOutputsExactly) {
+  LawParams params;
+  params.barrier_range = 6.0;
+  params.k_barrier = 20.1;
+  params.k_c1 = 0.001;
+  FormationLaw law(params);
+  auto agents = random_agents(250, 120.0, 8);
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> kick(0.0, 0.3);
+  std::vector<Eigen::Vector2d> u;
+  std::vector<Eigen::Vector2d> u_fresh;
+  NeighbourLists brute;
+  std::vector<Eigen::Vector2d> q;
+  const CentreState centre{{5.0, -3.0}, {0.2, 0.1}};
+  const std::vector<Circle> obstacles = {{{30.0, 30.0}, 8.0}};
+  constexpr double kDt = 0.1;
+  for (int step = 0; step < 400; ++step) {
+    if (step == 100) agents.push_back({agents[20].q + Eigen::Vector2d(2.0, 0.0), Eigen::Vector2d::Zero()});
+    if (step == 200) agents.erase(agents.begin() + 40);
+    law.compute(agents, centre, obstacles, u);
+    FormationLaw fresh(params);
+    fresh.compute(agents, centre, obstacles, u_fresh);
+    ASSERT_EQ(u.size(), u_fresh.size());
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      ASSERT_EQ(u[i].x(), u_fresh[i].x()) << "step " << step << ", agent " << i;
+      ASSERT_EQ(u[i].y(), u_fresh[i].y()) << "step " << step << ", agent " << i;
+    }
+    q.resize(agents.size());
+    for (std::size_t i = 0; i < agents.size(); ++i) q[i] = agents[i].q;
+    find_neighbours_brute_force(q, law.potentials().distances().r_m, brute);
+    ASSERT_EQ(law.neighbours().offset, brute.offset) << "step " << step;
+    ASSERT_EQ(law.neighbours().index, brute.index) << "step " << step;
+    // The energy reads the same lists; a sample between steps must not disturb them.
+    if (step % 50 == 0) {
+      EXPECT_EQ(law.energy(agents, centre, obstacles).H, fresh.energy(agents, centre, obstacles).H);
+    }
+    for (auto& a : agents) {
+      a.p += Eigen::Vector2d(kick(rng), kick(rng));
+      a.p *= 0.98;
+      a.q += a.p * kDt;
+    }
+  }
+  EXPECT_GT(law.verlet().searches(), 5);
+  EXPECT_LT(law.verlet().searches(), law.verlet().calls() / 2);
+}
+
 TEST(BetaAgent, ProjectsOntoTheCircle) {
   const Circle c{{0.0, 10.0}, 5.0};
   const Eigen::Vector2d q(12.0, 10.0);

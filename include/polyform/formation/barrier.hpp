@@ -3,6 +3,8 @@
 // gap closes, so bounded attractions can never press two robots, or a robot and an obstacle,
 // together. f(s) = k (d_b / s - 1) for gaps s < d_b, potential psi(s) = k (d_b ln(d_b / s) - d_b + s),
 // so that f = -psi'. Gaps below kMinGap (or negative: inside) are taken as kMinGap.
+#include <algorithm>
+
 namespace polyform {
 
 class Barrier {
@@ -11,8 +13,11 @@ class Barrier {
 
   Barrier(double range, double gain) : d_b_(range), k_(gain) {}
   [[nodiscard]] bool on() const { return d_b_ > 0.0 && k_ > 0.0; }
-  /// Repulsion magnitude (m/s^2) at gap s (m); 0 at and beyond the range.
-  [[nodiscard]] double force(double s) const;
+  /// Repulsion magnitude (m/s^2) at gap s (m); 0 at and beyond the range. Inline: once per pair.
+  [[nodiscard]] double force(double s) const {
+    if (!on() || s >= d_b_) return 0.0;
+    return k_ * (d_b_ / std::max(s, kMinGap) - 1.0);
+  }
   /// Potential (m^2/s^2) at gap s; 0 at and beyond the range, continuous with the force.
   [[nodiscard]] double potential(double s) const;
 

@@ -60,24 +60,40 @@ class FormationLaw final : public Law {
   [[nodiscard]] const Potentials& potentials() const { return potentials_; }
   /// The neighbour lists of the last compute/energy call.
   [[nodiscard]] const NeighbourLists& neighbours() const { return lists_; }
+  /// What keeps them: how often the grid was searched (the rest reused a Verlet list).
+  [[nodiscard]] const VerletNeighbours& verlet() const { return verlet_; }
 
  private:
+  void copy_positions(std::span<const Agent> agents);
   void update_neighbours(std::span<const Agent> agents);
+  /// Numbers the candidate pairs after each grid search (candidate_pair_, first_above_).
+  void pair_candidates();
   /// pair_gradient with the sigma-norm z = ||q_ij||_sigma already known (the per-pair loop).
   [[nodiscard]] Eigen::Vector2d pair_gradient(const Eigen::Vector2d& q_ij, double z) const;
   [[nodiscard]] Eigen::Vector2d n_ij(const Eigen::Vector2d& q_ij) const;
 
   LawParams params_;
   Potentials potentials_;
+  VerletNeighbours verlet_;
   NeighbourLists lists_;
   std::vector<Eigen::Vector2d> positions_;
   FormationTerms terms_;
-  // Per neighbour-list entry (i, j): the pair's terms, computed once per pair (compute_terms).
+  // Per candidate pair (numbered by pair_candidates): its terms at this step, computed once.
+  std::vector<Eigen::Vector2d> pair_q_;         // q_ij = q_j - q_i, i < j
+  std::vector<double> pair_norm2_;              // ||q_ij||^2
+  std::vector<double> pair_norm_;               // ||q_ij||
+  std::vector<double> pair_z_;                  // ||q_ij||_sigma
+  std::vector<double> pair_bump_;               // rho_h(z / r_alpha)
   std::vector<Eigen::Vector2d> pair_gradient_;  // phi_alpha(z) n_ij
   std::vector<Eigen::Vector2d> pair_barrier_;   // the barrier's f q_ij / ||q_ij||, where f > 0
-  std::vector<char> pair_barrier_on_;
-  std::vector<double> pair_a_;  // a_ij(z)
-  std::vector<int> cursor_;     // per agent: its next entry below itself to fill
+  std::vector<char> pair_flags_;                // kNeighbour (within range now), kBarrierOn
+  std::vector<double> pair_a_;                  // a_ij(z)
+  // Per candidate-list entry: its pair's number; per agent i: its first candidate above i.
+  std::vector<int> candidate_pair_;
+  std::vector<int> first_above_;
+  std::vector<int> cursor_;
+  std::size_t pair_count_ = 0;
+  long paired_search_ = 0;  // verlet_.searches() when the pairs were numbered
   std::unordered_map<int, RingReference> rings_;
 };
 

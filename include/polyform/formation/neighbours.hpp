@@ -34,4 +34,40 @@ void find_neighbours(std::span<const Eigen::Vector2d> q, double range, Neighbour
 /// O(N^2) reference search with the same result, for tests.
 void find_neighbours_brute_force(std::span<const Eigen::Vector2d> q, double range, NeighbourLists& out);
 
+/// find_neighbours' result, kept up to date across calls with a Verlet list: candidates within
+/// range + skin are searched on the grid only when some agent has moved more than half the skin
+/// since the last search (or the agent count or range changed), and every call keeps those
+/// candidates that pass find_neighbours' own test, ||q_j - q_i||^2 < range^2. Two agents that
+/// each moved at most skin / 2 were within range + skin before if they are within range now, so
+/// the lists are exactly find_neighbours', in the same ascending order.
+class VerletNeighbours {
+ public:
+  /// skin >= 0 (m); 0 searches the grid on every call.
+  explicit VerletNeighbours(double skin) : skin_(skin) {}
+
+  /// The lists within `range` at q, as find_neighbours(q, range, out) would give them.
+  void update(std::span<const Eigen::Vector2d> q, double range, NeighbourLists& out);
+  /// update's first half: searches the grid again if the candidates may miss a pair within
+  /// `range` at q; true if it did. Every pair within range is then among the candidates.
+  bool refresh(std::span<const Eigen::Vector2d> q, double range);
+  /// The lists within range + skin at the last search (a superset of the lists within range,
+  /// ascending, symmetric: j is in i's list iff i is in j's).
+  [[nodiscard]] const NeighbourLists& candidates() const { return candidates_; }
+
+  [[nodiscard]] double skin() const { return skin_; }
+  /// Calls of update so far, and how many of them searched the grid.
+  [[nodiscard]] long calls() const { return calls_; }
+  [[nodiscard]] long searches() const { return searches_; }
+
+ private:
+  [[nodiscard]] bool stale(std::span<const Eigen::Vector2d> q, double range) const;
+
+  double skin_;
+  double range_ = -1.0;                    ///< range of the last search (-1: none yet)
+  std::vector<Eigen::Vector2d> searched_;  ///< positions at the last search
+  NeighbourLists candidates_;              ///< lists within range_ + skin_ at searched_
+  long calls_ = 0;
+  long searches_ = 0;
+};
+
 }  // namespace polyform
