@@ -24,6 +24,7 @@
 #include <tuple>
 #include <vector>
 
+#include "polyform/experiment/load.hpp"
 #include "polyform/formation/formation_law.hpp"
 #include "polyform/models/bullet_plant.hpp"
 #include "polyform/physics/bullet_world.hpp"
@@ -55,10 +56,10 @@ PhysicsSpec physics_spec(int setting) {
   if (setting == 1) p.islands = PhysicsSpec::Islands::Bullet;
   if (setting == 2) p.threads = 1;
   if (setting >= 3) {
-    p.rate_hz = 120.0;
-    p.solver_iterations = 18;
-    p.joint_erp = 0.3;
-    p.caster = setting == 3 ? PhysicsSpec::Caster::Support : PhysicsSpec::Caster::Contact;
+    static const PhysicsSpec swarm =
+        load_experiment_file(std::string(POLYFORM_SOURCE_DIR) + "/configs/swarm_1000.json").physics;
+    p = swarm;
+    if (setting == 4) p.caster = PhysicsSpec::Caster::Contact;
   }
   return p;
 }

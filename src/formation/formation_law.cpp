@@ -62,8 +62,13 @@ void FormationLaw::pair_candidates() {
 }
 
 Eigen::Vector2d FormationLaw::n_ij(const Eigen::Vector2d& q_ij) const {
-  if (params_.n_ij == LawParams::PairDirection::SigmaGradient) return sigma_grad(q_ij, params_.epsilon);
-  const double norm = q_ij.norm();
+  const double norm2 = q_ij.squaredNorm();
+  return n_ij(q_ij, norm2, std::sqrt(norm2));  // sqrt(squaredNorm()) is Eigen's norm()
+}
+
+Eigen::Vector2d FormationLaw::n_ij(const Eigen::Vector2d& q_ij, double norm2, double norm) const {
+  // sigma_grad(q_ij, eps) with ||q_ij||^2 known; or the unit vector.
+  if (params_.n_ij == LawParams::PairDirection::SigmaGradient) return q_ij / std::sqrt(1.0 + params_.epsilon * norm2);
   return norm > 0.0 ? Eigen::Vector2d(q_ij / norm) : Eigen::Vector2d::Zero();
 }
 
@@ -183,17 +188,14 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
       const double norm = pair_norm_[k];
       const double z = pair_z_[k];
       // pair_gradient(q_ij, z), with ||q_ij||^2 and the bump known.
-      const Eigen::Vector2d n_ij = params_.n_ij == LawParams::PairDirection::SigmaGradient
-                                       ? Eigen::Vector2d(q_ij / std::sqrt(1.0 + eps * norm2))
-                                       : (norm > 0.0 ? Eigen::Vector2d(q_ij / norm) : Eigen::Vector2d::Zero());
-      pair_gradient_[k] = potentials_.phi_alpha(z, pair_bump_[k]) * n_ij;
+      pair_gradient_[k] = potentials_.phi_alpha(z, pair_bump_[k]) * n_ij(q_ij, norm2, norm);
       if (barrier.on()) {
         if (const double f = barrier.force(norm); f > 0.0) {
           pair_barrier_[k] = f * (norm2 > 0.0 ? Eigen::Vector2d(q_ij / norm) : q_ij);  // q_ij.normalized()
           pair_flags_[k] |= kBarrierOn;
         }
       }
-      pair_a_[k] = complete ? 0.0 : potentials_.a_ij(z);
+      pair_a_[k] = complete ? 0.0 : potentials_.a_ij(z, pair_bump_[k]);
     }
 
     // u_alpha = k_f1 sum phi_alpha(||q_j - q_i||_s) n_ij + k_f2 sum a_ij (p_j - p_i)   (12)

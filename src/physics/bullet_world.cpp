@@ -62,7 +62,8 @@ BulletWorld::BulletWorld(const WorldSpec& spec)
   // One direction (Bullet's default) constrains each contact only along that step's slip, so
   // the other tangent is free for the step: a turning robot's wheels creep sideways.
   if (spec.friction_directions == 2) info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
-  info.m_erp = spec.joint_erp;  // joints only: contacts use m_erp2 with split impulse
+  // Joints; contacts use m_erp2 with split impulse (m_erp only past its penetration threshold).
+  info.m_erp = spec.joint_erp;
 
   shapes_.push_back(std::make_unique<btStaticPlaneShape>(btVector3(0.0, 0.0, 1.0), 0.0));
   btTransform at;

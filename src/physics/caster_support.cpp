@@ -10,13 +10,19 @@ void CasterSupport::getInfo1(btConstraintInfo1* info) {
   info->nub = 0;  // bounded: it only pushes
 }
 
-double CasterSupport::gap() const { return (m_rbA.getCenterOfMassTransform() * centre_).z() - radius_; }
+btVector3 CasterSupport::lowest_point(const btTransform& chassis) const {
+  return chassis.getBasis() * centre_ - btVector3(0.0, 0.0, radius_);
+}
+
+double CasterSupport::gap() const {
+  const btTransform& t = m_rbA.getCenterOfMassTransform();
+  return t.getOrigin().z() + lowest_point(t).z();
+}
 
 void CasterSupport::getInfo2(btConstraintInfo2* info) {
   const btTransform& t = m_rbA.getCenterOfMassTransform();
   const btVector3 normal(0.0, 0.0, 1.0);
-  // The lowest point of the ball, relative to the chassis' centre of mass.
-  const btVector3 contact = t.getBasis() * centre_ - btVector3(0.0, 0.0, radius_);
+  const btVector3 contact = lowest_point(t);
   const btVector3 arm = contact.cross(normal);
   info->m_J1linearAxis[0] = normal.x();
   info->m_J1linearAxis[1] = normal.y();
@@ -25,7 +31,7 @@ void CasterSupport::getInfo2(btConstraintInfo2* info) {
   info->m_J1angularAxis[1] = arm.y();
   info->m_J1angularAxis[2] = arm.z();
   // The ground is static: no J2. Row: normal velocity of the contact point >= the target below.
-  const double h = gap();
+  const double h = t.getOrigin().z() + contact.z();  // gap()
   info->m_constraintError[0] = h >= 0.0 ? -h * info->fps : -h * info->fps * info->erp;
   info->m_lowerLimit[0] = 0.0;
   info->m_upperLimit[0] = SIMD_INFINITY;

@@ -3,6 +3,7 @@
 // (240 Hz physics, 60 Hz control, assets/robots/diff_drive.json, K_p = K_d = 4).
 #include "polyform/models/bullet_plant.hpp"
 #include "support/robots.hpp"
+#include "support/swarm.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,17 +18,10 @@ namespace {
 
 constexpr double kDt = 1.0 / 60.0;
 
-// Half the default physics rate with 1.8 times the solver iterations, a stiffer joint correction and
-// the caster as a one-row support (configs/swarm_1000.json): real time at 1000 robots
-// (bench/step_bench.cpp), the accuracy in docs/physics.md.
-PhysicsSpec swarm() {
-  PhysicsSpec p;
-  p.rate_hz = 120.0;
-  p.solver_iterations = 18;
-  p.joint_erp = 0.3;
-  p.caster = PhysicsSpec::Caster::Support;
-  return p;
-}
+// The swarm settings (configs/swarm_1000.json: 120 Hz, 18 solver iterations, joint ERP 0.3, the
+// caster as a one-row support): real time at 1000 robots (bench/step_bench.cpp), the accuracy
+// in docs/physics.md.
+PhysicsSpec swarm() { return testing::swarm_physics(); }
 
 void print_physics(const PhysicsSpec& p) { std::printf("%.0f Hz, %d iterations: ", p.rate_hz, p.solver_iterations); }
 
@@ -165,7 +159,7 @@ void check_figure_eight(const PhysicsSpec& physics) {
   print("figure-eight 60 x 30 m", r);
   ASSERT_TRUE(r.finite);
   // Measured after 15 s (one period is 31.4 s): RMS 10.2 mm, max 16.2 mm (swarm settings:
-  // 11.0 mm, 17.6 mm; with one friction direction 12.5 and 19.3 mm). Asserted about 3x the latter.
+  // 10.8 mm, 16.9 mm; with one friction direction 12.5 and 19.3 mm). Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.04);
   EXPECT_LT(r.max_after, 0.06);
   expect_smooth(r);
@@ -206,7 +200,7 @@ void check_rest_to_rest(const PhysicsSpec& physics) {
   expect_smooth(r);
 }
 
-// Measured: at rest 4.3 mm from the point (swarm settings: 5.2 mm); yaw rate below 0.5 m/s at
+// Measured: at rest 4.3 mm from the point (swarm settings: 5.3 mm); yaw rate below 0.5 m/s at
 // most 0.49 rad/s (0.49).
 void check_sideways_start(const PhysicsSpec& physics) {
   // The goal lies 90 degrees to the left of the heading: the exact law would demand an

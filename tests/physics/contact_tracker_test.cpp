@@ -10,6 +10,7 @@
 #include "polyform/physics/bullet_world.hpp"
 #include "polyform/physics/diff_drive_body.hpp"
 #include "support/robots.hpp"
+#include "support/swarm.hpp"
 
 namespace polyform {
 namespace {
@@ -32,14 +33,7 @@ void print_onsets(const char* what, const WorldSpec& spec, const std::vector<Con
 }
 
 // The swarm settings of docs/physics.md (configs/swarm_1000.json): contacts must be found there too.
-WorldSpec swarm() {
-  WorldSpec spec;
-  spec.rate_hz = 120.0;
-  spec.solver_iterations = 18;
-  spec.joint_erp = 0.3;
-  spec.caster = WorldSpec::Caster::Support;
-  return spec;
-}
+WorldSpec swarm() { return testing::swarm_world(); }
 
 void check_two_robots(const WorldSpec& spec) {
   BulletWorld world(spec);

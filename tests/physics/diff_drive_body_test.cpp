@@ -7,6 +7,7 @@
 
 #include "polyform/physics/bullet_world.hpp"
 #include "support/robots.hpp"
+#include "support/swarm.hpp"
 
 namespace polyform {
 namespace {
@@ -74,17 +75,10 @@ void check_straight(const WorldSpec& spec) {
       body.joint_error());
 }
 
-// At the default physics settings and, with the same bounds, at the swarm settings (120 Hz,
-// 18 solver iterations, joint ERP 0.3, caster support; docs/physics.md).
+// At the default physics settings and, with the same bounds, at the swarm settings
+// (configs/swarm_1000.json; docs/physics.md).
 TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRate) { check_straight(WorldSpec{}); }
-TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRateSwarm) {
-  WorldSpec spec;
-  spec.rate_hz = 120.0;
-  spec.solver_iterations = 18;
-  spec.joint_erp = 0.3;
-  spec.caster = WorldSpec::Caster::Support;
-  check_straight(spec);
-}
+TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRateSwarm) { check_straight(testing::swarm_world()); }
 
 TEST(DiffDriveBody, NoHeadingDriftAtSpeed) {
   BulletWorld world(WorldSpec{});

@@ -71,6 +71,8 @@ class FormationLaw final : public Law {
   /// pair_gradient with the sigma-norm z = ||q_ij||_sigma already known (the per-pair loop).
   [[nodiscard]] Eigen::Vector2d pair_gradient(const Eigen::Vector2d& q_ij, double z) const;
   [[nodiscard]] Eigen::Vector2d n_ij(const Eigen::Vector2d& q_ij) const;
+  /// n_ij with ||q_ij||^2 and ||q_ij|| already known (the per-pair loop).
+  [[nodiscard]] Eigen::Vector2d n_ij(const Eigen::Vector2d& q_ij, double norm2, double norm) const;
 
   LawParams params_;
   Potentials potentials_;

@@ -47,6 +47,11 @@ class Potentials {
     }
     return 0.0;
   }
+  /// a_ij(z) with the bump rho_h(z / r_alpha) already known (bump_alpha): the "bump" adjacency
+  /// is that same number, so the per-pair loop takes no second cosine.
+  [[nodiscard]] double a_ij(double z, double bump) const {
+    return params_.adjacency == LawParams::Adjacency::Bump ? bump : a_ij(z);
+  }
   /// b_ik = rho_h(z / d_beta) (Olfati-Saber's obstacle weight).
   [[nodiscard]] double b_ik(double z) const;
 

@@ -26,6 +26,9 @@ class CasterSupport final : public btTypedConstraint {
   [[nodiscard]] double gap() const;
 
  private:
+  /// The ball's lowest point relative to the chassis' centre of mass, in the world's axes.
+  [[nodiscard]] btVector3 lowest_point(const btTransform& chassis) const;
+
   btVector3 centre_;  // in the chassis frame
   double radius_;
 };

@@ -1,0 +1,19 @@
+#pragma once
+// The swarm physics settings, read from configs/swarm_1000.json, the one place they are
+// written: the tests that check their accuracy run exactly what the config runs.
+#include <string>
+
+#include "polyform/experiment/load.hpp"
+#include "polyform/models/bullet_plant.hpp"
+
+namespace polyform::testing {
+
+inline PhysicsSpec swarm_physics() {
+  static const PhysicsSpec physics =
+      load_experiment_file(std::string(POLYFORM_SOURCE_DIR) + "/configs/swarm_1000.json").physics;
+  return physics;
+}
+
+inline WorldSpec swarm_world() { return world_spec(swarm_physics()); }
+
+}  // namespace polyform::testing
