@@ -35,6 +35,8 @@ const Choices<PhysicsSpec::Islands> kIslands{{{PhysicsSpec::Islands::Indexed, "i
                                               {PhysicsSpec::Islands::Merged, "merged"}}};
 const Choices<PhysicsSpec::Caster> kCaster{
     {{PhysicsSpec::Caster::Contact, "contact"}, {PhysicsSpec::Caster::Support, "support"}}};
+const Choices<PhysicsSpec::VelocitySensing> kVelocitySensing{
+    {{PhysicsSpec::VelocitySensing::Instant, "instant"}, {PhysicsSpec::VelocitySensing::Step, "step"}}};
 const Choices<RenderSpec::Camera> kCamera{{{RenderSpec::Camera::Follow, "follow"},
                                            {RenderSpec::Camera::Fixed, "fixed"},
                                            {RenderSpec::Camera::TopDown, "top_down"}}};
@@ -331,6 +333,11 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
               "the caster ball: \"contact\" (a frictionless sphere of the chassis, a collision contact) or "
               "\"support\" (the same frictionless point support as one constraint row on the flat ground; faster)"},
              p.caster, kCaster);
+    v.choice({"velocity_sensing", "",
+              "the robots' sensed velocity: \"instant\" (at the sampling instant, as the pose: Bullet's velocity of "
+              "the last physics step turned by half that step's yaw) or \"step\" (Bullet's as stored, half a step's "
+              "yaw behind the path in a turn: a radial tracking bias that grows with the physics step)"},
+             p.velocity_sensing, kVelocitySensing);
     v.choice({"feed", "",
               "\"virtual\": the law runs on ideal agents that the robots track (DFL tracking); \"measured\": on the "
               "robots' measured states"},

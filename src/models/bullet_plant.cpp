@@ -36,6 +36,9 @@ WorldSpec world_spec(const PhysicsSpec& physics) {
   w.friction_directions = physics.friction_directions;
   w.joint_erp = physics.joint_erp;
   w.caster = physics.caster == PhysicsSpec::Caster::Support ? WorldSpec::Caster::Support : WorldSpec::Caster::Contact;
+  w.velocity_sensing = physics.velocity_sensing == PhysicsSpec::VelocitySensing::Step
+                           ? WorldSpec::VelocitySensing::Step
+                           : WorldSpec::VelocitySensing::Instant;
   switch (physics.islands) {
     case PhysicsSpec::Islands::Indexed: w.islands = WorldSpec::Islands::Indexed; break;
     case PhysicsSpec::Islands::Bullet: w.islands = WorldSpec::Islands::Bullet; break;

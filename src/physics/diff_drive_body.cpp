@@ -31,6 +31,11 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id
   const double z_c = chassis_com_height(model);
   axle_to_com_ = model.chassis.offset;
   axle_below_com_ = z_c - r;
+  // Bullet moves a body over a step with the velocity solved at its start, then turns it: the
+  // stored velocity is that of the step just taken (its chord), while the pose is at its end.
+  // In a turn at yaw rate omega the path there points omega h / 2 further on (the mean of this
+  // chord and the next), and a rolling robot's velocity with it.
+  if (world.velocity_sensing() == WorldSpec::VelocitySensing::Instant) sensing_lead_ = 0.5 * world.time_step();
   brake_torque_ = model.motor.brake_torque;
   // Stable for the lightest case (a wheel off the ground): one step removes half its spin.
   brake_gain_ = 0.5 * props.wheel_spin_inertia / world.time_step();
@@ -155,6 +160,12 @@ DiffDriveState DiffDriveBody::state() const {
   DiffDriveState s;
   s.q = {axle.x(), axle.y()};
   s.p = {axle_velocity.x(), axle_velocity.y()};
+  if (sensing_lead_ != 0.0) {
+    const double lead = sensing_lead_ * w.z();  // rad
+    const double c = std::cos(lead);
+    const double sn = std::sin(lead);
+    s.p = Eigen::Vector2d(c * s.p.x() - sn * s.p.y(), sn * s.p.x() + c * s.p.y());
+  }
   s.theta = std::atan2(forward.y(), forward.x());
   const Eigen::Vector2d heading(std::cos(s.theta), std::sin(s.theta));
   s.v = s.p.dot(heading);

@@ -139,8 +139,9 @@ void check_circle(const PhysicsSpec& physics) {
   print_physics(physics);
   print("circle R 30 m, 8 m/s", r);
   ASSERT_TRUE(r.finite);
-  // Measured after 15 s: RMS 3.0 mm, max 3.0 mm (swarm settings: 6.0 mm, 6.0 mm; with one
-  // friction direction 4.8 and 5.2 mm). Asserted about 3x the latter.
+  // Measured after 15 s: RMS 1.4 mm, max 1.4 mm (swarm settings: 1.8 mm, 1.8 mm; with the
+  // velocity sensed half a physics step behind, physics.velocity_sensing "step", 3.0 and 6.0 mm;
+  // with one friction direction as well 4.8 and 5.2 mm at 240 Hz). Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.015);
   EXPECT_LT(r.max_after, 0.02);
   expect_smooth(r);
@@ -158,8 +159,9 @@ void check_figure_eight(const PhysicsSpec& physics) {
   print_physics(physics);
   print("figure-eight 60 x 30 m", r);
   ASSERT_TRUE(r.finite);
-  // Measured after 15 s (one period is 31.4 s): RMS 10.2 mm, max 16.2 mm (swarm settings:
-  // 10.8 mm, 16.9 mm; with one friction direction 12.5 and 19.3 mm). Asserted about 3x the latter.
+  // Measured after 15 s (one period is 31.4 s): RMS 10.4 mm, max 15.8 mm (swarm settings:
+  // 10.5 mm, 16.1 mm; with "step" velocity sensing 10.2 and 16.2 mm, swarm 10.8 and 16.9 mm;
+  // with one friction direction and "step" 12.5 and 19.3 mm). Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.04);
   EXPECT_LT(r.max_after, 0.06);
   expect_smooth(r);
@@ -193,14 +195,16 @@ void check_rest_to_rest(const PhysicsSpec& physics) {
   std::printf("  final error %.4f m, speed %.2e m/s\n", (r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), r.last_v);
   ASSERT_TRUE(r.finite);
   // Measured: 4.4 mm RMS after 12 s, at rest 4.4 mm from the point, holding (stop zone);
-  // swarm settings: 5.3 mm RMS, at rest 5.3 mm from the point.
+  // swarm settings: 5.3 mm RMS, at rest 5.3 mm from the point (the same with "step" sensing:
+  // a straight move does not turn).
   EXPECT_LT((r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), 0.01);
   EXPECT_LT(std::abs(r.last_v), 1e-3);
   EXPECT_TRUE(r.holding);
   expect_smooth(r);
 }
 
-// Measured: at rest 4.3 mm from the point (swarm settings: 5.3 mm); yaw rate below 0.5 m/s at
+// Measured: at rest 4.3 mm from the point (swarm settings: 5.3 mm; the same with "step" velocity
+// sensing); yaw rate below 0.5 m/s at
 // most 0.49 rad/s (0.49).
 void check_sideways_start(const PhysicsSpec& physics) {
   // The goal lies 90 degrees to the left of the heading: the exact law would demand an

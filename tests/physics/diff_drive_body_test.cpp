@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "polyform/physics/bullet_world.hpp"
 #include "support/robots.hpp"
@@ -142,6 +144,56 @@ TEST(DiffDriveBody, OppositeTorquesSpinInPlaceAsTheModelPredicts) {
   EXPECT_GT(s1.v, 0.0);  // forward, as the centrifugal term says
   std::printf("spin: omega %.5f rad/s (uncoupled %.5f, coupled %.5f), axle moved %.4f m (coupled model %.4f)\n",
               s1.omega, uncoupled, omega, moved, drift.norm());
+}
+
+// In a steady turn the sensed velocity points along the path at the sampling instant. The path
+// is read from the poses alone: the central difference over the physics steps around it.
+// Bullet's stored velocity is that of the step just taken and points half a step's yaw,
+// omega h / 2, behind ("step" sensing); "instant" turns it by that much.
+// Measured (about 6 m/s at 0.18 rad/s): instant -0.002 and -0.000 mrad off the path at 240 and
+// 120 Hz; step -0.375 and -0.749 mrad, omega h / 2 to 0.2 %. Asserted to 2 % of omega h / 2.
+double sensing_lag_over_half_step_yaw(WorldSpec spec, WorldSpec::VelocitySensing sensing) {
+  spec.velocity_sensing = sensing;
+  BulletWorld world(spec);
+  DiffDriveBody body(world, model(), 0, pose(0.0, 0.0, 0.0));
+  const double h = world.time_step();
+  const double b = 0.5 * model().wheels.track_width;
+  // A proportional speed and yaw-rate loop on the wheel torques: a steady turn whatever its
+  // exact speed and rate.
+  const auto step = [&] {
+    const auto s = body.state();
+    const double sum = 400.0 * (6.0 - s.v);
+    const double diff = 4000.0 * b * (0.2 - s.omega);
+    body.set_wheel_torques(0.5 * (sum - diff), 0.5 * (sum + diff));
+    body.apply_torques(h);
+    world.step();
+  };
+  for (int k = 0; k < static_cast<int>(std::lround(15.0 / h)); ++k) step();
+  std::vector<DiffDriveState> states;
+  for (int k = 0; k < 200; ++k) {
+    states.push_back(body.state());
+    step();
+  }
+  double lag = 0.0;
+  double half_step_yaw = 0.0;
+  for (std::size_t k = 1; k + 1 < states.size(); ++k) {
+    const Eigen::Vector2d path = states[k + 1].q - states[k - 1].q;
+    const Eigen::Vector2d& p = states[k].p;
+    lag += std::atan2(path.x() * p.y() - path.y() * p.x(), path.dot(p));
+    half_step_yaw += 0.5 * states[k].omega * h;
+  }
+  std::printf("%.0f Hz, %s: sensed velocity %+.4f mrad off the path (omega h / 2 = %.4f mrad)\n", spec.rate_hz,
+              sensing == WorldSpec::VelocitySensing::Instant ? "instant" : "step",
+              1e3 * lag / static_cast<double>(states.size() - 2),
+              1e3 * half_step_yaw / static_cast<double>(states.size() - 2));
+  return lag / half_step_yaw;
+}
+
+TEST(DiffDriveBody, SensedVelocityPointsAlongThePathInATurn) {
+  for (const WorldSpec& spec : {WorldSpec{}, testing::swarm_world()}) {
+    EXPECT_NEAR(sensing_lag_over_half_step_yaw(spec, WorldSpec::VelocitySensing::Instant), 0.0, 0.02);
+    EXPECT_NEAR(sensing_lag_over_half_step_yaw(spec, WorldSpec::VelocitySensing::Step), -1.0, 0.02);
+  }
 }
 
 TEST(DiffDriveBody, BrakeStopsAndHoldsARobot) {

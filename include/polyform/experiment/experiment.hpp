@@ -111,6 +111,11 @@ struct PhysicsSpec {
   /// row on the flat ground: fewer rows per robot, no contact of its own).
   enum class Caster { Contact, Support };
   Caster caster = Caster::Contact;
+  /// The robots' sensed velocity: "instant" (at the sampling instant, as the pose is) or "step"
+  /// (Bullet's velocity as stored: that of the last physics step, which in a turn points half a
+  /// step's yaw, omega h / 2, behind the path; the tracking then runs a radial bias of order h).
+  enum class VelocitySensing { Instant, Step };
+  VelocitySensing velocity_sensing = VelocitySensing::Instant;
   /// How Bullet's constraint solve finds each simulation island's joints: "indexed" (an index
   /// built once per step; the default), "bullet" (Bullet's own scan, O(islands x joints), the
   /// same results more slowly) or "merged" (islands not split: one solver group, other results).

@@ -37,6 +37,7 @@ class BulletWorld {
   [[nodiscard]] double ground_friction() const { return ground_friction_; }
   [[nodiscard]] double gravity() const { return gravity_; }
   [[nodiscard]] WorldSpec::Caster caster() const { return caster_; }
+  [[nodiscard]] WorldSpec::VelocitySensing velocity_sensing() const { return velocity_sensing_; }
 
   [[nodiscard]] btDiscreteDynamicsWorld& dynamics() { return *world_; }
   [[nodiscard]] const btDiscreteDynamicsWorld& dynamics() const { return *world_; }
@@ -47,6 +48,7 @@ class BulletWorld {
   double ground_friction_;
   double gravity_;
   WorldSpec::Caster caster_;
+  WorldSpec::VelocitySensing velocity_sensing_;
   long steps_ = 0;
   std::unique_ptr<WorkerPool> pool_;  // outlives the dispatcher and the world that use it
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;

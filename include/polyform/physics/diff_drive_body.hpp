@@ -24,7 +24,7 @@ class WheelHinge;
 /// The robot as read back from the physics engine.
 struct DiffDriveState {
   Eigen::Vector2d q = Eigen::Vector2d::Zero();  ///< m, axle midpoint on the ground plane
-  Eigen::Vector2d p = Eigen::Vector2d::Zero();  ///< m/s, its velocity
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();  ///< m/s, its velocity (WorldSpec::VelocitySensing)
   double theta = 0.0;                           ///< rad, heading of the chassis x axis
   double v = 0.0;                               ///< m/s, p along the heading
   double omega = 0.0;                           ///< rad/s, yaw rate
@@ -62,6 +62,7 @@ class DiffDriveBody {
   BulletWorld& world_;
   double axle_to_com_ = 0.0;     // m, chassis centre of mass ahead of the axle midpoint
   double axle_below_com_ = 0.0;  // m, axle below the chassis centre of mass
+  double sensing_lead_ = 0.0;    // s, yaw rate to heading lead of the sensed velocity (h / 2 or 0)
   double brake_torque_ = 0.0;
   double brake_gain_ = 0.0;  // N m s/rad
   double tau_left_ = 0.0;

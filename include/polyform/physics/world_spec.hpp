@@ -17,6 +17,10 @@ struct WorldSpec {
   /// the ground plane (Support, physics/caster_support.hpp).
   enum class Caster { Contact, Support };
   Caster caster = Caster::Contact;
+  /// Robots' sensed velocity: at the sampling instant (Instant), or Bullet's velocity of the
+  /// last step as stored (Step: half a step's yaw behind in a turn). diff_drive_body.hpp.
+  enum class VelocitySensing { Instant, Step };
+  VelocitySensing velocity_sensing = VelocitySensing::Instant;
   /// How the solve finds each simulation island's joints: an index built once per step
   /// (Indexed), Bullet's own O(islands x joints) scan with the same results (Bullet), or
   /// islands not split, one solver group (Merged: other results).
