@@ -28,7 +28,6 @@ std::unique_ptr<btRigidBody> make_static(btCollisionShape* shape, const btTransf
 BulletWorld::BulletWorld(const WorldSpec& spec)
     : time_step_(1.0 / spec.rate_hz),
       ground_friction_(spec.ground_friction),
-      gravity_(spec.gravity),
       caster_(spec.caster),
       velocity_sensing_(spec.velocity_sensing) {
   if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz)) throw std::invalid_argument("physics rate must be > 0");

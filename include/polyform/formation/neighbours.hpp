@@ -54,7 +54,6 @@ class VerletNeighbours {
   /// ascending, symmetric: j is in i's list iff i is in j's).
   [[nodiscard]] const NeighbourLists& candidates() const { return candidates_; }
 
-  [[nodiscard]] double skin() const { return skin_; }
   /// Calls of update so far, and how many of them searched the grid.
   [[nodiscard]] long calls() const { return calls_; }
   [[nodiscard]] long searches() const { return searches_; }

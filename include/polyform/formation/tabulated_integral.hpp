@@ -15,7 +15,6 @@ class TabulatedIntegral {
   TabulatedIntegral() = default;
 
   [[nodiscard]] double operator()(double z) const;
-  [[nodiscard]] double z_max() const { return z_max_; }
 
  private:
   std::function<double(double)> f_;

@@ -34,8 +34,6 @@ class BulletWorld {
   [[nodiscard]] double time_step() const { return time_step_; }
   [[nodiscard]] double time() const { return static_cast<double>(steps_) * time_step_; }
   [[nodiscard]] long steps() const { return steps_; }
-  [[nodiscard]] double ground_friction() const { return ground_friction_; }
-  [[nodiscard]] double gravity() const { return gravity_; }
   [[nodiscard]] WorldSpec::Caster caster() const { return caster_; }
   [[nodiscard]] WorldSpec::VelocitySensing velocity_sensing() const { return velocity_sensing_; }
 
@@ -46,7 +44,6 @@ class BulletWorld {
  private:
   double time_step_;
   double ground_friction_;
-  double gravity_;
   WorldSpec::Caster caster_;
   WorldSpec::VelocitySensing velocity_sensing_;
   long steps_ = 0;

@@ -50,7 +50,6 @@ class DiffDriveBody {
   [[nodiscard]] DiffDriveState state() const;
   [[nodiscard]] double torque_left() const { return tau_left_; }
   [[nodiscard]] double torque_right() const { return tau_right_; }
-  [[nodiscard]] bool braking() const { return braking_; }
   /// m, largest distance between a hinge pivot as seen from the chassis and from its wheel.
   [[nodiscard]] double joint_error() const;
   /// m, height of the chassis centre of mass (to see it did not tip or sink).

@@ -42,9 +42,6 @@ class VideoEncoder {
   void finish();
 
   [[nodiscard]] int frames() const { return frames_; }
-  /// The video's size: the frames' size rounded up to even numbers.
-  [[nodiscard]] int video_width() const { return options_.width + (options_.width % 2); }
-  [[nodiscard]] int video_height() const { return options_.height + (options_.height % 2); }
 
  private:
   [[noreturn]] void fail(const std::string& what);

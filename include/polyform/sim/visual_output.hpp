@@ -32,7 +32,6 @@ class VisualOutput {
   /// Writes trajectories.png and plots.png.
   void write_figures(const std::filesystem::path& dir, const std::vector<Sample>& samples);
 
-  [[nodiscard]] bool enabled() const { return enabled_; }
   [[nodiscard]] int frames() const;
   [[nodiscard]] int png_frames() const;
 
