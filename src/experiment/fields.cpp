@@ -37,6 +37,8 @@ const Choices<PhysicsSpec::Caster> kCaster{
     {{PhysicsSpec::Caster::Contact, "contact"}, {PhysicsSpec::Caster::Support, "support"}}};
 const Choices<PhysicsSpec::VelocitySensing> kVelocitySensing{
     {{PhysicsSpec::VelocitySensing::Instant, "instant"}, {PhysicsSpec::VelocitySensing::Step, "step"}}};
+const Choices<PhysicsSpec::WheelGyroscopic> kWheelGyroscopic{
+    {{PhysicsSpec::WheelGyroscopic::Bullet, "bullet"}, {PhysicsSpec::WheelGyroscopic::None, "none"}}};
 const Choices<RenderSpec::Camera> kCamera{{{RenderSpec::Camera::Follow, "follow"},
                                            {RenderSpec::Camera::Fixed, "fixed"},
                                            {RenderSpec::Camera::TopDown, "top_down"}}};
@@ -338,6 +340,11 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
               "the last physics step turned by half that step's yaw) or \"step\" (Bullet's as stored, half a step's "
               "yaw behind the path in a turn: a radial tracking bias that grows with the physics step)"},
              p.velocity_sensing, kVelocitySensing);
+    v.choice({"wheel_gyroscopic", "",
+              "the wheels' gyroscopic term: \"bullet\" (Bullet's implicit one; its error at the wheels' spin rate "
+              "drags their yaw in turns, in proportion to the physics step) or \"none\" (left out: the roll moment "
+              "it models is under 0.2 % of a wheel's load for diff_drive)"},
+             p.wheel_gyroscopic, kWheelGyroscopic);
     v.choice({"feed", "",
               "\"virtual\": the law runs on ideal agents that the robots track (DFL tracking); \"measured\": on the "
               "robots' measured states"},

@@ -39,6 +39,9 @@ WorldSpec world_spec(const PhysicsSpec& physics) {
   w.velocity_sensing = physics.velocity_sensing == PhysicsSpec::VelocitySensing::Step
                            ? WorldSpec::VelocitySensing::Step
                            : WorldSpec::VelocitySensing::Instant;
+  w.wheel_gyroscopic = physics.wheel_gyroscopic == PhysicsSpec::WheelGyroscopic::None
+                           ? WorldSpec::WheelGyroscopic::None
+                           : WorldSpec::WheelGyroscopic::Bullet;
   switch (physics.islands) {
     case PhysicsSpec::Islands::Indexed: w.islands = WorldSpec::Islands::Indexed; break;
     case PhysicsSpec::Islands::Bullet: w.islands = WorldSpec::Islands::Bullet; break;

@@ -29,7 +29,8 @@ BulletWorld::BulletWorld(const WorldSpec& spec)
     : time_step_(1.0 / spec.rate_hz),
       ground_friction_(spec.ground_friction),
       caster_(spec.caster),
-      velocity_sensing_(spec.velocity_sensing) {
+      velocity_sensing_(spec.velocity_sensing),
+      wheel_gyroscopic_(spec.wheel_gyroscopic) {
   if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz)) throw std::invalid_argument("physics rate must be > 0");
   if (spec.threads < 1) throw std::invalid_argument("physics threads must be >= 1");
   if (spec.friction_directions != 1 && spec.friction_directions != 2)

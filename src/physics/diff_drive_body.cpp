@@ -85,6 +85,13 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id
     info.m_friction = model.wheels.friction;
     auto body = std::make_unique<btRigidBody>(info);
     tag(*body, id, RobotPart::Wheel);
+    // Bullet's implicit gyroscopic step, taken at the wheel's spin rate (tens of rad/s), leaks
+    // into its yaw: a drag of about I_spin omega_spin^2 omega h that the turn's torque must
+    // overcome. Without it the hinges still turn the spin axis with the chassis.
+    if (world.wheel_gyroscopic() == WorldSpec::WheelGyroscopic::None)
+      body->setFlags(body->getFlags() &
+                     ~(BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
+                       BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY));
     return body;
   };
   wheel_left_ = make_wheel(1.0);

@@ -91,6 +91,7 @@ json every_field_random() {
     "sim": {"model": "point-mass", "dt": 0.02, "duration": 30, "sample_period": 0.2},
     "physics": {"rate_hz": 200, "gravity": 9.7, "ground_friction": 0.8, "solver_iterations": 12,
                 "friction_directions": 1, "joint_erp": 0.35, "caster": "support", "velocity_sensing": "step",
+                "wheel_gyroscopic": "none",
                 "feed": "measured", "islands": "merged", "threads": 3, "k_p": 5, "k_d": 3},
     "plan": {"max_acceleration": 2.5, "robot_fraction": 0.5, "ramp_time": 1, "max_speed": 5,
              "align_time": 1.5, "centre_max_acceleration": 0.4, "centre_max_speed": 3},

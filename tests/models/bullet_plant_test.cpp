@@ -19,7 +19,7 @@ namespace {
 constexpr double kDt = 1.0 / 60.0;
 
 // The swarm settings (configs/swarm_1000.json: 120 Hz, 18 solver iterations, joint ERP 0.3, the
-// caster as a one-row support): real time at 1000 robots (bench/step_bench.cpp), the accuracy
+// caster as a one-row support, no gyroscopic term on the wheels): real time at 1000 robots (bench/step_bench.cpp), the accuracy
 // in docs/physics.md.
 PhysicsSpec swarm() { return testing::swarm_physics(); }
 
@@ -139,8 +139,9 @@ void check_circle(const PhysicsSpec& physics) {
   print_physics(physics);
   print("circle R 30 m, 8 m/s", r);
   ASSERT_TRUE(r.finite);
-  // Measured after 15 s: RMS 1.4 mm, max 1.4 mm (swarm settings: 1.8 mm, 1.8 mm; with the
-  // velocity sensed half a physics step behind, physics.velocity_sensing "step", 3.0 and 6.0 mm;
+  // Measured after 15 s: RMS 1.4 mm, max 1.4 mm (swarm settings: 0.7 mm, 0.7 mm, 1.8 mm with
+  // Bullet's gyroscopic term on the wheels; with the velocity sensed half a physics step behind,
+  // physics.velocity_sensing "step", 3.0 mm, and 6.0 mm at the swarm settings with that term;
   // with one friction direction as well 4.8 and 5.2 mm at 240 Hz). Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.015);
   EXPECT_LT(r.max_after, 0.02);
@@ -160,7 +161,8 @@ void check_figure_eight(const PhysicsSpec& physics) {
   print("figure-eight 60 x 30 m", r);
   ASSERT_TRUE(r.finite);
   // Measured after 15 s (one period is 31.4 s): RMS 10.4 mm, max 15.8 mm (swarm settings:
-  // 10.5 mm, 16.1 mm; with "step" velocity sensing 10.2 and 16.2 mm, swarm 10.8 and 16.9 mm;
+  // 10.6 mm, 16.5 mm; with "step" velocity sensing 10.2 and 16.2 mm, swarm with Bullet's wheel
+  // gyroscopic term 10.8 and 16.9 mm;
   // with one friction direction and "step" 12.5 and 19.3 mm). Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.04);
   EXPECT_LT(r.max_after, 0.06);
@@ -203,8 +205,8 @@ void check_rest_to_rest(const PhysicsSpec& physics) {
   expect_smooth(r);
 }
 
-// Measured: at rest 4.3 mm from the point (swarm settings: 5.3 mm; the same with "step" velocity
-// sensing); yaw rate below 0.5 m/s at
+// Measured: at rest 4.3 mm from the point (swarm settings: 5.2 mm; 5.3 mm with "step" velocity
+// sensing and Bullet's wheel gyroscopic term); yaw rate below 0.5 m/s at
 // most 0.49 rad/s (0.49).
 void check_sideways_start(const PhysicsSpec& physics) {
   // The goal lies 90 degrees to the left of the heading: the exact law would demand an

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -146,34 +147,54 @@ TEST(DiffDriveBody, OppositeTorquesSpinInPlaceAsTheModelPredicts) {
               s1.omega, uncoupled, omega, moved, drift.norm());
 }
 
-// In a steady turn the sensed velocity points along the path at the sampling instant. The path
-// is read from the poses alone: the central difference over the physics steps around it.
-// Bullet's stored velocity is that of the step just taken and points half a step's yaw,
-// omega h / 2, behind ("step" sensing); "instant" turns it by that much.
-// Measured (about 6 m/s at 0.18 rad/s): instant -0.002 and -0.000 mrad off the path at 240 and
-// 120 Hz; step -0.375 and -0.749 mrad, omega h / 2 to 0.2 %. Asserted to 2 % of omega h / 2.
-double sensing_lag_over_half_step_yaw(WorldSpec spec, WorldSpec::VelocitySensing sensing) {
-  spec.velocity_sensing = sensing;
+// A steady turn under a proportional speed and yaw-rate loop on the wheel torques (the turn is
+// steady whatever its exact speed and rate): the states at 200 physics steps after 20 s, and
+// the mean differential torque the turn took there.
+struct SteadyTurn {
+  std::vector<DiffDriveState> states;
+  double torque_difference = 0.0;  // N m, right minus left
+};
+
+SteadyTurn steady_turn(const WorldSpec& spec, double v, double omega) {
   BulletWorld world(spec);
   DiffDriveBody body(world, model(), 0, pose(0.0, 0.0, 0.0));
   const double h = world.time_step();
   const double b = 0.5 * model().wheels.track_width;
-  // A proportional speed and yaw-rate loop on the wheel torques: a steady turn whatever its
-  // exact speed and rate.
+  SteadyTurn out;
+  double diff = 0.0;
+  long steps = 0;
+  const double limit = model().motor.torque_limit;
   const auto step = [&] {
     const auto s = body.state();
-    const double sum = 400.0 * (6.0 - s.v);
-    const double diff = 4000.0 * b * (0.2 - s.omega);
-    body.set_wheel_torques(0.5 * (sum - diff), 0.5 * (sum + diff));
+    // Speed and yaw rate ramped up over 10 s, torques within the motors' limit.
+    const double ramp = std::min(1.0, static_cast<double>(steps++) * h / 10.0);
+    const double sum = 400.0 * (ramp * v - s.v);
+    diff = 4000.0 * b * (ramp * omega - s.omega);
+    body.set_wheel_torques(std::clamp(0.5 * (sum - diff), -limit, limit),
+                           std::clamp(0.5 * (sum + diff), -limit, limit));
     body.apply_torques(h);
     world.step();
   };
-  for (int k = 0; k < static_cast<int>(std::lround(15.0 / h)); ++k) step();
-  std::vector<DiffDriveState> states;
-  for (int k = 0; k < 200; ++k) {
-    states.push_back(body.state());
+  for (int k = 0; k < static_cast<int>(std::lround(20.0 / h)); ++k) step();
+  constexpr int kSteps = 200;
+  for (int k = 0; k < kSteps; ++k) {
+    out.states.push_back(body.state());
     step();
+    out.torque_difference += diff / kSteps;
   }
+  return out;
+}
+
+// In a steady turn the sensed velocity points along the path at the sampling instant. The path
+// is read from the poses alone: the central difference over the physics steps around it.
+// Bullet's stored velocity is that of the step just taken and points half a step's yaw,
+// omega h / 2, behind ("step" sensing); "instant" turns it by that much.
+// Measured (6 m/s at 0.18 rad/s): instant -0.001 and +0.000 mrad off the path at 240 and 120 Hz;
+// step -0.374 and -0.750 mrad, omega h / 2 to 0.3 %. Asserted to 2 % of omega h / 2.
+double sensing_lag_over_half_step_yaw(WorldSpec spec, WorldSpec::VelocitySensing sensing) {
+  spec.velocity_sensing = sensing;
+  const auto states = steady_turn(spec, 6.0, 0.2).states;
+  const double h = 1.0 / spec.rate_hz;
   double lag = 0.0;
   double half_step_yaw = 0.0;
   for (std::size_t k = 1; k + 1 < states.size(); ++k) {
@@ -194,6 +215,35 @@ TEST(DiffDriveBody, SensedVelocityPointsAlongThePathInATurn) {
     EXPECT_NEAR(sensing_lag_over_half_step_yaw(spec, WorldSpec::VelocitySensing::Instant), 0.0, 0.02);
     EXPECT_NEAR(sensing_lag_over_half_step_yaw(spec, WorldSpec::VelocitySensing::Step), -1.0, 0.02);
   }
+}
+
+// The differential torque a steady turn takes, against the model's m_d v omega (r / b): with
+// Bullet's implicit gyroscopic term the spinning wheels (34 rad/s at 12 m/s) add a yaw drag in
+// proportion to the physics step; without it the turn takes what the model says.
+double turn_torque_over_model(WorldSpec spec, WorldSpec::WheelGyroscopic gyroscopic) {
+  spec.wheel_gyroscopic = gyroscopic;
+  const auto turn = steady_turn(spec, 12.0, 0.15);
+  const auto d = drive_model(model());
+  double model_difference = 0.0;
+  for (const auto& s : turn.states) model_difference += d.r / d.b * d.m_d * s.v * s.omega;
+  model_difference /= static_cast<double>(turn.states.size());
+  const double ratio = turn.torque_difference / model_difference;
+  std::printf("%.0f Hz, wheel gyroscopic %s: turn at %.2f m/s, %.4f rad/s took %.3f N m, the model %.3f (x %.5f)\n",
+              spec.rate_hz, gyroscopic == WorldSpec::WheelGyroscopic::None ? "none" : "bullet", turn.states.back().v,
+              turn.states.back().omega, turn.torque_difference, model_difference, ratio);
+  return ratio;
+}
+
+// Measured (12 m/s at 0.12 rad/s): without the term the model's torque to 1e-5 (x 0.99999 at
+// 120 Hz); with Bullet's x 1.0122 at 120 Hz and x 1.0064 at 240 Hz, the excess 1.9 times larger
+// at the longer step.
+TEST(DiffDriveBody, ATurnTakesTheModelsTorqueWithoutTheWheelsGyroscopicTerm) {
+  WorldSpec at_120 = testing::swarm_world();
+  EXPECT_NEAR(turn_torque_over_model(at_120, WorldSpec::WheelGyroscopic::None), 1.0, 0.001);
+  const double bullet_120 = turn_torque_over_model(at_120, WorldSpec::WheelGyroscopic::Bullet);
+  const double bullet_240 = turn_torque_over_model(WorldSpec{}, WorldSpec::WheelGyroscopic::Bullet);
+  EXPECT_GT(bullet_120 - 1.0, 0.005);
+  EXPECT_NEAR((bullet_120 - 1.0) / (bullet_240 - 1.0), 2.0, 0.3);  // in proportion to the step
 }
 
 TEST(DiffDriveBody, BrakeStopsAndHoldsARobot) {

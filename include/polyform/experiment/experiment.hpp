@@ -116,6 +116,12 @@ struct PhysicsSpec {
   /// step's yaw, omega h / 2, behind the path; the tracking then runs a radial bias of order h).
   enum class VelocitySensing { Instant, Step };
   VelocitySensing velocity_sensing = VelocitySensing::Instant;
+  /// The wheels' gyroscopic term: "bullet" (Bullet's implicit one, whose error at a wheel's
+  /// spin rate drags its yaw: a turn then needs more differential torque than the model says,
+  /// about 1 % at 120 Hz and 12 m/s, in proportion to the step) or "none" (wheels integrated
+  /// without it; the gyroscopic roll moment it models is under 0.2 % of a wheel's load here).
+  enum class WheelGyroscopic { Bullet, None };
+  WheelGyroscopic wheel_gyroscopic = WheelGyroscopic::Bullet;
   /// How Bullet's constraint solve finds each simulation island's joints: "indexed" (an index
   /// built once per step; the default), "bullet" (Bullet's own scan, O(islands x joints), the
   /// same results more slowly) or "merged" (islands not split: one solver group, other results).

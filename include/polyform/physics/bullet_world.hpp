@@ -36,6 +36,7 @@ class BulletWorld {
   [[nodiscard]] long steps() const { return steps_; }
   [[nodiscard]] WorldSpec::Caster caster() const { return caster_; }
   [[nodiscard]] WorldSpec::VelocitySensing velocity_sensing() const { return velocity_sensing_; }
+  [[nodiscard]] WorldSpec::WheelGyroscopic wheel_gyroscopic() const { return wheel_gyroscopic_; }
 
   [[nodiscard]] btDiscreteDynamicsWorld& dynamics() { return *world_; }
   [[nodiscard]] const btDiscreteDynamicsWorld& dynamics() const { return *world_; }
@@ -46,6 +47,7 @@ class BulletWorld {
   double ground_friction_;
   WorldSpec::Caster caster_;
   WorldSpec::VelocitySensing velocity_sensing_;
+  WorldSpec::WheelGyroscopic wheel_gyroscopic_;
   long steps_ = 0;
   std::unique_ptr<WorkerPool> pool_;  // outlives the dispatcher and the world that use it
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;

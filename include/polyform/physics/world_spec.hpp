@@ -21,6 +21,9 @@ struct WorldSpec {
   /// last step as stored (Step: half a step's yaw behind in a turn). diff_drive_body.hpp.
   enum class VelocitySensing { Instant, Step };
   VelocitySensing velocity_sensing = VelocitySensing::Instant;
+  /// Wheels' gyroscopic term: Bullet's implicit one (Bullet) or none (None). diff_drive_body.hpp.
+  enum class WheelGyroscopic { Bullet, None };
+  WheelGyroscopic wheel_gyroscopic = WheelGyroscopic::Bullet;
   /// How the solve finds each simulation island's joints: an index built once per step
   /// (Indexed), Bullet's own O(islands x joints) scan with the same results (Bullet), or
   /// islands not split, one solver group (Merged: other results).
