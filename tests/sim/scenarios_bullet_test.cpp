@@ -40,7 +40,8 @@ TEST(PaperScenariosBullet, FifteenRobotsEndInTwoLayersWithoutContacts) {
 
 TEST(PaperScenariosBullet, RobotsHitTheObstacle) {
   const auto m = bullet("printed_obstacle");
-  // Bodies (footprint radius 1.39 m) reach 0.52 m into the 5 m cylinder: two contacts.
+  // Bodies (footprint radius 1.39 m) reach 0.53 m into the 5 m cylinder: one contact (two with
+  // the velocity read as Bullet stores it, physics.velocity_sensing "step").
   EXPECT_LT(num(m, "min_obstacle_clearance_m"), 0.0);
   EXPECT_GE(m["obstacle_contacts"].get<int>(), 1);
   EXPECT_EQ(m["robot_contacts"], 0);
@@ -82,7 +83,7 @@ TEST(PaperResultScenariosBullet, ObstaclePassKeepsOutOfTheObstacleButTwoRobotsTo
   // and again at 16.1 s (once, at the first, with one friction direction).
   EXPECT_EQ(m["robot_contacts"], 2);
   EXPECT_EQ(m["shape_final"], "6+0");
-  // With the measured feed the same pass has no contact (measured: closest 4.05 m).
+  // With the measured feed the same pass has no contact (measured: closest 4.08 m).
   const auto measured = bullet("paper_result_obstacle", "measured");
   EXPECT_EQ(measured["robot_contacts"], 0);
   EXPECT_GT(num(measured, "min_obstacle_clearance_m"), 0.0);
