@@ -12,11 +12,15 @@
 // index on one thread, and at the swarm settings with the caster as a contact.
 // Run: build-*/bench/step_bench [--benchmark_filter=...]; the tables at the end give medians
 // over repetitions, the spread (min..max), the ratio and the real-time factor.
+// build-*/bench/step_bench --scaling_rounds=K: only the growth from 1000 to 10,000 robots, in K
+// alternating rounds per setting (defaults, swarm).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -46,7 +50,7 @@ int repetitions(int n) { return n >= 10000 ? 2 : n >= 5000 ? 3 : 5; }
 // The physics options compared: 0 the defaults (island index, 2 threads, 240 Hz), 1 Bullet's
 // own island callback on one thread (the settings before), 2 the island index on one thread,
 // 3 the swarm settings (configs/swarm_1000.json: 120 Hz, 18 solver iterations, joint ERP 0.3,
-// the caster as a one-row support; fidelity in docs/physics.md), 4 the same with the caster as
+// the caster as a one-row support, no gyroscopic term on the wheels; fidelity in docs/physics.md), 4 the same with the caster as
 // a collision contact (what the support saves).
 constexpr int kSettings = 5;
 const char* const kSettingName[kSettings] = {"default", "bullet islands", "indexed, 1 thread", "swarm",
@@ -130,56 +134,121 @@ void BM_ControlStep(benchmark::State& state) {
   state.counters["setting"] = setting;
 }
 
-// The same world (same model, start poses, physics options) stepped with the wheel torques
-// the closed loop produced, replayed from a recording: no sensing, no control, no contacts.
+double median(std::vector<double> v);
+
+// The wheel torques a closed-loop run produced over `steps` control steps, and its final states.
+struct Recording {
+  std::vector<double> torques;  // [step][robot][left, right]
+  std::vector<RobotState> expected;
+};
+
+Recording record(int n, int setting, int steps) {
+  Recording r;
+  auto plant = make_plant(n, setting);
+  std::vector<Command> commands(static_cast<std::size_t>(n));
+  std::vector<double> values;
+  for (long step = 0; step < steps; ++step) {
+    fill_commands(commands, n, step);
+    plant->advance(commands, kDt);
+    for (int i = 0; i < n; ++i) {
+      values.clear();
+      plant->extra_values(i, values);
+      r.torques.push_back(values[0]);
+      r.torques.push_back(values[1]);
+    }
+  }
+  plant->sense(r.expected);
+  return r;
+}
+
+// The same world (same model, start poses, physics options) stepped with recorded torques: no
+// sensing, no control, no contacts. Bullet does bit-identical work to the closed loop's.
+class Replay {
+ public:
+  Replay(int n, int setting, const Recording& recording)
+      : recording_(recording),
+        physics_(experiment_for(setting).physics),
+        world_(world_spec(physics_)),
+        substeps_(static_cast<int>(std::lround(kDt * physics_.rate_hz))) {
+    bodies_.reserve(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+      bodies_.push_back(std::make_unique<DiffDriveBody>(world_, robot_model(), i, start(i, n)));
+  }
+  void control_step(long step) {
+    const std::size_t nn = bodies_.size();
+    const std::size_t base = static_cast<std::size_t>(step) * 2u * nn;
+    for (std::size_t i = 0; i < nn; ++i)
+      bodies_[i]->set_wheel_torques(recording_.torques[base + 2 * i], recording_.torques[base + 2 * i + 1]);
+    const double h = world_.time_step();
+    for (int s = 0; s < substeps_; ++s) {
+      for (auto& b : bodies_) b->apply_torques(h);
+      world_.step();
+    }
+  }
+  /// Whether the replay ended where the closed loop did (call after all recorded steps).
+  [[nodiscard]] bool reproduced() const {
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      const auto s = bodies_[i]->state();
+      if (s.q != recording_.expected[i].q || s.theta != recording_.expected[i].theta) return false;
+    }
+    return true;
+  }
+
+ private:
+  const Recording& recording_;
+  PhysicsSpec physics_;
+  BulletWorld world_;
+  int substeps_;
+  std::vector<std::unique_ptr<DiffDriveBody>> bodies_;
+};
+
 void BM_PhysicsOnly(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const int setting = static_cast<int>(state.range(1));
-  const auto nn = static_cast<std::size_t>(n);
-  std::vector<double> torques;  // [step][robot][left, right]
-  std::vector<RobotState> expected;
-  {
-    auto plant = make_plant(n, setting);
-    std::vector<Command> commands(nn);
-    std::vector<double> values;
-    for (long step = 0; step < kWarmup + timed_steps(n); ++step) {
-      fill_commands(commands, n, step);
-      plant->advance(commands, kDt);
-      for (int i = 0; i < n; ++i) {
-        values.clear();
-        plant->extra_values(i, values);
-        torques.push_back(values[0]);
-        torques.push_back(values[1]);
-      }
-    }
-    plant->sense(expected);
-  }
-  const Experiment experiment = experiment_for(setting);
-  BulletWorld world(world_spec(experiment.physics));
-  std::vector<std::unique_ptr<DiffDriveBody>> bodies;
-  bodies.reserve(nn);
-  for (int i = 0; i < n; ++i) bodies.push_back(std::make_unique<DiffDriveBody>(world, robot_model(), i, start(i, n)));
-  const int substeps = static_cast<int>(std::lround(kDt * experiment.physics.rate_hz));
-  const double h = world.time_step();
-  auto control_step = [&](long step) {
-    const std::size_t base = static_cast<std::size_t>(step) * 2u * nn;
-    for (std::size_t i = 0; i < nn; ++i) bodies[i]->set_wheel_torques(torques[base + 2 * i], torques[base + 2 * i + 1]);
-    for (int s = 0; s < substeps; ++s) {
-      for (auto& b : bodies) b->apply_torques(h);
-      world.step();
-    }
-  };
+  const Recording recording = record(n, setting, kWarmup + timed_steps(n));
+  Replay replay(n, setting, recording);
   long step = 0;
-  for (; step < kWarmup; ++step) control_step(step);
-  for (auto _ : state) control_step(step++);
-  bool same = true;
-  for (std::size_t i = 0; i < nn; ++i) {
-    const auto s = bodies[i]->state();
-    same = same && s.q == expected[i].q && s.theta == expected[i].theta;
-  }
-  if (!same) state.SkipWithError("the replay did not reproduce the closed-loop run");
+  for (; step < kWarmup; ++step) replay.control_step(step);
+  for (auto _ : state) replay.control_step(step++);
+  if (!replay.reproduced()) state.SkipWithError("the replay did not reproduce the closed-loop run");
   state.counters["robots"] = n;
   state.counters["setting"] = setting;
+}
+
+// The physics step's growth from 1000 to 10,000 robots measured in alternating rounds (1000,
+// then 10,000, then 1000 ...), each round a fresh world of each size, so that both sizes of a
+// round see the machine at the same speed (it drifts by 10-30 % over minutes): the median of
+// the rounds' ratios and their spread, against N log N.
+void scaling_rounds(int rounds, int setting) {
+  constexpr int kSmall = 1000;
+  constexpr int kLarge = 10000;
+  const Recording small = record(kSmall, setting, kWarmup + timed_steps(kSmall));
+  const Recording large = record(kLarge, setting, kWarmup + timed_steps(kLarge));
+  const auto time_one = [&](int n, const Recording& recording) {
+    Replay replay(n, setting, recording);
+    long step = 0;
+    for (; step < kWarmup; ++step) replay.control_step(step);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < timed_steps(n); ++k) replay.control_step(step++);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!replay.reproduced()) std::printf("the replay did not reproduce the closed-loop run\n");
+    return std::chrono::duration<double, std::micro>(t1 - t0).count() / timed_steps(n);
+  };
+  const double nlogn = (kLarge * std::log(double{kLarge})) / (kSmall * std::log(double{kSmall}));
+  std::printf(
+      "\nscaling of the physics step in alternating rounds (%s, wall, us per control step)\n%6s  %12s  %12s  %8s\n",
+      kSettingName[setting], "round", "1000", "10000", "ratio");
+  std::vector<double> ratios;
+  for (int r = 0; r < rounds; ++r) {
+    const double a = time_one(kSmall, small);
+    const double b = time_one(kLarge, large);
+    ratios.push_back(b / a);
+    std::printf("%6d  %12.1f  %12.1f  %8.3f\n", r + 1, a, b, b / a);
+    std::fflush(stdout);
+  }
+  const auto [lo, hi] = std::minmax_element(ratios.begin(), ratios.end());
+  std::printf("median ratio %.3f (%.3f..%.3f) over %d rounds; N log N %.3f, N %d\n", median(ratios), *lo, *hi, rounds,
+              nlogn, kLarge / kSmall);
 }
 
 // The formation law (u_alpha + u_beta + u_gamma with the grid neighbour search) for the same
@@ -317,6 +386,17 @@ void print_scaling(const Table& table, int setting) {
 }  // namespace polyform
 
 int main(int argc, char** argv) {
+  // --scaling_rounds=K: only the alternating-rounds scaling measure, K rounds per setting.
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const std::string flag = "--scaling_rounds=";
+    if (arg.rfind(flag, 0) == 0) {
+      const int rounds = std::max(1, std::atoi(arg.c_str() + flag.size()));
+      polyform::scaling_rounds(rounds, 0);
+      polyform::scaling_rounds(rounds, 3);
+      return 0;
+    }
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   polyform::register_all();
