@@ -50,8 +50,8 @@ int repetitions(int n) { return n >= 10000 ? 2 : n >= 5000 ? 3 : 5; }
 // The physics options compared: 0 the defaults (island index, 2 threads, 240 Hz), 1 Bullet's
 // own island callback on one thread (the settings before), 2 the island index on one thread,
 // 3 the swarm settings (configs/swarm_1000.json: 120 Hz, 18 solver iterations, joint ERP 0.3,
-// the caster as a one-row support, no gyroscopic term on the wheels; fidelity in docs/physics.md), 4 the same with the caster as
-// a collision contact (what the support saves).
+// the caster as a one-row support, no gyroscopic term on the wheels; fidelity in
+// docs/physics.md), 4 the same with the caster as a collision contact (what the support saves).
 constexpr int kSettings = 5;
 const char* const kSettingName[kSettings] = {"default", "bullet islands", "indexed, 1 thread", "swarm",
                                              "swarm, caster contact"};
@@ -134,7 +134,11 @@ void BM_ControlStep(benchmark::State& state) {
   state.counters["setting"] = setting;
 }
 
-double median(std::vector<double> v);
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
 
 // The wheel torques a closed-loop run produced over `steps` control steps, and its final states.
 struct Recording {
@@ -311,12 +315,6 @@ class Collector : public benchmark::ConsoleReporter {
   std::map<Key, std::vector<double>> times;
   std::map<Key, std::vector<double>> cpu;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
 
 using Table = std::map<Collector::Key, std::vector<double>>;
 

@@ -25,12 +25,7 @@ std::unique_ptr<btRigidBody> make_static(btCollisionShape* shape, const btTransf
 
 }  // namespace
 
-BulletWorld::BulletWorld(const WorldSpec& spec)
-    : time_step_(1.0 / spec.rate_hz),
-      ground_friction_(spec.ground_friction),
-      caster_(spec.caster),
-      velocity_sensing_(spec.velocity_sensing),
-      wheel_gyroscopic_(spec.wheel_gyroscopic) {
+BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / spec.rate_hz) {
   if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz)) throw std::invalid_argument("physics rate must be > 0");
   if (spec.threads < 1) throw std::invalid_argument("physics threads must be >= 1");
   if (spec.friction_directions != 1 && spec.friction_directions != 2)
@@ -85,7 +80,7 @@ void BulletWorld::add_obstacle(const CylinderSpec& obstacle, int index) {
   at.setIdentity();
   at.setOrigin(btVector3(obstacle.centre.x(), obstacle.centre.y(), half_h));
   // Obstacles take the ground's friction coefficient.
-  static_bodies_.push_back(make_static(shapes_.back().get(), at, ground_friction_, BodyKind::Obstacle, index));
+  static_bodies_.push_back(make_static(shapes_.back().get(), at, spec_.ground_friction, BodyKind::Obstacle, index));
   world_->addRigidBody(static_bodies_.back().get());
 }
 

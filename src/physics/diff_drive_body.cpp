@@ -35,7 +35,7 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id
   // stored velocity is that of the step just taken (its chord), while the pose is at its end.
   // In a turn at yaw rate omega the path there points omega h / 2 further on (the mean of this
   // chord and the next), and a rolling robot's velocity with it.
-  if (world.velocity_sensing() == WorldSpec::VelocitySensing::Instant) sensing_lead_ = 0.5 * world.time_step();
+  if (world.spec().velocity_sensing == WorldSpec::VelocitySensing::Instant) sensing_lead_ = 0.5 * world.time_step();
   brake_torque_ = model.motor.brake_torque;
   // Stable for the lightest case (a wheel off the ground): one step removes half its spin.
   brake_gain_ = 0.5 * props.wheel_spin_inertia / world.time_step();
@@ -49,7 +49,7 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id
   const double l = model.chassis.length;
   const double w = model.chassis.width;
   const double h = model.chassis.height;
-  const bool support = world.caster() == WorldSpec::Caster::Support;
+  const bool support = world.spec().caster == WorldSpec::Caster::Support;
   const btVector3 caster_centre(model.caster.position - axle_to_com_, 0.0, model.caster.radius - z_c);
   box_ = std::make_unique<btBoxShape>(btVector3(0.5 * l, 0.5 * w, 0.5 * h));
   btCollisionShape* chassis_shape = box_.get();
@@ -88,7 +88,7 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id
     // Bullet's implicit gyroscopic step, taken at the wheel's spin rate (tens of rad/s), leaks
     // into its yaw: a drag of about I_spin omega_spin^2 omega h that the turn's torque must
     // overcome. Without it the hinges still turn the spin axis with the chassis.
-    if (world.wheel_gyroscopic() == WorldSpec::WheelGyroscopic::None)
+    if (world.spec().wheel_gyroscopic == WorldSpec::WheelGyroscopic::None)
       body->setFlags(body->getFlags() &
                      ~(BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
                        BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY));

@@ -19,8 +19,8 @@ namespace {
 constexpr double kDt = 1.0 / 60.0;
 
 // The swarm settings (configs/swarm_1000.json: 120 Hz, 18 solver iterations, joint ERP 0.3, the
-// caster as a one-row support, no gyroscopic term on the wheels): real time at 1000 robots (bench/step_bench.cpp), the accuracy
-// in docs/physics.md.
+// caster as a one-row support, no gyroscopic term on the wheels): real time at 1000 robots
+// (bench/step_bench.cpp), the accuracy in docs/physics.md.
 PhysicsSpec swarm() { return testing::swarm_physics(); }
 
 void print_physics(const PhysicsSpec& p) { std::printf("%.0f Hz, %d iterations: ", p.rate_hz, p.solver_iterations); }
@@ -162,8 +162,8 @@ void check_figure_eight(const PhysicsSpec& physics) {
   ASSERT_TRUE(r.finite);
   // Measured after 15 s (one period is 31.4 s): RMS 10.4 mm, max 15.8 mm (swarm settings:
   // 10.6 mm, 16.5 mm; with "step" velocity sensing 10.2 and 16.2 mm, swarm with Bullet's wheel
-  // gyroscopic term 10.8 and 16.9 mm;
-  // with one friction direction and "step" 12.5 and 19.3 mm). Asserted about 3x the latter.
+  // gyroscopic term 10.8 and 16.9 mm; with one friction direction and "step" 12.5 and 19.3 mm).
+  // Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.04);
   EXPECT_LT(r.max_after, 0.06);
   expect_smooth(r);
@@ -206,8 +206,7 @@ void check_rest_to_rest(const PhysicsSpec& physics) {
 }
 
 // Measured: at rest 4.3 mm from the point (swarm settings: 5.2 mm; 5.3 mm with "step" velocity
-// sensing and Bullet's wheel gyroscopic term); yaw rate below 0.5 m/s at
-// most 0.49 rad/s (0.49).
+// sensing and Bullet's wheel gyroscopic term); yaw rate below 0.5 m/s at most 0.49 rad/s (0.49).
 void check_sideways_start(const PhysicsSpec& physics) {
   // The goal lies 90 degrees to the left of the heading: the exact law would demand an
   // infinite yaw rate at t = 0. The robot must drive off forward and curve round.

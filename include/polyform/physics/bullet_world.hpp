@@ -34,20 +34,16 @@ class BulletWorld {
   [[nodiscard]] double time_step() const { return time_step_; }
   [[nodiscard]] double time() const { return static_cast<double>(steps_) * time_step_; }
   [[nodiscard]] long steps() const { return steps_; }
-  [[nodiscard]] WorldSpec::Caster caster() const { return caster_; }
-  [[nodiscard]] WorldSpec::VelocitySensing velocity_sensing() const { return velocity_sensing_; }
-  [[nodiscard]] WorldSpec::WheelGyroscopic wheel_gyroscopic() const { return wheel_gyroscopic_; }
+  /// The spec the world was built from (the bodies read their options from it).
+  [[nodiscard]] const WorldSpec& spec() const { return spec_; }
 
   [[nodiscard]] btDiscreteDynamicsWorld& dynamics() { return *world_; }
   [[nodiscard]] const btDiscreteDynamicsWorld& dynamics() const { return *world_; }
   [[nodiscard]] const btCollisionDispatcher& dispatcher() const { return *dispatcher_; }
 
  private:
+  WorldSpec spec_;
   double time_step_;
-  double ground_friction_;
-  WorldSpec::Caster caster_;
-  WorldSpec::VelocitySensing velocity_sensing_;
-  WorldSpec::WheelGyroscopic wheel_gyroscopic_;
   long steps_ = 0;
   std::unique_ptr<WorkerPool> pool_;  // outlives the dispatcher and the world that use it
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
