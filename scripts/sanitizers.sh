@@ -2,7 +2,8 @@
 # The test suite under sanitizers (issue 11), as CI runs it after the README's test command:
 #   1. everything under ASan + UBSan (any undefined behaviour or leak in our code fails its test;
 #      OSMesa's and llvmpipe's own allocations are suppressed by scripts/lsan.supp);
-#   2. the render tests (frame pipeline threads, PNG writers, ffmpeg feeder) under TSan.
+#   2. the render tests (frame pipeline threads, PNG writers, ffmpeg feeder) and the physics
+#      worker pool's under TSan.
 # Builds into build-asan/ and build-tsan/; about 20 minutes on a 2-core machine.
 #   scripts/sanitizers.sh [address|thread]...   (default: both)
 set -euo pipefail
@@ -25,9 +26,11 @@ for mode in "${modes[@]}"; do
     thread)
       cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYFORM_SANITIZE=thread \
         -DPOLYFORM_BUILD_BENCH=OFF >/dev/null
-      cmake --build build-tsan -j2 --target test_render
+      cmake --build build-tsan -j2 --target test_render test_physics
       TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp \
         ctest --test-dir build-tsan --output-on-failure -j2 -L render
+      TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp \
+        ctest --test-dir build-tsan --output-on-failure -j2 -L physics -R WorkerPool
       ;;
     *) echo "sanitizers.sh: expected address or thread, got $mode" >&2; exit 2 ;;
   esac

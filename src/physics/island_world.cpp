@@ -43,8 +43,8 @@ void IslandWorld::solveConstraints(btContactSolverInfo& solver_info) {
 
   int top = -1;
   for (int i = 0; i < n; ++i) top = std::max(top, island_of(m_sortedConstraints[i]));
-  first_.assign(static_cast<std::size_t>(top + 1), -1);
-  count_.assign(static_cast<std::size_t>(top + 1), 0);
+  first_.assign(static_cast<std::size_t>(top) + 1, -1);
+  count_.assign(static_cast<std::size_t>(top) + 1, 0);
   for (int i = 0; i < n; ++i) {
     const int id = island_of(m_sortedConstraints[i]);
     if (id < 0) continue;
@@ -115,6 +115,11 @@ void IslandWorld::Batcher::close() {
   open_constraints_ = w.constraints_.size();
 }
 
+void IslandWorld::internalSingleStepSimulation(btScalar time_step) {
+  body_chunk_ = body_chunk();
+  btDiscreteDynamicsWorld::internalSingleStepSimulation(time_step);
+}
+
 int IslandWorld::body_chunk() const {
   const int n = m_nonStaticRigidBodies.size();
   if (n < min_parallel_) return n;  // one chunk: on the calling thread
@@ -127,7 +132,7 @@ int IslandWorld::body_chunk() const {
 void IslandWorld::predictUnconstraintMotion(btScalar time_step) {
   // Per body and independent: damping, then the predicted transform (what Bullet does).
   const int n = m_nonStaticRigidBodies.size();
-  pool_.for_chunks(n, body_chunk(), [&](int begin, int end, int) {
+  pool_.for_chunks(n, body_chunk_, [&](int begin, int end, int) {
     for (int i = begin; i < end; ++i) {
       btRigidBody* body = m_nonStaticRigidBodies[i];
       if (body->isStaticOrKinematicObject()) continue;
@@ -140,7 +145,7 @@ void IslandWorld::predictUnconstraintMotion(btScalar time_step) {
 void IslandWorld::createPredictiveContacts(btScalar time_step) {
   releasePredictiveContacts();
   const int n = m_nonStaticRigidBodies.size();
-  pool_.for_chunks(n, body_chunk(), [&](int begin, int end, int) {
+  pool_.for_chunks(n, body_chunk_, [&](int begin, int end, int) {
     createPredictiveContactsInternal(&m_nonStaticRigidBodies[begin], end - begin, time_step);
   });
 }
@@ -153,7 +158,7 @@ void IslandWorld::integrateTransforms(btScalar time_step) {
   // Bullet's per-body integration ("can be called in parallel"); without continuous collision
   // detection no body looks at another.
   const int n = m_nonStaticRigidBodies.size();
-  pool_.for_chunks(n, body_chunk(), [&](int begin, int end, int) {
+  pool_.for_chunks(n, body_chunk_, [&](int begin, int end, int) {
     integrateTransformsInternal(&m_nonStaticRigidBodies[begin], end - begin, time_step);
   });
 }

@@ -29,6 +29,7 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
   void solveConstraints(btContactSolverInfo& solver_info) override;
 
  protected:
+  void internalSingleStepSimulation(btScalar time_step) override;
   void predictUnconstraintMotion(btScalar time_step) override;
   void createPredictiveContacts(btScalar time_step) override;
   void integrateTransforms(btScalar time_step) override;
@@ -56,11 +57,12 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
 
   void solve(int group, int thread, const btContactSolverInfo& info);
   // Per-body loops are shared out only without continuous collision detection (with it a body
-  // sweeps through the world and may add predictive contacts).
+  // sweeps through the world and may add predictive contacts). Once per step, into body_chunk_.
   [[nodiscard]] int body_chunk() const;
 
   WorkerPool& pool_;
   int min_parallel_;
+  int body_chunk_ = 1;  // this step's chunk of the per-body loops
   std::vector<std::unique_ptr<btSequentialImpulseConstraintSolver>> thread_solvers_;  // threads 1 ...
   // Per island id: where its joints start in m_sortedConstraints and how many there are.
   std::vector<int> first_;

@@ -4,6 +4,11 @@
 // caller decides which parts of a step are independent (see island_world.hpp). Which thread
 // handles an item is not fixed, so an item's work must not depend on the thread (or use only
 // per-thread state picked by the thread index).
+// A physics step hands work over several times, with short serial parts between: a thread that
+// waits (a worker for the next loop, the caller for the workers) first spins for `spin`, since
+// waking a blocked thread costs tens of microseconds on a virtual machine, and then blocks.
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -14,8 +19,10 @@ namespace polyform {
 
 class WorkerPool {
  public:
+  static constexpr std::chrono::microseconds kDefaultSpin{1000};
+
   /// `threads` >= 1 in all (1: everything runs on the caller); workers start on first use.
-  explicit WorkerPool(int threads);
+  explicit WorkerPool(int threads, std::chrono::microseconds spin = kDefaultSpin);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
@@ -28,19 +35,25 @@ class WorkerPool {
  private:
   void work(int thread);
   void drain(int thread);
+  // Spins up to spin_ until `ready` holds; true if it did.
+  template <typename Ready>
+  bool spin_until(Ready&& ready) const;
 
   int threads_;
+  std::chrono::microseconds spin_;
   std::vector<std::thread> workers_;
-  std::mutex mutex_;
+  std::mutex mutex_;  // guards the blocking waits
   std::condition_variable wake_;
   std::condition_variable done_;
+  // The current loop: written by the caller before generation_ is bumped (release), read by
+  // the workers after they see it (acquire).
   const std::function<void(int, int, int)>* body_ = nullptr;
   int count_ = 0;
   int chunk_ = 1;
-  int next_ = 0;         // next chunk start (under mutex_)
-  long generation_ = 0;  // bumped for each loop
-  int busy_ = 0;         // workers still in the current loop
-  bool stop_ = false;
+  std::atomic<int> next_{0};         // next chunk start
+  std::atomic<long> generation_{0};  // bumped for each loop
+  std::atomic<int> busy_{0};         // workers still in the current loop
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace polyform
