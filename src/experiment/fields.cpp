@@ -331,6 +331,10 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
               p.friction_directions, 1, 2);
     v.number({"joint_erp", "", "fraction of a hinge's position error corrected per physics step (Bullet's ERP)"},
              p.joint_erp, {0.0, 1.0, true, false});
+    v.number({"aabb_prediction", "",
+              "half-extents by which a moving body's broadphase box reaches ahead of it (Bullet's m_prediction; 0 "
+              "is Bullet's default): fewer broadphase updates per step"},
+             p.aabb_prediction, {0.0, 100.0});
     v.choice({"caster", "",
               "the caster ball: \"contact\" (a frictionless sphere of the chassis, a collision contact) or "
               "\"support\" (the same frictionless point support as one constraint row on the flat ground; faster)"},

@@ -35,6 +35,7 @@ WorldSpec world_spec(const PhysicsSpec& physics) {
   w.solver_iterations = physics.solver_iterations;
   w.friction_directions = physics.friction_directions;
   w.joint_erp = physics.joint_erp;
+  w.aabb_prediction = physics.aabb_prediction;
   w.caster = physics.caster == PhysicsSpec::Caster::Support ? WorldSpec::Caster::Support : WorldSpec::Caster::Contact;
   w.velocity_sensing = physics.velocity_sensing == PhysicsSpec::VelocitySensing::Step
                            ? WorldSpec::VelocitySensing::Step

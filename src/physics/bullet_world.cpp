@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "polyform/physics/body_tag.hpp"
 #include "polyform/physics/island_dispatcher.hpp"
@@ -36,7 +37,13 @@ BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / 
   // 0.5 ms, a hand-over to the other threads some 10 to 50 us.
   constexpr int kMinParallel = 256;
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
-  broadphase_ = std::make_unique<btDbvtBroadphase>();
+  if (!(spec.aabb_prediction >= 0.0 && std::isfinite(spec.aabb_prediction)))
+    throw std::invalid_argument("physics AABB prediction must be >= 0");
+  auto broadphase = std::make_unique<btDbvtBroadphase>();
+  // A moved body's tree box reaches this many half-extents ahead (Bullet's m_prediction), so the
+  // tree is updated and searched for its new pairs every few steps instead of at every step.
+  broadphase->m_prediction = spec.aabb_prediction;
+  broadphase_ = std::move(broadphase);
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
   if (spec.islands == WorldSpec::Islands::Bullet) {
     dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());

@@ -106,6 +106,10 @@ struct PhysicsSpec {
   int friction_directions = 2;
   /// Fraction of a joint's position error corrected per physics step (Bullet's ERP).
   double joint_erp = 0.2;
+  /// Half-extents by which a moving body's broadphase box reaches ahead in its direction of
+  /// motion: Bullet updates its tree and searches it for new pairs only when a body leaves its
+  /// box, so a longer reach means fewer updates (Bullet's m_prediction; 0, its default: none).
+  double aabb_prediction = 0.0;
   /// The caster ball: "contact" (a frictionless sphere of the chassis touching the ground, a
   /// collision contact) or "support" (the same frictionless point support as one constraint
   /// row on the flat ground: fewer rows per robot, no contact of its own).

@@ -13,6 +13,9 @@ struct WorldSpec {
   /// Coulomb friction directions per contact: 2 (isotropic) or 1 (Bullet's default, along the slip only).
   int friction_directions = 2;
   double joint_erp = 0.2;  ///< fraction of a joint's position error corrected per step
+  /// Half-extents by which a moving body's broadphase box reaches ahead in its direction of
+  /// motion (Bullet's btDbvtBroadphase::m_prediction; 0 is Bullet's default, no reach).
+  double aabb_prediction = 0.0;
   /// Robots' caster ball: a collision contact of the chassis (Contact) or a one-row support on
   /// the ground plane (Support, physics/caster_support.hpp).
   enum class Caster { Contact, Support };
