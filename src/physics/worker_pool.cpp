@@ -1,9 +1,10 @@
 #include "polyform/physics/worker_pool.hpp"
 
-#include <immintrin.h>
-
 #include <algorithm>
 #include <stdexcept>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace polyform {
 
@@ -27,7 +28,9 @@ bool WorkerPool::spin_until(Ready&& ready) const {
   const auto until = std::chrono::steady_clock::now() + spin_;
   for (int k = 0;; ++k) {
     if (ready()) return true;
+#if defined(__x86_64__) || defined(__i386__)
     _mm_pause();  // leaves the core's resources to a sibling hardware thread
+#endif
     // The clock only every 64 polls: a poll is a few nanoseconds, the clock some 20.
     if ((k & 63) == 63 && std::chrono::steady_clock::now() >= until) return false;
   }
