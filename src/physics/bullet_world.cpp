@@ -33,12 +33,12 @@ BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / 
     throw std::invalid_argument("physics friction directions must be 1 or 2");
   if (!(spec.joint_erp > 0.0 && spec.joint_erp <= 1.0))
     throw std::invalid_argument("physics joint ERP must be in (0, 1]");
+  if (!(spec.aabb_prediction >= 0.0 && std::isfinite(spec.aabb_prediction)))
+    throw std::invalid_argument("physics AABB prediction must be >= 0");
   // Below this many bodies (or pairs) a step is too short to share out: 256 bodies take about
   // 0.5 ms, a hand-over to the other threads some 10 to 50 us.
   constexpr int kMinParallel = 256;
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
-  if (!(spec.aabb_prediction >= 0.0 && std::isfinite(spec.aabb_prediction)))
-    throw std::invalid_argument("physics AABB prediction must be >= 0");
   auto broadphase = std::make_unique<btDbvtBroadphase>();
   // A moved body's tree box reaches this many half-extents ahead (Bullet's m_prediction), so the
   // tree is updated and searched for its new pairs every few steps instead of at every step.

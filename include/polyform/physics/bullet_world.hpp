@@ -20,7 +20,8 @@ namespace polyform {
 
 class BulletWorld {
  public:
-  /// Uses rate_hz, gravity, ground_friction, solver_iterations, islands and threads of `spec`.
+  /// Builds the world `spec` describes and keeps `spec` (spec()); throws std::invalid_argument
+  /// for a value out of range.
   explicit BulletWorld(const WorldSpec& spec);
   ~BulletWorld();
   BulletWorld(const BulletWorld&) = delete;
