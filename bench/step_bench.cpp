@@ -9,8 +9,8 @@
 // Every size runs with the default physics options ("default") and the swarm settings
 // ("swarm"); up to 1000 robots also with Bullet's own island callback on one thread ("bullet
 // islands", the settings before), in the same run, as the baseline of the speed-up, with the
-// index on one thread, and at the swarm settings with the caster as a contact and without the
-// broadphase boxes' reach ahead.
+// index on one thread, and at the swarm settings with the caster as a contact, without the
+// broadphase boxes' reach ahead and with Bullet's own solver rows.
 // Run: build-*/bench/step_bench [--benchmark_filter=...]; the tables at the end give medians
 // over repetitions, the spread (min..max), the ratio and the real-time factor.
 // build-*/bench/step_bench --scaling_rounds=K: only the growth from 1000 to 10,000 robots, in K
@@ -49,17 +49,26 @@ int timed_steps(int n) { return n >= 5000 ? 30 : 120; }
 int repetitions(int n) { return n >= 10000 ? 2 : n >= 5000 ? 3 : 5; }
 
 // The physics options compared: 0 the defaults (island index, 2 threads, 240 Hz), 1 Bullet's
-// own island callback on one thread (the settings before), 2 the island index on one thread,
+// own island callback and solver rows on one thread (the settings before), 2 the island index on one thread,
 // 3 the swarm settings (configs/swarm_1000.json: 120 Hz, 18 solver iterations, joint ERP 0.3,
 // the caster as a one-row support, no gyroscopic term on the wheels, the broadphase boxes
 // reaching 3 half-extents ahead; fidelity in docs/physics.md), 4 the same with the caster as a
-// collision contact (what the support saves), 5 without the boxes' reach (what it saves).
-constexpr int kSettings = 6;
-const char* const kSettingName[kSettings] = {"default", "bullet islands",        "indexed, 1 thread",
-                                             "swarm",   "swarm, caster contact", "swarm, no box reach"};
+// collision contact (what the support saves), 5 without the boxes' reach (what it saves), 6
+// with Bullet's order and scalar code for the solver rows (what the interleaved AVX rows save).
+constexpr int kSettings = 7;
+const char* const kSettingName[kSettings] = {"default",
+                                             "bullet islands",
+                                             "indexed, 1 thread",
+                                             "swarm",
+                                             "swarm, caster contact",
+                                             "swarm, no box reach",
+                                             "swarm, Bullet's rows"};
 PhysicsSpec physics_spec(int setting) {
   PhysicsSpec p;
-  if (setting == 1) p.islands = PhysicsSpec::Islands::Bullet;
+  if (setting == 1) {  // Bullet as it comes: its island callback and solver rows, one thread
+    p.islands = PhysicsSpec::Islands::Bullet;
+    p.solver_rows = PhysicsSpec::SolverRows::Bullet;
+  }
   if (setting == 2) p.threads = 1;
   if (setting >= 3) {
     static const PhysicsSpec swarm =
@@ -67,6 +76,7 @@ PhysicsSpec physics_spec(int setting) {
     p = swarm;
     if (setting == 4) p.caster = PhysicsSpec::Caster::Contact;
     if (setting == 5) p.aabb_prediction = 0.0;
+    if (setting == 6) p.solver_rows = PhysicsSpec::SolverRows::Bullet;
   }
   return p;
 }

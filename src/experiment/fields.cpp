@@ -33,6 +33,8 @@ const Choices<PhysicsSpec::Feed> kFeed{
 const Choices<PhysicsSpec::Islands> kIslands{{{PhysicsSpec::Islands::Indexed, "indexed"},
                                               {PhysicsSpec::Islands::Bullet, "bullet"},
                                               {PhysicsSpec::Islands::Merged, "merged"}}};
+const Choices<PhysicsSpec::SolverRows> kSolverRows{
+    {{PhysicsSpec::SolverRows::Interleaved, "interleaved"}, {PhysicsSpec::SolverRows::Bullet, "bullet"}}};
 const Choices<PhysicsSpec::Caster> kCaster{
     {{PhysicsSpec::Caster::Contact, "contact"}, {PhysicsSpec::Caster::Support, "support"}}};
 const Choices<PhysicsSpec::VelocitySensing> kVelocitySensing{
@@ -357,6 +359,11 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
               "how the solve finds each island's joints: \"indexed\" (an index per step, O(N)); \"bullet\" "
               "(Bullet's own scan, O(N^2), the same results); \"merged\" (one solver group: other trajectories)"},
              p.islands, kIslands);
+    v.choice({"solver_rows", "",
+              "how the solver visits its constraint rows: \"interleaved\" (rows of bodies that share nothing taken "
+              "in turn, with AVX arithmetic where the processor has it) or \"bullet\" (Bullet's order and scalar "
+              "code, slower); the same results bit for bit"},
+             p.solver_rows, kSolverRows);
     v.integer({"threads", "",
                "threads stepping the world from 256 bodies on (not with islands \"bullet\"); any count gives the "
                "same results"},

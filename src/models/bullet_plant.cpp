@@ -48,6 +48,8 @@ WorldSpec world_spec(const PhysicsSpec& physics) {
     case PhysicsSpec::Islands::Bullet: w.islands = WorldSpec::Islands::Bullet; break;
     case PhysicsSpec::Islands::Merged: w.islands = WorldSpec::Islands::Merged; break;
   }
+  w.solver_rows = physics.solver_rows == PhysicsSpec::SolverRows::Bullet ? WorldSpec::SolverRows::Bullet
+                                                                         : WorldSpec::SolverRows::Interleaved;
   w.threads = physics.threads;
   return w;
 }

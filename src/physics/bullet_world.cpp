@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "polyform/physics/body_tag.hpp"
+#include "polyform/physics/impulse_solver.hpp"
 #include "polyform/physics/island_dispatcher.hpp"
 #include "polyform/physics/island_world.hpp"
 
@@ -44,7 +45,12 @@ BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / 
   // tree is updated and searched for its new pairs every few steps instead of at every step.
   broadphase->m_prediction = spec.aabb_prediction;
   broadphase_ = std::move(broadphase);
-  solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
+  // One solver per thread (a solver keeps its working arrays between groups).
+  const auto make_solver = [rows = spec.solver_rows]() -> std::unique_ptr<btSequentialImpulseConstraintSolver> {
+    if (rows == WorldSpec::SolverRows::Interleaved) return std::make_unique<ImpulseSolver>();
+    return std::make_unique<btSequentialImpulseConstraintSolver>();
+  };
+  solver_ = make_solver();
   if (spec.islands == WorldSpec::Islands::Bullet) {
     dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
     world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
@@ -53,7 +59,7 @@ BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / 
     pool_ = std::make_unique<WorkerPool>(spec.threads);
     dispatcher_ = std::make_unique<IslandDispatcher>(configuration_.get(), *pool_, kMinParallel);
     world_ = std::make_unique<IslandWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), configuration_.get(),
-                                           *pool_, kMinParallel);
+                                           *pool_, kMinParallel, make_solver);
   }
   // Merged: one solver group for the whole world (no per-island scan, but another constraint
   // order than split islands, so other trajectories).

@@ -28,10 +28,10 @@ constexpr int kBodyChunk = 64;  // bodies per hand-out in the per-body loops
 }  // namespace
 
 IslandWorld::IslandWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btConstraintSolver* solver,
-                         btCollisionConfiguration* configuration, WorkerPool& pool, int min_parallel)
+                         btCollisionConfiguration* configuration, WorkerPool& pool, int min_parallel,
+                         const SolverFactory& make_solver)
     : btDiscreteDynamicsWorld(dispatcher, broadphase, solver, configuration), pool_(pool), min_parallel_(min_parallel) {
-  for (int t = 1; t < pool.threads(); ++t)
-    thread_solvers_.push_back(std::make_unique<btSequentialImpulseConstraintSolver>());
+  for (int t = 1; t < pool.threads(); ++t) thread_solvers_.push_back(make_solver());
 }
 
 void IslandWorld::solveConstraints(btContactSolverInfo& solver_info) {

@@ -131,6 +131,11 @@ struct PhysicsSpec {
   /// same results more slowly) or "merged" (islands not split: one solver group, other results).
   enum class Islands { Indexed, Bullet, Merged };
   Islands islands = Islands::Indexed;
+  /// How the constraint solver visits its rows: "interleaved" (rows of bodies that share nothing
+  /// taken in turn, with AVX arithmetic where the processor has it; the default) or "bullet"
+  /// (Bullet's order and scalar code): the same results bit for bit, "bullet" more slowly.
+  enum class SolverRows { Interleaved, Bullet };
+  SolverRows solver_rows = SolverRows::Interleaved;
   /// Threads that step the world (the caller and threads - 1 workers) for the parts of a step
   /// that are independent per item; any count gives the same results. Used from 256 bodies on,
   /// and only with islands "indexed" or "merged".

@@ -13,6 +13,7 @@
 #include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -22,10 +23,13 @@ namespace polyform {
 
 class IslandWorld final : public btDiscreteDynamicsWorld {
  public:
+  using SolverFactory = std::function<std::unique_ptr<btSequentialImpulseConstraintSolver>()>;
   /// `pool` (not owned) runs the independent parts; `min_parallel` is the fewest bodies (or
-  /// groups) for which a loop is worth handing to the other threads.
+  /// groups) for which a loop is worth handing to the other threads; `make_solver` makes the
+  /// solvers of the threads but the caller's (which uses `solver`), of the same kind.
   IslandWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btConstraintSolver* solver,
-              btCollisionConfiguration* configuration, WorkerPool& pool, int min_parallel);
+              btCollisionConfiguration* configuration, WorkerPool& pool, int min_parallel,
+              const SolverFactory& make_solver);
   void solveConstraints(btContactSolverInfo& solver_info) override;
 
  protected:

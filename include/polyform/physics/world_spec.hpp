@@ -32,6 +32,11 @@ struct WorldSpec {
   /// islands not split, one solver group (Merged: other results).
   enum class Islands { Indexed, Bullet, Merged };
   Islands islands = Islands::Indexed;
+  /// How the solver visits its constraint rows: interleaved over bodies that share nothing,
+  /// with AVX arithmetic where the processor has it (Interleaved, impulse_solver.hpp), or in
+  /// Bullet's order with its scalar code (Bullet). The same results bit for bit.
+  enum class SolverRows { Interleaved, Bullet };
+  SolverRows solver_rows = SolverRows::Interleaved;
   /// Threads stepping the world (the caller and threads - 1 workers); any count, same results.
   int threads = 2;
 };
