@@ -95,7 +95,7 @@ btScalar ImpulseSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies,
   const btScalar r = btSequentialImpulseConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_drawer);
   // Bullet's setup chooses its row functions again whenever the solver mode changes: ours after.
-  if (has_avx()) {
+  if (avx_rows_) {
     setConstraintRowSolverGeneric(row<true>);
     setConstraintRowSolverLowerLimit(row<false>);
   }

@@ -22,8 +22,11 @@ namespace polyform {
 
 class ImpulseSolver final : public btSequentialImpulseConstraintSolver {
  public:
-  /// Whether this processor runs the AVX rows (otherwise Bullet's scalar ones, interleaved).
+  /// With `avx_rows` false (or on a processor without AVX) Bullet's scalar rows, interleaved.
+  explicit ImpulseSolver(bool avx_rows = true) : avx_rows_(avx_rows && has_avx()) {}
+  /// Whether this processor can run the AVX rows.
   [[nodiscard]] static bool has_avx();
+  [[nodiscard]] bool avx_rows() const { return avx_rows_; }
   /// Rows visited in another place than Bullet's order, over all solves so far.
   [[nodiscard]] long rows_moved() const { return rows_moved_; }
 
@@ -37,6 +40,7 @@ class ImpulseSolver final : public btSequentialImpulseConstraintSolver {
   void interleave(const btConstraintArray& pool, btAlignedObjectArray<int>& order);
   [[nodiscard]] int root(int body);
 
+  bool avx_rows_;
   long rows_moved_ = 0;
   // Storage kept between groups.
   std::vector<int> parent_;  // per solver body: union-find over the bodies that rows join
