@@ -1,7 +1,7 @@
 #pragma once
 // A Bullet dynamics world (double precision, z up): a ground plane, gravity, static cylinder
-// obstacles and a fixed step. Single-threaded and deterministic: stepSimulation(dt, 0), one
-// solver, no sleeping bodies, no random solver order.
+// obstacles and a fixed step. Deterministic on any number of threads (WorldSpec::threads):
+// stepSimulation(dt, 0), one solver per thread, no sleeping bodies, no random solver order.
 #include <memory>
 #include <vector>
 
