@@ -10,7 +10,7 @@
 // ("swarm"); up to 1000 robots also with Bullet's own island callback on one thread ("bullet
 // islands", the settings before), in the same run, as the baseline of the speed-up, with the
 // index on one thread, and at the swarm settings with the caster as a contact, without the
-// broadphase boxes' reach ahead and with Bullet's own solver rows.
+// broadphase boxes' reach ahead, with Bullet's own solver rows and with Bullet's ground contacts.
 // Run: build-*/bench/step_bench [--benchmark_filter=...]; the tables at the end give medians
 // over repetitions, the spread (min..max), the ratio and the real-time factor.
 // build-*/bench/step_bench --scaling_rounds=K: only the growth from 1000 to 10,000 robots, in K
@@ -50,19 +50,21 @@ int repetitions(int n) { return n >= 10000 ? 2 : n >= 5000 ? 3 : 5; }
 
 // The physics options compared: 0 the defaults (island index, 2 threads, 240 Hz), 1 Bullet's
 // own island callback and solver rows on one thread (the settings before), 2 the island index on one thread,
-// 3 the swarm settings (configs/swarm_1000.json: 120 Hz, 18 solver iterations, joint ERP 0.3,
-// the caster as a one-row support, no gyroscopic term on the wheels, the broadphase boxes
-// reaching 3 half-extents ahead; fidelity in docs/physics.md), 4 the same with the caster as a
-// collision contact (what the support saves), 5 without the boxes' reach (what it saves), 6
-// with Bullet's order and scalar code for the solver rows (what the interleaved AVX rows save).
-constexpr int kSettings = 7;
+// 3 the swarm settings (configs/swarm_1000.json: 120 Hz, 16 solver iterations, joint ERP 0.3,
+// the caster as a one-row support, one ground contact point per wheel, no gyroscopic term on the wheels, the broadphase
+// boxes reaching 3 half-extents ahead; fidelity in docs/physics.md), 4 the same with the caster as a collision contact
+// (what the support saves), 5 without the boxes' reach (what it saves), 6 with Bullet's order and scalar code for the
+// solver rows (what the interleaved AVX rows save), 7 with Bullet's ground contact manifolds (what one point per wheel
+// saves).
+constexpr int kSettings = 8;
 const char* const kSettingName[kSettings] = {"default",
                                              "bullet islands",
                                              "indexed, 1 thread",
                                              "swarm",
                                              "swarm, caster contact",
                                              "swarm, no box reach",
-                                             "swarm, Bullet's rows"};
+                                             "swarm, Bullet's rows",
+                                             "swarm, Bullet's ground contact"};
 PhysicsSpec physics_spec(int setting) {
   PhysicsSpec p;
   if (setting == 1) {  // Bullet as it comes: its island callback and solver rows, one thread
@@ -77,6 +79,7 @@ PhysicsSpec physics_spec(int setting) {
     if (setting == 4) p.caster = PhysicsSpec::Caster::Contact;
     if (setting == 5) p.aabb_prediction = 0.0;
     if (setting == 6) p.solver_rows = PhysicsSpec::SolverRows::Bullet;
+    if (setting == 7) p.ground_contact = PhysicsSpec::GroundContact::Bullet;
   }
   return p;
 }

@@ -37,6 +37,8 @@ const Choices<PhysicsSpec::SolverRows> kSolverRows{
     {{PhysicsSpec::SolverRows::Interleaved, "interleaved"}, {PhysicsSpec::SolverRows::Bullet, "bullet"}}};
 const Choices<PhysicsSpec::Caster> kCaster{
     {{PhysicsSpec::Caster::Contact, "contact"}, {PhysicsSpec::Caster::Support, "support"}}};
+const Choices<PhysicsSpec::GroundContact> kGroundContact{
+    {{PhysicsSpec::GroundContact::Bullet, "bullet"}, {PhysicsSpec::GroundContact::Single, "single"}}};
 const Choices<PhysicsSpec::VelocitySensing> kVelocitySensing{
     {{PhysicsSpec::VelocitySensing::Instant, "instant"}, {PhysicsSpec::VelocitySensing::Step, "step"}}};
 const Choices<PhysicsSpec::WheelGyroscopic> kWheelGyroscopic{
@@ -341,6 +343,11 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
               "the caster ball: \"contact\" (a frictionless sphere of the chassis, a collision contact) or "
               "\"support\" (the same frictionless point support as one constraint row on the flat ground; faster)"},
              p.caster, kCaster);
+    v.choice({"ground_contact", "",
+              "how a wheel (and the caster ball as a contact) touches the ground: \"bullet\" (Bullet's persistent "
+              "manifold: up to four points, those a rolling wheel has turned away from linger) or \"single\" (one "
+              "point, each step's replacing the last with its impulses; fewer solver rows)"},
+             p.ground_contact, kGroundContact);
     v.choice({"velocity_sensing", "",
               "the robots' sensed velocity: \"instant\" (at the sampling instant, as the pose: Bullet's velocity of "
               "the last physics step turned by half that step's yaw) or \"step\" (Bullet's as stored, half a step's "

@@ -37,6 +37,8 @@ WorldSpec world_spec(const PhysicsSpec& physics) {
   w.joint_erp = physics.joint_erp;
   w.aabb_prediction = physics.aabb_prediction;
   w.caster = physics.caster == PhysicsSpec::Caster::Support ? WorldSpec::Caster::Support : WorldSpec::Caster::Contact;
+  w.ground_contact = physics.ground_contact == PhysicsSpec::GroundContact::Single ? WorldSpec::GroundContact::Single
+                                                                                  : WorldSpec::GroundContact::Bullet;
   w.velocity_sensing = physics.velocity_sensing == PhysicsSpec::VelocitySensing::Step
                            ? WorldSpec::VelocitySensing::Step
                            : WorldSpec::VelocitySensing::Instant;

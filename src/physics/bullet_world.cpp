@@ -61,6 +61,15 @@ BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / 
     world_ = std::make_unique<IslandWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), configuration_.get(),
                                            *pool_, kMinParallel, make_solver);
   }
+  if (spec.ground_contact == WorldSpec::GroundContact::Single) {
+    auto& config = *configuration_;
+    sphere_on_plane_ = std::make_unique<GroundContact::CreateFunc>(
+        config.getCollisionAlgorithmCreateFunc(SPHERE_SHAPE_PROXYTYPE, STATIC_PLANE_PROXYTYPE), false);
+    plane_under_sphere_ = std::make_unique<GroundContact::CreateFunc>(
+        config.getCollisionAlgorithmCreateFunc(STATIC_PLANE_PROXYTYPE, SPHERE_SHAPE_PROXYTYPE), true);
+    dispatcher_->registerCollisionCreateFunc(SPHERE_SHAPE_PROXYTYPE, STATIC_PLANE_PROXYTYPE, sphere_on_plane_.get());
+    dispatcher_->registerCollisionCreateFunc(STATIC_PLANE_PROXYTYPE, SPHERE_SHAPE_PROXYTYPE, plane_under_sphere_.get());
+  }
   // Merged: one solver group for the whole world (no per-island scan, but another constraint
   // order than split islands, so other trajectories).
   world_->getSimulationIslandManager()->setSplitIslands(spec.islands != WorldSpec::Islands::Merged);

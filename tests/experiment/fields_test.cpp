@@ -90,7 +90,7 @@ json every_field_random() {
                {"time": 4, "type": "fail", "robot": 2}],
     "sim": {"model": "point-mass", "dt": 0.02, "duration": 30, "sample_period": 0.2},
     "physics": {"rate_hz": 200, "gravity": 9.7, "ground_friction": 0.8, "solver_iterations": 12,
-                "friction_directions": 1, "joint_erp": 0.35, "aabb_prediction": 2.5, "caster": "support",
+                "friction_directions": 1, "joint_erp": 0.35, "aabb_prediction": 2.5, "caster": "support", "ground_contact": "single",
                 "velocity_sensing": "step",
                 "wheel_gyroscopic": "none",
                 "feed": "measured", "islands": "merged", "solver_rows": "bullet", "threads": 3, "k_p": 5,

@@ -18,9 +18,10 @@ namespace {
 
 constexpr double kDt = 1.0 / 60.0;
 
-// The swarm settings (configs/swarm_1000.json: 120 Hz, 18 solver iterations, joint ERP 0.3, the
-// caster as a one-row support, no gyroscopic term on the wheels): real time at 1000 robots
-// (bench/step_bench.cpp), the accuracy in docs/physics.md.
+// The swarm settings (configs/swarm_1000.json: 120 Hz, 16 solver iterations, joint ERP 0.3, the
+// caster as a one-row support, one ground contact point per wheel, no gyroscopic term on the
+// wheels): real time at 1000 robots (bench/step_bench.cpp), the accuracy in docs/physics.md.
+// Swarm figures quoted "before" are at 18 iterations with Bullet's ground contact manifolds.
 PhysicsSpec swarm() { return testing::swarm_physics(); }
 
 void print_physics(const PhysicsSpec& p) { std::printf("%.0f Hz, %d iterations: ", p.rate_hz, p.solver_iterations); }
@@ -139,8 +140,8 @@ void check_circle(const PhysicsSpec& physics) {
   print_physics(physics);
   print("circle R 30 m, 8 m/s", r);
   ASSERT_TRUE(r.finite);
-  // Measured after 15 s: RMS 1.4 mm, max 1.4 mm (swarm settings: 0.7 mm, 0.7 mm, 1.8 mm with
-  // Bullet's gyroscopic term on the wheels; with the velocity sensed half a physics step behind,
+  // Measured after 15 s: RMS 1.4 mm, max 1.4 mm (swarm settings: 0.6 mm, 0.6 mm; before 0.7 mm,
+  // 0.7 mm, 1.8 mm with Bullet's gyroscopic term on the wheels; with the velocity sensed half a physics step behind,
   // physics.velocity_sensing "step", 3.0 mm, and 6.0 mm at the swarm settings with that term;
   // with one friction direction as well 4.8 and 5.2 mm at 240 Hz). Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.015);
@@ -161,7 +162,7 @@ void check_figure_eight(const PhysicsSpec& physics) {
   print("figure-eight 60 x 30 m", r);
   ASSERT_TRUE(r.finite);
   // Measured after 15 s (one period is 31.4 s): RMS 10.4 mm, max 15.8 mm (swarm settings:
-  // 10.6 mm, 16.5 mm; with "step" velocity sensing 10.2 and 16.2 mm, swarm with Bullet's wheel
+  // 10.6 mm, 15.8 mm, before 16.5 mm; with "step" velocity sensing 10.2 and 16.2 mm, swarm with Bullet's wheel
   // gyroscopic term 10.8 and 16.9 mm; with one friction direction and "step" 12.5 and 19.3 mm).
   // Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.04);
@@ -197,16 +198,16 @@ void check_rest_to_rest(const PhysicsSpec& physics) {
   std::printf("  final error %.4f m, speed %.2e m/s\n", (r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), r.last_v);
   ASSERT_TRUE(r.finite);
   // Measured: 4.4 mm RMS after 12 s, at rest 4.4 mm from the point, holding (stop zone);
-  // swarm settings: 5.3 mm RMS, at rest 5.3 mm from the point (the same with "step" sensing:
-  // a straight move does not turn).
+  // swarm settings: 5.4 mm RMS, at rest 5.4 mm from the point (before 5.3 mm; the same with
+  // "step" sensing: a straight move does not turn).
   EXPECT_LT((r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), 0.01);
   EXPECT_LT(std::abs(r.last_v), 1e-3);
   EXPECT_TRUE(r.holding);
   expect_smooth(r);
 }
 
-// Measured: at rest 4.3 mm from the point (swarm settings: 5.2 mm; 5.3 mm with "step" velocity
-// sensing and Bullet's wheel gyroscopic term); yaw rate below 0.5 m/s at most 0.49 rad/s (0.49).
+// Measured: at rest 4.3 mm from the point (swarm settings: 5.3 mm; before 5.2 mm, 5.3 mm with
+// "step" velocity sensing and Bullet's wheel gyroscopic term); yaw rate below 0.5 m/s at most 0.49 rad/s (0.49).
 void check_sideways_start(const PhysicsSpec& physics) {
   // The goal lies 90 degrees to the left of the heading: the exact law would demand an
   // infinite yaw rate at t = 0. The robot must drive off forward and curve round.

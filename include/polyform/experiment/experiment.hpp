@@ -115,6 +115,13 @@ struct PhysicsSpec {
   /// row on the flat ground: fewer rows per robot, no contact of its own).
   enum class Caster { Contact, Support };
   Caster caster = Caster::Contact;
+  /// How a sphere (a wheel; the caster ball as a contact) touches the ground: "bullet" (Bullet's
+  /// persistent manifold of up to four points: each step's point is added, and the points a
+  /// rolling wheel has turned away from linger while within Bullet's breaking distance; three or
+  /// four per wheel at speed) or "single" (one point, each step's replacing the last and taking
+  /// over its impulses: a sphere on a plane touches it at one point; fewer solver rows).
+  enum class GroundContact { Bullet, Single };
+  GroundContact ground_contact = GroundContact::Bullet;
   /// The robots' sensed velocity: "instant" (at the sampling instant, as the pose is) or "step"
   /// (Bullet's velocity as stored: that of the last physics step, which in a turn points half a
   /// step's yaw, omega h / 2, behind the path; the tracking then runs a radial bias of order h).

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "polyform/physics/ground_contact.hpp"
 #include "polyform/physics/worker_pool.hpp"
 #include "polyform/physics/world_spec.hpp"
 
@@ -48,6 +49,9 @@ class BulletWorld {
   long steps_ = 0;
   std::unique_ptr<WorkerPool> pool_;  // outlives the dispatcher and the world that use it
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
+  // A sphere on the ground plane, both ways round (GroundContact::Single); outlive the dispatcher.
+  std::unique_ptr<GroundContact::CreateFunc> sphere_on_plane_;
+  std::unique_ptr<GroundContact::CreateFunc> plane_under_sphere_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;

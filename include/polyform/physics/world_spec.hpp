@@ -20,6 +20,10 @@ struct WorldSpec {
   /// the ground plane (Support, physics/caster_support.hpp).
   enum class Caster { Contact, Support };
   Caster caster = Caster::Contact;
+  /// A sphere (wheel, caster ball) on the ground: Bullet's persistent manifold of up to four
+  /// points (Bullet) or one point, each step's replacing the last (Single, ground_contact.hpp).
+  enum class GroundContact { Bullet, Single };
+  GroundContact ground_contact = GroundContact::Bullet;
   /// Robots' sensed velocity: at the sampling instant (Instant), or Bullet's velocity of the
   /// last step as stored (Step: half a step's yaw behind in a turn). diff_drive_body.hpp.
   enum class VelocitySensing { Instant, Step };
