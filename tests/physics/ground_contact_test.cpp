@@ -1,7 +1,8 @@
 // One contact point per sphere on the ground (physics.ground_contact "single"), against Bullet's
-// persistent manifold: a driven robot's wheels hold one point each where Bullet's hold several;
-// each step's point takes over the last one's impulses; a sphere off the ground has none; and
-// the pair gives the same motion whichever of its two objects comes first.
+// persistent manifold: a driven robot's wheels hold one point each where Bullet's hold several,
+// and so does a caster ball inside the chassis' compound shape; each step's point takes over the
+// last one's impulses; a sphere off the ground has none; and the pair gives the same motion
+// whichever of its two objects comes first.
 #include "polyform/physics/ground_contact.hpp"
 
 #include <btBulletDynamicsCommon.h>
@@ -69,6 +70,43 @@ TEST(GroundContact, KeepsOnePointPerWheelWhereBulletsManifoldHoldsSeveral) {
   EXPECT_EQ(single.most, 1);
   const WheelPoints bullet = drive(WorldSpec::GroundContact::Bullet);
   EXPECT_GE(bullet.most, 3);  // the points the wheel has rolled off linger
+}
+
+// The caster ball as a contact is a sphere inside the chassis' compound shape, which asks the
+// dispatcher for its children's algorithms: the ball is handled as a sphere on the ground too,
+// with one point, and the robot stands and drives as with Bullet's manifolds (which hold one
+// point for the ball as well: it slides, it does not roll).
+TEST(GroundContact, TheCasterBallOfACompoundChassisHasOnePoint) {
+  double height[2] = {0.0, 0.0};
+  double speed[2] = {0.0, 0.0};
+  for (int k = 0; k < 2; ++k) {
+    WorldSpec s = spec(k == 0 ? WorldSpec::GroundContact::Bullet : WorldSpec::GroundContact::Single);
+    s.caster = WorldSpec::Caster::Contact;
+    BulletWorld world(s);
+    DiffDriveBody body(world, testing::model(), 0, testing::pose(0.0, 0.0, 0.0));
+    for (int i = 0; i < 240; ++i) world.step();  // settle
+    height[k] = body.chassis_height();
+    body.set_wheel_torques(100.0, 100.0);
+    int most = 0;
+    for (int i = 0; i < 240; ++i) {
+      body.apply_torques(world.time_step());
+      world.step();
+      const btCollisionDispatcher& dispatcher = world.dispatcher();
+      for (int j = 0; j < dispatcher.getNumManifolds(); ++j) {
+        const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(j);
+        const btCollisionObject* robot = is_ground(m->getBody0()) ? m->getBody1() : m->getBody0();
+        if (robot->getUserIndex3() == static_cast<int>(RobotPart::Chassis)) most = std::max(most, m->getNumContacts());
+      }
+    }
+    speed[k] = body.state().v;
+    if (k == 1) {
+      EXPECT_EQ(most, 1);  // the ball's; the box is clear of the ground
+    }
+    EXPECT_LT(body.joint_error(), 1e-3);
+  }
+  EXPECT_NEAR(height[1], height[0], 1e-4);
+  EXPECT_NEAR(speed[1], speed[0], 0.01 * speed[0]);
+  EXPECT_GT(speed[1], 2.0);
 }
 
 // A plain Bullet world with one ball rolling on the ground plane, the ball added first or last.
