@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "polyform/physics/body_tag.hpp"
+#include "polyform/physics/ground_contact.hpp"
 #include "polyform/physics/impulse_solver.hpp"
 #include "polyform/physics/island_dispatcher.hpp"
 #include "polyform/physics/island_world.hpp"

@@ -117,8 +117,8 @@ struct PhysicsSpec {
   Caster caster = Caster::Contact;
   /// How a sphere (a wheel; the caster ball as a contact) touches the ground: "bullet" (Bullet's
   /// persistent manifold of up to four points: each step's point is added, and the points a
-  /// rolling wheel has turned away from linger while within Bullet's breaking distance; three or
-  /// four per wheel at speed) or "single" (one point, each step's replacing the last and taking
+  /// rolling wheel has turned away from linger while within Bullet's breaking distance; about
+  /// three per wheel at speed) or "single" (one point, each step's replacing the last and taking
   /// over its impulses: a sphere on a plane touches it at one point; fewer solver rows).
   enum class GroundContact { Bullet, Single };
   GroundContact ground_contact = GroundContact::Bullet;

@@ -5,11 +5,11 @@
 #include <memory>
 #include <vector>
 
-#include "polyform/physics/ground_contact.hpp"
 #include "polyform/physics/worker_pool.hpp"
 #include "polyform/physics/world_spec.hpp"
 
 class btBroadphaseInterface;
+struct btCollisionAlgorithmCreateFunc;
 class btCollisionDispatcher;
 class btCollisionShape;
 class btDefaultCollisionConfiguration;
@@ -50,8 +50,8 @@ class BulletWorld {
   std::unique_ptr<WorkerPool> pool_;  // outlives the dispatcher and the world that use it
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
   // A sphere on the ground plane, both ways round (GroundContact::Single); outlive the dispatcher.
-  std::unique_ptr<GroundContact::CreateFunc> sphere_on_plane_;
-  std::unique_ptr<GroundContact::CreateFunc> plane_under_sphere_;
+  std::unique_ptr<btCollisionAlgorithmCreateFunc> sphere_on_plane_;
+  std::unique_ptr<btCollisionAlgorithmCreateFunc> plane_under_sphere_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;

@@ -6,7 +6,7 @@
 // motion leaves them within the breaking distance: a wheel rolling at a few metres per second
 // turns its point of contact by more than that distance in a physics step (so the new point is
 // never matched with the last and starts without its impulse), while the points it rolled off
-// linger. A 1000-robot swarm carries three or four points per wheel, each a normal row and two
+// linger. A 1000-robot swarm carries about three points per wheel, each a normal row and two
 // friction rows for the solver. This algorithm keeps the one point of a sphere on a plane: each
 // step's point replaces the last and takes over its impulses (Bullet's warm start).
 #include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
