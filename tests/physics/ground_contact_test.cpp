@@ -208,5 +208,26 @@ TEST(GroundContact, EitherWayRoundTheSameMotion) {
   EXPECT_GT(a.getOrigin().x(), 3.5);  // it rolled on, about 4 m in 1 s
 }
 
+// A pair handed a manifold to share adds to it with Bullet's own algorithm, which knows how; a
+// pair without one gets the one-point algorithm.
+TEST(GroundContact, APairWithAManifoldToShareGetsBulletsAlgorithm) {
+  Ball ball(false, 0.0);
+  const btCollisionObjectWrapper sphere(nullptr, &ball.sphere_shape, ball.ball.get(), ball.ball->getWorldTransform(),
+                                        -1, -1);
+  const btCollisionObjectWrapper plane(nullptr, &ball.plane_shape, ball.plane.get(), ball.plane->getWorldTransform(),
+                                       -1, -1);
+  btPersistentManifold* shared = ball.dispatcher->getNewManifold(ball.ball.get(), ball.plane.get());
+  for (btPersistentManifold* given : {shared, static_cast<btPersistentManifold*>(nullptr)}) {
+    btCollisionAlgorithmConstructionInfo info(ball.dispatcher.get(), 0);
+    info.m_manifold = given;
+    btCollisionAlgorithm* algorithm = ball.on_plane.CreateCollisionAlgorithm(info, &sphere, &plane);
+    ASSERT_NE(algorithm, nullptr);
+    EXPECT_EQ(dynamic_cast<GroundContact*>(algorithm) != nullptr, given == nullptr);
+    algorithm->~btCollisionAlgorithm();
+    ball.dispatcher->freeCollisionAlgorithm(algorithm);
+  }
+  ball.dispatcher->releaseManifold(shared);
+}
+
 }  // namespace
 }  // namespace polyform

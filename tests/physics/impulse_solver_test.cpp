@@ -139,7 +139,6 @@ TEST(ImpulseSolver, BitIdenticalOnStackedBoxesAndHingesWithScalarAndAvxRows) {
   const auto avx = Stack(std::make_unique<ImpulseSolver>(true)).run();
   EXPECT_GT(static_cast<const ImpulseSolver&>(*scalar_stack.solver).rows_moved(), 0);
   // The boxes did meet: the top box of the first column moved.
-  for (int i = 1; i < 5; ++i) std::printf("%d: %g %g %g\n", i, bullet[i][0], bullet[i][1], bullet[i][2]);
   EXPECT_GT(std::abs(bullet[3][0] - 0.2), 1e-3);
   EXPECT_EQ(bullet, scalar);
   EXPECT_EQ(bullet, avx);
