@@ -2,8 +2,8 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "polyform/json/json_reader.hpp"
 #include "polyform/experiment/load.hpp"
+#include "polyform/json/json_reader.hpp"
 
 namespace py = pybind11;
 
@@ -23,6 +23,7 @@ Experiment with_model(const Experiment& experiment, const std::optional<std::str
   if (!model) return e;
   if (*model == "bullet") {
     e.sim.model = ModelKind::Bullet;
+    check_plan(e);  // as a file with sim.model "bullet" would be
   } else if (*model == "point-mass") {
     e.sim.model = ModelKind::PointMass;
   } else {

@@ -99,7 +99,7 @@ class Runner:
         if n not in self._gains:
             res = subprocess.run([self.polyform, "gains", "--robots", str(n), "--side", str(SIDE)],
                                  check=True, capture_output=True, text=True, cwd=REPO)
-            self._gains[n] = json.loads(res.stdout)
+            self._gains[n] = json.loads(res.stdout)["law"]
         return self._gains[n]
 
     def sweep(self, name, base, seeds, overrides=None, axes=None, render=False):

@@ -13,23 +13,32 @@
 #include "polyform/formation/gain_rule.hpp"
 #include "polyform/formation/polygon.hpp"
 #include "polyform/metrics/polygon.hpp"
+#include "polyform/physics/robot_model.hpp"
 
 namespace polyform::cli {
 
 const char* const kGainsHelp = R"(Usage of gains (docs/formation.md, "The ring option and the gain rule"):
   polyform gains --robots N (--side S | --radius R) [--law ring|centre] [--check-sim]
-                    a `law` section (JSON on stdout, ready to paste into an experiment)
-                    for which the regular N-gon (N = 3 ... 30) of side S or circumradius
-                    R (m) around the centre point is an equilibrium; on stderr: the
-                    equilibrium residual, the linearisation's verdict (one zero eigenvalue,
-                    the rotation; the slowest decay rate) and, with --check-sim, 60 s of
-                    ideal agents from the N-gon perturbed by up to 0.5 m
+                 [--model NAME] [--min-spacing M]
+                    the `law` and `plan` sections (one JSON object on stdout; paste both
+                    into an experiment, or write a whole one with `polyform new`) for
+                    which the regular N-gon (N = 3 ... 40) of side S or circumradius R (m)
+                    around the centre point is an equilibrium, with the plan limited to
+                    what the robot model can follow; on stderr: the equilibrium residual,
+                    the linearisation's verdict (one zero eigenvalue, the rotation; the
+                    slowest decay rate) and, with --check-sim, 60 s of ideal agents from
+                    the N-gon perturbed by up to 0.5 m
   --law ring        (default) attraction to a circle around the centre point (law.gamma
                     "ring") with gains from the ring rule
   --law centre      the paper's printed law (gamma "centre"): k_c1 = F_out(R)/R, the
                     sensing range widened until the N-gon is stable, if it ever is
+  --model NAME      robot model assets/robots/NAME.json (default diff_drive): the side
+                    must be at least two footprint radii plus --min-spacing
+  --min-spacing M   centre-to-centre spacing kept between robots (m, default 3, as
+                    robots.min_spacing); diff_drive's smallest side is then 5.78 m
   Exit codes: 0 a stable N-gon (and --check-sim confirmed it); 3 none of that size for
-  that law (the reason on stderr, nothing on stdout); 2 bad arguments.
+  that law (the reason on stderr, nothing on stdout); 2 bad arguments, or a side below
+  the robot model's smallest.
 )";
 
 namespace {
@@ -44,65 +53,9 @@ constexpr double kSimPerturbation = 0.5;  // m
 constexpr double kFormedError = 0.02;     // polygon error of "a regular polygon" (issue 8)
 constexpr double kSideTolerance = 0.02;   // relative side error allowed
 
-struct Args {
-  int robots = 0;
-  std::optional<double> side;
-  std::optional<double> radius;
-  LawParams::Gamma family = LawParams::Gamma::Ring;
-  bool check_sim = false;
-  bool help = false;
-};
-
 double positive_number(const std::string& flag, const std::string& text) {
   if (const auto v = whole_double(text); v && *v > 0.0 && std::isfinite(*v)) return *v;
   throw UsageError(flag + " expects a number > 0 (m), got \"" + text + "\"");
-}
-
-Args parse(const std::vector<std::string>& argv) {
-  Args a;
-  for (std::size_t i = 0; i < argv.size(); ++i) {
-    const std::string& s = argv[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= argv.size()) throw UsageError(s + " expects a value");
-      return argv[++i];
-    };
-    if (s == "--help" || s == "-h") {
-      a.help = true;
-    } else if (s == "--robots") {
-      const std::string& v = value();
-      std::size_t used = 0;
-      int n = 0;
-      try {
-        n = std::stoi(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || n < 3 || n > 30)
-        throw UsageError("--robots expects an integer 3 ... 30, got \"" + v + "\"");
-      a.robots = n;
-    } else if (s == "--side") {
-      a.side = positive_number(s, value());
-    } else if (s == "--radius") {
-      a.radius = positive_number(s, value());
-    } else if (s == "--law") {
-      const std::string& v = value();
-      if (v == "ring") {
-        a.family = LawParams::Gamma::Ring;
-      } else if (v == "centre") {
-        a.family = LawParams::Gamma::Centre;
-      } else {
-        throw UsageError("--law expects ring or centre, got \"" + v + "\"");
-      }
-    } else if (s == "--check-sim") {
-      a.check_sim = true;
-    } else {
-      throw UsageError("unknown argument " + s + " for gains; see polyform gains --help");
-    }
-  }
-  if (a.help) return a;
-  if (a.robots == 0) throw UsageError("gains expects --robots N");
-  if (a.side.has_value() == a.radius.has_value()) throw UsageError("gains expects exactly one of --side S, --radius R");
-  return a;
 }
 
 struct SimCheck {
@@ -157,7 +110,7 @@ std::string fmt(const char* f, Numbers... numbers) {
 std::string verdict_line(const StabilityVerdict& v) {
   std::string s = v.stable ? "stable" : "NOT stable";
   s += ": " + std::to_string(v.zero_modes) + " zero eigenvalue" + (v.zero_modes == 1 ? "" : "s");
-  s += fmt(" (rotation residual %.1e 1/s); slowest decay rate %.4g 1/s", v.rotation_residual, v.slowest_rate);
+  s += fmt(" (rotation residual %.1e of |du/dq|); slowest decay rate %.4g 1/s", v.rotation_residual, v.slowest_rate);
   s += fmt(" (eigenvalue %.4g%+.4gi, ", v.slowest_eigenvalue.real(), v.slowest_eigenvalue.imag()) +
        v.slowest_mode.describe() + ")";
   return s;
@@ -165,17 +118,71 @@ std::string verdict_line(const StabilityVerdict& v) {
 
 }  // namespace
 
-int gains_command(const std::vector<std::string>& argv) {
-  Args a;
-  try {
-    a = parse(argv);
-  } catch (const UsageError& e) {
-    std::cerr << "polyform: " << e.what() << '\n';
-    return kExitBadInput;
+bool parse_polygon_option(const std::vector<std::string>& argv, std::size_t& i, PolygonArgs& a) {
+  const std::string& s = argv[i];
+  auto value = [&]() -> const std::string& {
+    if (i + 1 >= argv.size()) throw UsageError(s + " expects a value");
+    return argv[++i];
+  };
+  if (s == "--robots") {
+    const std::string& v = value();
+    const auto n = whole_integer(v);
+    if (!n || *n < kGainRuleMinRobots || *n > kGainRuleMaxRobots) {
+      throw UsageError("--robots expects an integer " + std::to_string(kGainRuleMinRobots) + " ... " +
+                       std::to_string(kGainRuleMaxRobots) + ", got \"" + v + "\"");
+    }
+    a.robots = static_cast<int>(*n);
+  } else if (s == "--side") {
+    a.side = positive_number(s, value());
+  } else if (s == "--radius") {
+    a.radius = positive_number(s, value());
+  } else if (s == "--law") {
+    const std::string& v = value();
+    if (v == "ring") {
+      a.family = LawParams::Gamma::Ring;
+    } else if (v == "centre") {
+      a.family = LawParams::Gamma::Centre;
+    } else {
+      throw UsageError("--law expects ring or centre, got \"" + v + "\"");
+    }
+  } else if (s == "--model") {
+    a.model = value();
+    if (a.model.empty() || a.model.find('/') != std::string::npos)
+      throw UsageError("--model expects a robot model name (assets/robots/<name>.json), got \"" + a.model + "\"");
+  } else if (s == "--min-spacing") {
+    const std::string& v = value();
+    const auto m = whole_double(v);
+    if (!m || !(*m >= 0.0) || !std::isfinite(*m))
+      throw UsageError("--min-spacing expects a number >= 0 (m), got \"" + v + "\"");
+    a.min_spacing = *m;
+  } else if (s == "--check-sim") {
+    a.check_sim = true;
+  } else {
+    return false;
   }
-  if (a.help) {
-    std::cout << kGainsHelp;
-    return kExitOk;
+  return true;
+}
+
+void require_polygon(const PolygonArgs& a, const std::string& command) {
+  if (a.robots == 0) throw UsageError(command + " expects --robots N");
+  if (a.side.has_value() == a.radius.has_value())
+    throw UsageError(command + " expects exactly one of --side S, --radius R");
+}
+
+double minimum_side(const std::string& model, double min_spacing) {
+  return 2.0 * footprint_radius(load_robot_model(robot_model_path(model))) + min_spacing;
+}
+
+std::optional<PolygonDesign> design_polygon(const PolygonArgs& a, std::ostream& report, int& exit_code) {
+  const double side = a.side ? *a.side : polygon_side(a.robots, *a.radius);
+  const double smallest = minimum_side(a.model, a.min_spacing);
+  if (side < smallest) {
+    report << "polyform: side " << fmt("%.4g m", side) << " is below the smallest a " << a.model
+           << fmt(" polygon allows, %.4g m: two footprint radii (%.4g m) plus the spacing kept between robots",
+                  smallest, smallest - a.min_spacing)
+           << fmt(" (%.4g m, --min-spacing)\n", a.min_spacing);
+    exit_code = kExitBadInput;
+    return std::nullopt;
   }
   GainRequest rq;
   rq.robots = a.robots;
@@ -185,19 +192,19 @@ int gains_command(const std::vector<std::string>& argv) {
   const GainResult g = derive_gains(rq);
   const bool ring = a.family == LawParams::Gamma::Ring;
 
-  std::cerr << "polyform gains: regular " << g.robots << "-gon, side "
-            << fmt("%.6g m, circumradius %.6g m", g.side, g.radius) << ", law "
-            << (ring ? "ring" : "centre (the paper's printed law)") << '\n';
-  for (const auto& note : g.notes) std::cerr << "  " << note << '\n';
+  report << "polyform gains: regular " << g.robots << "-gon, side "
+         << fmt("%.6g m, circumradius %.6g m", g.side, g.radius) << ", law "
+         << (ring ? "ring" : "centre (the paper's printed law)") << '\n';
+  for (const auto& note : g.notes) report << "  " << note << '\n';
   if (ring) {
-    std::cerr << fmt("  ring: R = %.6g m, F_out = %.6g m/s^2, R_ref = R - F_out/k_c1 = %.6g m\n", g.ring.R,
-                     g.ring.F_out, g.ring.R_ref);
+    report << fmt("  ring: R = %.6g m, F_out = %.6g m/s^2, R_ref = R - F_out/k_c1 = %.6g m\n", g.ring.R, g.ring.F_out,
+                  g.ring.R_ref);
   }
   const bool balanced = g.residual < kResidualLimit;
-  std::cerr << fmt("  equilibrium: max |u| at the N-gon = %.2e of the terms that cancel there (limit %.0e): ",
-                   g.residual, kResidualLimit)
-            << (balanced ? "ok" : "FAILED") << '\n';
-  std::cerr << "  linearisation: " << verdict_line(g.verdict) << '\n';
+  report << fmt("  equilibrium: max |u| at the N-gon = %.2e of the terms that cancel there (limit %.0e): ", g.residual,
+                kResidualLimit)
+         << (balanced ? "ok" : "FAILED") << '\n';
+  report << "  linearisation: " << verdict_line(g.verdict) << '\n';
   bool ok = g.ok && balanced;
   if (ok && ring) {
     // After a failure or a join the law re-derives R and R_ref for the new count.
@@ -206,29 +213,68 @@ int gains_command(const std::vector<std::string>& argv) {
       FormationLaw law(g.law);
       const double R = law.ring_reference(m).R;
       const std::vector<Agent> polygon = regular_polygon(m, R);
-      std::cerr << "  with " << m << " robots (same gains; R = " << fmt("%.6g m", R)
-                << "): " << verdict_line(classify(linearise(law, polygon), polygon)) << '\n';
+      report << "  with " << m << " robots (same gains; R = " << fmt("%.6g m", R)
+             << "): " << verdict_line(classify(linearise(law, polygon), polygon)) << '\n';
     }
   }
   if (ok && a.check_sim) {
     const SimCheck s = simulate(g.law, g.robots, g.radius);
     const double side_error = s.side / g.side - 1.0;
     const bool formed = s.polygon_error <= kFormedError && std::abs(side_error) <= kSideTolerance;
-    std::cerr
-        << fmt("  simulation: %.0f s of ideal agents from the N-gon perturbed by up to %.2g m: polygon error %.2e,",
-               kSimDuration, kSimPerturbation, s.polygon_error)
-        << fmt(" side %.6g m (%+.3f %%), closest pair %.4g m: ", s.side, 100.0 * side_error, s.min_distance)
-        << (formed ? "ok" : "FAILED (not back to the regular N-gon)") << '\n';
+    report << fmt("  simulation: %.0f s of ideal agents from the N-gon perturbed by up to %.2g m: polygon error %.2e,",
+                  kSimDuration, kSimPerturbation, s.polygon_error)
+           << fmt(" side %.6g m (%+.3f %%), closest pair %.4g m: ", s.side, 100.0 * side_error, s.min_distance)
+           << (formed ? "ok" : "FAILED (not back to the regular N-gon)") << '\n';
     ok = formed;
   }
   if (!ok) {
-    std::cerr << "polyform gains: no stable regular " << g.robots << "-gon of this size for this law"
-              << (g.reason.empty() ? std::string() : ": " + g.reason) << '\n';
-    return kExitNoStablePolygon;
+    report << "polyform gains: no stable regular " << g.robots << "-gon of this size for this law"
+           << (g.reason.empty() ? std::string() : ": " + g.reason) << '\n';
+    exit_code = kExitNoStablePolygon;
+    return std::nullopt;
   }
+  report << "  plan: agents at " << fmt("%.2g", followable_plan().robot_fraction) << " of the " << a.model
+         << " robot's acceleration cap and "
+         << fmt("%.3g m/s, the centre point at %.3g m/s^2 and %.3g m/s", followable_plan().max_speed,
+                followable_plan().centre_max_acceleration, followable_plan().centre_max_speed)
+         << fmt(", a %.3g s wait while the robots turn toward their first command\n", followable_plan().align_time);
+  exit_code = kExitOk;
+  return PolygonDesign{g.law, followable_plan(), g.side, g.radius};
+}
+
+int gains_command(const std::vector<std::string>& argv) {
+  PolygonArgs a;
+  try {
+    for (std::size_t i = 0; i < argv.size(); ++i) {
+      if (argv[i] == "--help" || argv[i] == "-h") {
+        std::cout << kGainsHelp;
+        return kExitOk;
+      }
+      if (!parse_polygon_option(argv, i, a))
+        throw UsageError("unknown argument " + argv[i] + " for gains; see polyform gains --help");
+    }
+    require_polygon(a, "gains");
+  } catch (const UsageError& e) {
+    std::cerr << "polyform: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {  // the robot model file
+    std::cerr << "polyform: bad input: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  int code = kExitOk;
+  std::optional<PolygonDesign> d;
+  try {
+    d = design_polygon(a, std::cerr, code);
+  } catch (const std::exception& e) {
+    std::cerr << "polyform: bad input: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  if (!d) return code;
   Experiment e;
-  e.law = g.law;
-  std::cout << to_json(e)["law"].dump(2) << '\n';
+  e.law = d->law;
+  e.plan = d->plan;
+  const nlohmann::json doc = to_json(e);
+  std::cout << nlohmann::json{{"law", doc["law"]}, {"plan", doc["plan"]}}.dump(2) << '\n';
   return kExitOk;
 }
 

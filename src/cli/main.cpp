@@ -13,9 +13,10 @@
 
 #include "arguments.hpp"
 #include "gains_command.hpp"
+#include "new_command.hpp"
+#include "polyform/experiment/load.hpp"
 #include "polyform/json/config_error.hpp"
 #include "polyform/json/json_reader.hpp"
-#include "polyform/experiment/load.hpp"
 #include "polyform/sim/compare.hpp"
 #include "polyform/sim/output_error.hpp"
 #include "polyform/sim/output_size.hpp"
@@ -42,9 +43,13 @@ Usage:
                                     the same experiment with --model bullet and point-mass
   polyform sweep SWEEP [options]    many runs of one experiment (seeds, axes) in parallel
                                     worker processes, resumable, with a summary
+  polyform new --robots N --side S [--obstacle X,Y,R ...] [--out FILE]
+                                    a whole experiment in which N robots form the
+                                    regular N-gon of side S: the safe way to start
   polyform gains --robots N --side S | --radius R [--law ring|centre] [--check-sim]
-                                    a law section for which the regular N-gon is a
-                                    stable equilibrium (see below)
+                                    the law and plan sections for which the regular
+                                    N-gon is a stable equilibrium that the robots
+                                    can follow (see below)
   polyform --help | --version
 
 CONFIG is an experiment JSON file (see configs/ and docs/experiment-format.md).
@@ -244,9 +249,13 @@ int run(const Args& a) {
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
-    std::cout << kHelp << '\n' << polyform::cli::kSweepHelp << '\n' << polyform::cli::kGainsHelp;
+    std::cout << kHelp << '\n'
+              << polyform::cli::kSweepHelp << '\n'
+              << polyform::cli::kGainsHelp << '\n'
+              << polyform::cli::kNewHelp;
     return kExitOk;
   }
+  if (!args.empty() && args[0] == "new") return polyform::cli::new_command({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "gains") return polyform::cli::gains_command({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "sweep") return polyform::cli::sweep_command({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "--version") {

@@ -19,4 +19,15 @@ std::optional<int> PhysicsSpec::substeps(double dt) const {
   return static_cast<int>(rounded);
 }
 
+PlanSpec followable_plan() {
+  PlanSpec plan;
+  plan.agent_limit = PlanSpec::AgentLimit::Robot;
+  plan.robot_fraction = 0.6;
+  plan.max_speed = 6.0;
+  plan.align_time = 2.0;
+  plan.centre_max_acceleration = 0.5;
+  plan.centre_max_speed = 4.0;
+  return plan;
+}
+
 }  // namespace polyform

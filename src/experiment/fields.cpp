@@ -234,24 +234,28 @@ void visit_event(FieldVisitor& v, Event& ev) {
 void visit_plan(FieldVisitor& v, PlanSpec& p) {
   v.variant({"max_acceleration", "m/s^2",
              "limit on each agent's `|u_i|` (direction kept): a number, \"robot\" (`robot_fraction` of the robot "
-             "model's cap; applies to point masses too) or null (unlimited)"},
-            {"number > 0, \"robot\" or null", "",
+             "model's cap; applies to point masses too), null (unlimited; refused on the bullet model) or "
+             "\"unlimited\" (asked for by name: the paper's unlimited agents, also on robots that cannot follow them)"},
+            {"number > 0, \"robot\", \"unlimited\" or null", "",
              [&p](const nlohmann::json& j, const std::string& path, const std::string& file) {
                if (j.is_string() && j.get<std::string>() == "robot") {
                  p.agent_limit = PlanSpec::AgentLimit::Robot;
+               } else if (j.is_string() && j.get<std::string>() == "unlimited") {
+                 p.agent_limit = PlanSpec::AgentLimit::Unlimited;
                } else if (j.is_number() && kPositive.contains(j.get<double>())) {
                  p.agent_limit = PlanSpec::AgentLimit::Value;
                  p.max_acceleration = j.get<double>();
                } else if (!j.is_null()) {
                  throw ConfigError(path,
-                                   "expected a number > 0 (m/s^2), \"robot\" (a fraction of the robot model's cap) "
-                                   "or null (unlimited), got " +
+                                   "expected a number > 0 (m/s^2), \"robot\" (a fraction of the robot model's cap), "
+                                   "\"unlimited\" or null, got " +
                                        j.dump(),
                                    file);
                }
              },
              [&p]() -> std::optional<nlohmann::json> {
                if (p.agent_limit == PlanSpec::AgentLimit::Robot) return "robot";
+               if (p.agent_limit == PlanSpec::AgentLimit::Unlimited) return "unlimited";
                if (p.agent_limit == PlanSpec::AgentLimit::Value) return p.max_acceleration;
                return nlohmann::json(nullptr);
              }});

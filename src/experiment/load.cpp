@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "polyform/experiment/field_reader.hpp"
-#include "polyform/json/json_reader.hpp"
 #include "polyform/experiment/placement.hpp"
 #include "polyform/formation/potentials.hpp"
+#include "polyform/json/json_reader.hpp"
 
 namespace polyform {
 namespace {
@@ -180,6 +180,7 @@ Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
     }
   }
   check_placement(e, file);
+  check_plan(e, file);  // last, so that a file's other mistakes are named first
   return e;
 }
 
@@ -206,6 +207,18 @@ void check_footprint(const Experiment& e, double radius) {
     if (ev.kind == Event::Kind::Join) {
       check_obstacles(ev.pose.position, "/events", "joining robot " + std::to_string(ev.robot));
     }
+  }
+}
+
+void check_plan(const Experiment& e, const std::string& file) {
+  if (e.sim.model == ModelKind::Bullet && e.plan.agent_limit == PlanSpec::AgentLimit::None) {
+    // Robots cannot follow an unlimited plan: the paper's laws ask for several g in the first
+    // seconds, and the robots' tracking then loses the law's clearances (docs/formation.md).
+    throw ConfigError(
+        "/plan/max_acceleration",
+        "the plan is unlimited but the bullet robots' accelerations are capped: give \"robot\" (`polyform gains` "
+        "prints a whole plan section) or a number (m/s^2); \"unlimited\" runs the paper's unlimited agents anyway",
+        file);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "polyform/formation/polygon.hpp"
 #include "polyform/formation/potentials.hpp"
@@ -233,7 +234,9 @@ double natural_polygon_radius(const LawParams& params, int n) {
 }
 
 GainResult derive_gains(const GainRequest& rq) {
-  if (rq.robots < 3 || rq.robots > 30) throw std::invalid_argument("the gain rule covers N = 3 ... 30 robots");
+  if (rq.robots < kGainRuleMinRobots || rq.robots > kGainRuleMaxRobots)
+    throw std::invalid_argument("the gain rule covers N = " + std::to_string(kGainRuleMinRobots) + " ... " +
+                                std::to_string(kGainRuleMaxRobots) + " robots");
   if ((rq.side > 0.0) == (rq.radius > 0.0)) throw std::invalid_argument("give exactly one of side > 0 and radius > 0");
   GainResult out;
   out.robots = rq.robots;

@@ -31,17 +31,21 @@ ClosedLoopLinearisation linearise(FormationLaw& law, std::span<const Agent> at, 
   std::vector<Eigen::Vector2d> u;
   for (Eigen::Index i = 0; i < n; ++i) {
     for (int k = 0; k < 2; ++k) {
-      // p' = u: column of d u / d q_ik and d u / d p_ik, central differences.
+      // p' = u: column of d u / d q_ik and d u / d p_ik, fourth-order central differences, so
+      // that the rotation's zero stays near rounding even where the gains are large.
       for (int velocity = 0; velocity < 2; ++velocity) {
         const double h = velocity ? dp : dq;
         double& x = velocity ? probe[i].p[k] : probe[i].q[k];
         const double x0 = x;
-        x = x0 + h;
-        const Eigen::VectorXd up = law_output(law, probe, u);
-        x = x0 - h;
-        const Eigen::VectorXd down = law_output(law, probe, u);
-        x = x0;
-        lin.A.block(2 * n, (velocity ? 2 * n : 0) + 2 * i + k, 2 * n, 1) = (up - down) / (2.0 * h);
+        auto at_offset = [&](double offset) {
+          x = x0 + offset;
+          Eigen::VectorXd out = law_output(law, probe, u);
+          x = x0;
+          return out;
+        };
+        const Eigen::VectorXd d1 = at_offset(h) - at_offset(-h);
+        const Eigen::VectorXd d2 = at_offset(2.0 * h) - at_offset(-2.0 * h);
+        lin.A.block(2 * n, (velocity ? 2 * n : 0) + 2 * i + k, 2 * n, 1) = (8.0 * d1 - d2) / (12.0 * h);
       }
     }
   }
@@ -98,16 +102,22 @@ ModeShape mode_shape(const Eigen::VectorXcd& v, std::span<const Agent> at) {
   return shape;
 }
 
-StabilityVerdict classify(const ClosedLoopLinearisation& lin, std::span<const Agent> at, double zero_tol,
-                          double decay_tol) {
+StabilityVerdict classify(const ClosedLoopLinearisation& lin, std::span<const Agent> at, double tolerance) {
   StabilityVerdict v;
   const Eigen::Index count = lin.eigenvalues.size();
   const auto n = static_cast<Eigen::Index>(at.size());
-  // The rotation: q_i -> J q_i (J = 90-degree turn), at rest.
-  Eigen::VectorXd rotation = Eigen::VectorXd::Zero(4 * n);
+  // Tolerances scale with the spectrum, so that a verdict does not depend on the gains' scale.
+  for (Eigen::Index k = 0; k < count; ++k)
+    v.spectral_radius = std::max(v.spectral_radius, std::abs(lin.eigenvalues[k]));
+  const double zero_tol = tolerance * v.spectral_radius;
+  // The rotation: q_i -> J q_i (J = 90-degree turn), at rest; its image under the stiffness
+  // block K = du/dq, relative to |K| (the infinity norm).
+  Eigen::VectorXd rotation = Eigen::VectorXd::Zero(2 * n);
   for (Eigen::Index i = 0; i < n; ++i) rotation.segment<2>(2 * i) = Eigen::Vector2d(-at[i].q.y(), at[i].q.x());
+  const Eigen::MatrixXd K = lin.A.bottomLeftCorner(2 * n, 2 * n);
+  const double k_norm = K.cwiseAbs().rowwise().sum().maxCoeff();
   const double rotation_norm = rotation.norm();
-  v.rotation_residual = rotation_norm > 0.0 ? (lin.A * rotation).norm() / rotation_norm : 0.0;
+  v.rotation_residual = rotation_norm > 0.0 && k_norm > 0.0 ? (K * rotation).norm() / (rotation_norm * k_norm) : 0.0;
 
   Eigen::Index rotation_index = 0;
   for (Eigen::Index k = 0; k < count; ++k) {
@@ -118,7 +128,7 @@ StabilityVerdict classify(const ClosedLoopLinearisation& lin, std::span<const Ag
     const std::complex<double> lambda = lin.eigenvalues[k];
     if (std::abs(lambda) < zero_tol) ++v.zero_modes;
     if (k == rotation_index) continue;
-    if (lambda.real() >= -decay_tol) ++v.non_decaying;
+    if (lambda.real() >= -zero_tol) ++v.non_decaying;
     if (-lambda.real() < v.slowest_rate) {
       v.slowest_rate = -lambda.real();
       v.slowest_eigenvalue = lambda;
@@ -126,7 +136,7 @@ StabilityVerdict classify(const ClosedLoopLinearisation& lin, std::span<const Ag
     }
   }
   v.stable = v.zero_modes == 1 && std::abs(lin.eigenvalues[rotation_index]) < zero_tol && v.non_decaying == 0 &&
-             v.rotation_residual < zero_tol;
+             v.rotation_residual < tolerance;
   return v;
 }
 

@@ -57,7 +57,8 @@ TEST(Cli, BadInputExitsWithTwoAndLeavesTheOutputFolderAlone) {
   for (const Case& c : {Case{"{\"robots\": {\"count\": 6,}}", "line 1, column"},
                         Case{"{\"robots\": {\"cuont\": 6}}", "/robots/cuont: unknown key"},
                         Case{"{\"obstacles\": [{\"radius\": -2}]}", "/obstacles/0/radius: expected a number > 0"},
-                        Case{"{\"events\": [{\"type\": \"fail\", \"robot\": 9, \"time\": 1}]}", "/events/0/robot"}}) {
+                        Case{"{\"events\": [{\"type\": \"fail\", \"robot\": 9, \"time\": 1}]}", "/events/0/robot"},
+                        Case{"{}", "/plan/max_acceleration: the plan is unlimited"}}) {
     write(dir / "bad.json", c.text);
     const Result r = run_cli("run bad.json --out out", dir);
     EXPECT_EQ(r.code, 2) << r.output;
@@ -65,7 +66,7 @@ TEST(Cli, BadInputExitsWithTwoAndLeavesTheOutputFolderAlone) {
     EXPECT_EQ(testing::read_file(dir / "out" / "config.resolved.json"), "previous run");
     EXPECT_FALSE(std::filesystem::exists(dir / "out.partial"));
   }
-  write(dir / "model.json", R"({"robots": {"model": "no_such_robot"}})");
+  write(dir / "model.json", R"({"robots": {"model": "no_such_robot"}, "plan": {"max_acceleration": "robot"}})");
   const Result model = run_cli("run model.json --out out", dir);
   EXPECT_EQ(model.code, 2) << model.output;
   EXPECT_NE(model.output.find("no_such_robot"), std::string::npos) << model.output;
@@ -87,7 +88,7 @@ TEST(Cli, RefusesToReplaceAFolderThatIsNotAnOutput) {
 
 TEST(Cli, ValidatePrintsTheResolvedExperiment) {
   const auto dir = testing::temp_dir("cli-validate");
-  write(dir / "e.json", "{\"robots\": {\"count\": 4}}");
+  write(dir / "e.json", R"({"robots": {"count": 4}, "plan": {"max_acceleration": "unlimited"}})");
   const Result r = run_cli("validate e.json", dir);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\"k_f1\": 6.1317"), std::string::npos);

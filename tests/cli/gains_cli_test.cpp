@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "polyform/experiment/load.hpp"
+#include "polyform/json/config_error.hpp"
 #include "support/scenario.hpp"
 #include "support/shell.hpp"
 
@@ -35,18 +36,56 @@ Result gains(const std::string& args) {
   return r;
 }
 
-TEST(GainsCli, PrintsALawSectionThatLoadsAndHoldsTheHexagon) {
+TEST(GainsCli, PrintsTheLawAndThePlanThatLoadAndHoldTheHexagon) {
   const Result r = gains("--robots 6 --side 20 --check-sim");
   ASSERT_EQ(r.code, 0) << r.err;
-  const nlohmann::json law = nlohmann::json::parse(r.out);  // stdout is nothing but the JSON
+  const nlohmann::json sections = nlohmann::json::parse(r.out);  // stdout is nothing but the JSON
+  const nlohmann::json& law = sections["law"];
   EXPECT_EQ(law["gamma"], "ring");
   EXPECT_EQ(law["side"], 20.0);
-  const Experiment e = load_experiment({{"robots", {{"count", 6}}}, {"law", law}});
+  EXPECT_EQ(sections.size(), 2U);
+  // Pasted whole into an experiment on the robots, it loads with the plan they can follow.
+  nlohmann::json doc = sections;
+  doc["robots"] = {{"count", 6}};
+  const Experiment e = load_experiment(doc);
   EXPECT_EQ(e.law.gamma, LawParams::Gamma::Ring);
+  EXPECT_EQ(e.plan, followable_plan());
+  // The law alone on the robots asks for an unlimited plan, which they cannot follow: refused.
+  EXPECT_THROW((void)load_experiment({{"robots", {{"count", 6}}}, {"law", law}}), ConfigError);
   EXPECT_NE(r.err.find("linearisation: stable: 1 zero eigenvalue"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("simulation:"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(": ok"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("plan: agents at 0.6 of the diff_drive robot's acceleration cap"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("FAILED"), std::string::npos) << r.err;
+}
+
+// Every N the rule covers and sides from the smallest diff_drive allows (5.79 m) to 200 m: a
+// stable N-gon, confirmed by 60 s of ideal agents from a perturbed start. Small sides used to
+// be refused when the rotation's residual, which grows with the gains, crossed an absolute bound.
+TEST(GainsCli, AStableNGonForEveryCountAndSide) {
+  for (int n : {3, 4, 5, 6, 7, 9, 12, 13, 18, 25, 33, 40}) {
+    for (double side : {5.79, 8.0, 12.0, 30.0, 75.0, 200.0}) {
+      const std::string args = "--robots " + std::to_string(n) + " --side " + std::to_string(side) + " --check-sim";
+      const Result r = gains(args);
+      EXPECT_EQ(r.code, 0) << args << '\n' << r.err;
+      EXPECT_NE(r.err.find("linearisation: stable"), std::string::npos) << args;
+      EXPECT_NE(r.err.find("closest pair"), std::string::npos) << args;
+      EXPECT_EQ(r.err.find("FAILED"), std::string::npos) << args << '\n' << r.err;
+    }
+  }
+}
+
+TEST(GainsCli, ASideBelowTheRobotModelsSmallestIsRefusedWithTheReason) {
+  // diff_drive: footprint radius 1.393 m, so two radii plus robots.min_spacing (3 m) = 5.786 m.
+  const Result r = gains("--robots 6 --side 5.5");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("below the smallest a diff_drive polygon allows, 5.786 m: two footprint radii"),
+            std::string::npos)
+      << r.err;
+  // A closer spacing allows a smaller side; point-mass-like spacing 0 still keeps the bodies apart.
+  EXPECT_EQ(gains("--robots 6 --side 5.5 --min-spacing 2").code, 0);
+  EXPECT_EQ(gains("--robots 6 --side 2.7 --min-spacing 0").code, 2);
+  EXPECT_EQ(gains("--robots 6 --side 20 --model no_such_robot").code, 2);
 }
 
 TEST(GainsCli, ThePrintedLawHasNoStableDecagonOfSide20) {
@@ -59,6 +98,7 @@ TEST(GainsCli, ThePrintedLawHasNoStableDecagonOfSide20) {
 
 TEST(GainsCli, BadArgumentsAndHelp) {
   EXPECT_EQ(gains("--robots 2 --side 20").code, 2);
+  EXPECT_EQ(gains("--robots 41 --side 20").code, 2);
   EXPECT_EQ(gains("--robots 6").code, 2);
   EXPECT_EQ(gains("--robots 6 --side 20 --radius 20").code, 2);
   EXPECT_EQ(gains("--robots 6 --side -1").code, 2);

@@ -189,7 +189,7 @@ TEST(Hardening, AKilledRunsStagingFolderIsRemovedByTheNextRun) {
 TEST(Hardening, JoinsListedOutOfTimeOrderRunOnBothModels) {
   const auto dir = testing::temp_dir("hard-join");
   write(dir / "join.json", R"({"robots": {"count": 3, "placement": {"kind": "explicit",
-      "poses": [[0, 0], [10, 0], [0, 10]]}}, "sim": {"duration": 1.5},
+      "poses": [[0, 0], [10, 0], [0, 10]]}}, "sim": {"duration": 1.5}, "plan": {"max_acceleration": "unlimited"},
       "events": [{"type": "join", "time": 1.0, "position": [30, 30]},
                  {"type": "join", "time": 0.5, "position": [-30, -30]},
                  {"type": "fail", "time": 1.2, "robot": 3}]})");
@@ -209,7 +209,7 @@ TEST(Hardening, JoinsListedOutOfTimeOrderRunOnBothModels) {
 // Item 7.
 TEST(Hardening, ValidateAndRunAgreeOnTheNumberOfPhysicsSteps) {
   const auto dir = testing::temp_dir("hard-dt");
-  write(dir / "dt.json", R"({"sim": {"dt": 0.016666667, "duration": 0.5}})");
+  write(dir / "dt.json", R"({"sim": {"dt": 0.016666667, "duration": 0.5}, "plan": {"max_acceleration": "unlimited"}})");
   EXPECT_EQ(run_polyform("validate dt.json", dir).code, 0);
   const auto r = run_polyform("run dt.json --no-render --quiet --out run", dir);
   EXPECT_EQ(r.code, 0) << r.output;

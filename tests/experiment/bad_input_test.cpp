@@ -5,10 +5,10 @@
 #include <chrono>
 #include <string>
 
-#include "polyform/json/config_error.hpp"
-#include "polyform/json/json_reader.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/experiment/placement.hpp"
+#include "polyform/json/config_error.hpp"
+#include "polyform/json/json_reader.hpp"
 
 namespace polyform {
 namespace {
@@ -27,7 +27,7 @@ std::string text_error(const std::string& text) {
 TEST(BadInput, JoinIdsFollowTimeOrderWhateverTheListingOrder) {
   // Listed late first: the robot joining at 20 s is the first to join, so it gets id 3.
   const Experiment e = load_experiment(json::parse(R"({
-    "robots": {"count": 3},
+    "robots": {"count": 3}, "sim": {"model": "point-mass"},
     "events": [{"type": "join", "time": 30, "position": [50, 0]},
                {"type": "fail", "time": 40, "robot": 3},
                {"type": "join", "time": 20, "position": [-50, 0]}]})"));
@@ -67,7 +67,8 @@ TEST(BadInput, OneToleranceForTheWholeNumberOfPhysicsSteps) {
   EXPECT_EQ(p.substeps(1.0 / 60.0), 4);
   EXPECT_FALSE(p.substeps(0.017));
   EXPECT_FALSE(p.substeps(0.001));  // 0.24 of a step
-  const Experiment e = load_experiment(json::parse(R"({"sim": {"dt": 0.016666667}})"));
+  const Experiment e =
+      load_experiment(json::parse(R"({"sim": {"dt": 0.016666667}, "plan": {"max_acceleration": "unlimited"}})"));
   EXPECT_EQ(e.physics.substeps(e.sim.dt), 4);
   EXPECT_NE(text_error(R"({"sim": {"dt": 0.017}})").find("sim.dt * rate_hz = 4.08)"), std::string::npos);
 }
@@ -95,7 +96,9 @@ TEST(BadInput, DuplicateKeysAreRefusedNamingBothLines) {
   const std::string in_array = text_error(R"({"obstacles": [{"radius": 1}, {"radius": 1, "radius": 2}]})");
   EXPECT_NE(in_array.find("/obstacles/1/radius"), std::string::npos) << in_array;
   // The same key in two objects is fine.
-  EXPECT_EQ(text_error(R"({"obstacles": [{"radius": 1, "centre": [0, 50]}, {"radius": 1, "centre": [0, -50]}]})"), "");
+  EXPECT_EQ(text_error(R"({"obstacles": [{"radius": 1, "centre": [0, 50]}, {"radius": 1, "centre": [0, -50]}],
+                             "sim": {"model": "point-mass"}})"),
+            "");
 }
 
 TEST(BadInput, A64BitSeedIsReportedAsWritten) {
@@ -112,7 +115,8 @@ TEST(BadInput, ManyRobotsArePlacedOrRefusedQuickly) {
       R"({"robots": {"count": 100000, "placement": {"kind": "random", "centre": [0, 0], "half_extent": [500, 500]}}})");
   EXPECT_NE(jammed.find("may cover at most half of the box"), std::string::npos) << jammed;
   const Experiment large = load_experiment(json::parse(
-      R"({"robots": {"count": 20000, "placement": {"kind": "random", "centre": [0, 0], "half_extent": [1000, 1000]}}})"));
+      R"({"robots": {"count": 20000, "placement": {"kind": "random", "centre": [0, 0], "half_extent": [1000, 1000]}},
+          "sim": {"model": "point-mass"}})"));
   EXPECT_EQ(large.robots.initial_poses.size(), 20000U);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_LT(seconds, 10.0);  // was 34 s for the first alone (an O(N^2) check per draw)

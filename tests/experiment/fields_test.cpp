@@ -195,7 +195,7 @@ TEST(FieldWalk, MessagesPrintNumbersAsWritten) {
 }
 
 TEST(FieldWalk, TheLawIsChosenByARegisteredName) {
-  EXPECT_EQ(load_experiment(json::object()).law.name, "paper");
+  EXPECT_EQ(load_experiment(json::parse(R"({"sim": {"model": "point-mass"}})")).law.name, "paper");
   try {
     (void)load_experiment(json::parse(R"({"law": {"name": "gossip"}})"), "x.json");
     ADD_FAILURE() << "no error";

@@ -10,7 +10,8 @@ namespace {
 
 using nlohmann::json;
 
-json minimal() { return json::parse(R"({"robots": {"count": 3}})"); }
+// Three robots on the default (bullet) model, with the unlimited plan asked for by name.
+json minimal() { return json::parse(R"({"robots": {"count": 3}, "plan": {"max_acceleration": "unlimited"}})"); }
 
 // Loads `doc` expecting a ConfigError at `path` whose message contains `fragment`.
 void expect_error(const json& doc, const std::string& path, const std::string& fragment) {
@@ -24,8 +25,24 @@ void expect_error(const json& doc, const std::string& path, const std::string& f
   }
 }
 
+TEST(LoadExperiment, AnUnlimitedPlanOnTheRobotsIsAskedForByName) {
+  // The default plan (null: the paper's unlimited agents) is refused on the bullet model, last
+  // of the checks; by name, a number or the robot's cap it loads, and point masses take null.
+  expect_error(json::object(), "/plan/max_acceleration", "\"unlimited\" runs the paper's unlimited agents");
+  for (const char* limit : {R"("unlimited")", R"("robot")", "2.5"}) {
+    const json doc = json::parse(std::string(R"({"plan": {"max_acceleration": )") + limit + "}}");
+    const Experiment e = load_experiment(doc);
+    EXPECT_EQ(to_json(e)["plan"]["max_acceleration"], doc["plan"]["max_acceleration"]) << limit;
+    EXPECT_EQ(load_experiment(to_json(e)), e) << limit;
+  }
+  EXPECT_EQ(load_experiment(json::parse(R"({"sim": {"model": "point-mass"}})")).plan.agent_limit,
+            PlanSpec::AgentLimit::None);
+  // Other mistakes are named first.
+  expect_error(json::parse(R"({"robots": {"count": 0}})"), "/robots/count", "");
+}
+
 TEST(LoadExperiment, DefaultsAreThePapersValues) {
-  const Experiment e = load_experiment(json::object());
+  const Experiment e = load_experiment(json::parse(R"({"sim": {"model": "point-mass"}})"));
   EXPECT_EQ(e.robots.count, 6);
   EXPECT_EQ(e.robots.initial_poses.size(), 6U);
   EXPECT_DOUBLE_EQ(e.law.k_f1, 6.1317);
@@ -185,7 +202,7 @@ namespace {
 TEST(CheckFootprint, BodiesOverlappingEachOtherOrObstaclesAreRejected) {
   const Experiment e = load_experiment(json::parse(R"({"robots": {"placement": {"kind": "explicit",
       "poses": [[0, 0], [10, 0], [20, 0]]}}, "obstacles": [{"centre": [5, 6], "radius": 6.5}],
-      "events": [{"time": 1, "type": "join", "position": [40, 0]}]})"));
+      "events": [{"time": 1, "type": "join", "position": [40, 0]}], "sim": {"model": "point-mass"}})"));
   EXPECT_NO_THROW(check_footprint(e, 0.0));  // point masses: 7.8 m from the centre, radius 6.5 m
   try {
     check_footprint(e, 1.4);

@@ -44,7 +44,7 @@ TEST(GainRule, RadiusGivesTheSamePolygonAsItsSide) {
   EXPECT_NEAR(b.side, 15.0, 1e-12);
   EXPECT_NEAR(a.law.k_f1, b.law.k_f1, 1e-9 * a.law.k_f1);
   EXPECT_THROW(derive_gains(GainRequest{}), std::invalid_argument);  // neither side nor radius
-  by_side.robots = 31;
+  by_side.robots = kGainRuleMaxRobots + 1;
   EXPECT_THROW(derive_gains(by_side), std::invalid_argument);
 }
 

@@ -49,7 +49,8 @@ def test_a_folder_that_is_not_an_output_is_refused_and_kept(tmp_path):
 
 
 def test_ctrl_c_stops_a_long_step_between_two_steps():
-    sim = polyform.Simulation(polyform.load({"sim": {"duration": 150.0}}), model="bullet")
+    sim = polyform.Simulation(polyform.load({"sim": {"duration": 150.0}, "plan": {"max_acceleration": "robot"}}),
+                              model="bullet")
     timer = sigint_in(1.0)  # well after step() has begun, however busy the machine
     try:
         with pytest.raises(KeyboardInterrupt):
@@ -65,7 +66,8 @@ def test_ctrl_c_stops_a_long_step_between_two_steps():
 
 def test_ctrl_c_stops_run_at_a_sample_keeping_the_partial_folder(tmp_path):
     out = tmp_path / "long"
-    experiment = polyform.load({"sim": {"duration": 3000.0}, "render": {"enabled": False}})  # Bullet: minutes
+    experiment = polyform.load({"sim": {"duration": 3000.0}, "render": {"enabled": False},
+                                "plan": {"max_acceleration": "robot"}})  # Bullet: minutes
     timer = sigint_in(1.0)
     try:
         with pytest.raises(KeyboardInterrupt, match=r"interrupted by SIGINT at t = [0-9.]+ s; .*long\.partial"):

@@ -73,6 +73,16 @@ def test_a_bad_model_name_is_a_value_error():
         polyform.Simulation(e, model="rigid")
 
 
+def test_an_unlimited_plan_on_the_robots_is_asked_for_by_name():
+    with pytest.raises(ValueError, match="/plan/max_acceleration"):
+        polyform.load({})
+    points = polyform.load({"sim": {"model": "point-mass"}})
+    with pytest.raises(ValueError, match="/plan/max_acceleration"):
+        polyform.Simulation(points, model="bullet")
+    by_name = polyform.load({"sim": {"model": "point-mass"}, "plan": {"max_acceleration": "unlimited"}})
+    assert polyform.Simulation(by_name, model="bullet").model == "bullet"
+
+
 def test_help_answers():
     import pydoc
 

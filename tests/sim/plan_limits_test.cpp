@@ -4,10 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include "polyform/json/config_error.hpp"
 #include "polyform/experiment/load.hpp"
+#include "polyform/json/config_error.hpp"
 #include "polyform/models/point_mass_plant.hpp"
 #include "polyform/sim/simulation.hpp"
+#include "support/scenario.hpp"
 
 namespace polyform {
 namespace {
@@ -19,11 +20,18 @@ nlohmann::json hexagon(const nlohmann::json& plan) {
           {"render", {{"enabled", false}}}};
 }
 
-TEST(PlanLimits, AbsentPlanIsUnlimited) {
-  const PlanLimits l = resolve_plan_limits(load_experiment(nlohmann::json::object()));
-  EXPECT_TRUE(std::isinf(l.agent_max_acceleration));
-  EXPECT_TRUE(std::isinf(l.centre_max_acceleration));
-  EXPECT_TRUE(std::isinf(l.centre_max_speed));
+TEST(PlanLimits, AbsentPlanIsUnlimitedAndSoIsUnlimitedByName) {
+  for (const char* doc : {R"({"sim": {"model": "point-mass"}})", R"({"plan": {"max_acceleration": "unlimited"}})"}) {
+    const PlanLimits l = resolve_plan_limits(load_experiment(nlohmann::json::parse(doc)));
+    EXPECT_TRUE(std::isinf(l.agent_max_acceleration)) << doc;
+    EXPECT_TRUE(std::isinf(l.centre_max_acceleration)) << doc;
+    EXPECT_TRUE(std::isinf(l.centre_max_speed)) << doc;
+  }
+}
+
+TEST(PlanLimits, TheFollowablePlanIsHexagonsPlan) {
+  // configs/hexagon.json writes out the plan that `polyform gains` and `polyform new` print.
+  EXPECT_EQ(load_experiment(testing::scenario_doc("hexagon")).plan, followable_plan());
 }
 
 TEST(PlanLimits, RobotIsAFractionOfTheRobotModelsCap) {

@@ -66,7 +66,9 @@ TEST(SweepSpec, SeedListsRangesAndNoAxes) {
 }
 
 TEST(SweepSpec, IdsWidenPastTenThousandRuns) {
-  const Sweep s = load_sweep({{"base", {{"robots", {{"count", 2}}}}}, {"seeds", {{"from", 0}, {"to", 10000}}}}, "");
+  const Sweep s = load_sweep({{"base", {{"robots", {{"count", 2}}}, {"sim", {{"model", "point-mass"}}}}},
+                              {"seeds", {{"from", 0}, {"to", 10000}}}},
+                             "");
   ASSERT_EQ(s.runs.size(), 10001U);
   EXPECT_EQ(s.runs[0].id, "00000");
   EXPECT_EQ(s.runs[10000].id, "10000");

@@ -166,8 +166,10 @@ struct PhysicsSpec {
 /// agents are unlimited double integrators; a physical robot is not, and a plan it cannot follow
 /// loses its clearances in tracking. Every limit is optional (absent: unlimited, as printed).
 struct PlanSpec {
-  /// Agents: |u_i| <= max_acceleration (the law's output scaled down, direction kept).
-  enum class AgentLimit { None, Value, Robot };
+  /// Agents: |u_i| <= max_acceleration (the law's output scaled down, direction kept). None
+  /// (the default, null) is refused on the bullet model; Unlimited is the same plan asked for by
+  /// name ("unlimited": the paper's unlimited agents on robots that cannot follow them).
+  enum class AgentLimit { None, Unlimited, Value, Robot };
   AgentLimit agent_limit = AgentLimit::None;
   double max_acceleration = 0.0;  ///< m/s^2, when agent_limit == Value
   /// When agent_limit == Robot: this fraction of the robot model's acceleration cap, leaving
@@ -188,6 +190,12 @@ struct PlanSpec {
 
   bool operator==(const PlanSpec&) const = default;
 };
+
+/// The plan a robot model can follow, in its own terms: agents at 0.6 of the model's
+/// acceleration cap and 6 m/s, the centre point at 0.5 m/s^2 and 4 m/s, a 2 s wait while the
+/// robots turn toward their first command (docs/formation.md, "The plan"). `polyform gains` and
+/// `polyform new` write it; configs/hexagon.json carries the same values.
+[[nodiscard]] PlanSpec followable_plan();
 
 /// Rendering options (the render section). The defaults keep the default run (150 s of the
 /// hexagon) well under a minute and 50 MB here (README); 1280x720 at 30 fps with every PNG

@@ -21,4 +21,9 @@ nlohmann::json to_json(const Experiment& experiment);
 /// overlap each other or the obstacles (ConfigError otherwise).
 void check_footprint(const Experiment& experiment, double radius);
 
+/// Refuses (ConfigError at /plan/max_acceleration) robots on the bullet model with an unlimited
+/// plan that was not asked for by name; load_experiment calls it last, and so must anything that
+/// changes sim.model after loading.
+void check_plan(const Experiment& experiment, const std::string& file = "");
+
 }  // namespace polyform

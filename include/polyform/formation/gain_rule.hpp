@@ -12,6 +12,10 @@
 
 namespace polyform {
 
+/// The polygon sizes the gain rule covers.
+inline constexpr int kGainRuleMinRobots = 3;
+inline constexpr int kGainRuleMaxRobots = 40;
+
 /// The ring rule's design constants (docs/formation.md derives each).
 struct RingRuleConstants {
   double range_factor = 1.05;   ///< r = d = c_r S: only the ring neighbours in range, in the bump's tail
@@ -29,7 +33,7 @@ struct RingRuleConstants {
 };
 
 struct GainRequest {
-  int robots = 6;                                    ///< N, 3 ... 30
+  int robots = 6;                                    ///< N, 3 ... 40
   double side = 0.0;                                 ///< S (m); or
   double radius = 0.0;                               ///< R (m); exactly one of the two > 0
   LawParams::Gamma family = LawParams::Gamma::Ring;  ///< ring, or centre (the paper's printed law)
@@ -52,7 +56,7 @@ struct GainResult {
   std::vector<std::string> notes;  ///< what the rule tried, one line each
 };
 
-/// Throws std::invalid_argument for N outside 3 ... 30 or a size that is not exactly one of
+/// Throws std::invalid_argument for N outside 3 ... 40 or a size that is not exactly one of
 /// side, radius > 0.
 GainResult derive_gains(const GainRequest& request);
 

@@ -21,8 +21,8 @@ struct ClosedLoopLinearisation {
   Eigen::MatrixXcd eigenvectors;  ///< column k belongs to eigenvalues[k]
 };
 
-/// A = d(q', p')/d(q, p) at `at` (velocities as given, usually 0), by central differences of
-/// FormationLaw::compute with position step `dq` (m) and velocity step `dp` (m/s).
+/// A = d(q', p')/d(q, p) at `at` (velocities as given, usually 0), by fourth-order central
+/// differences of FormationLaw::compute with position step `dq` (m) and velocity step `dp` (m/s).
 ClosedLoopLinearisation linearise(FormationLaw& law, std::span<const Agent> at, double dq = 1e-4, double dp = 1e-4);
 
 /// The shape of a mode's position part about the origin: how much of it is radial, and its
@@ -35,18 +35,19 @@ struct ModeShape {
 ModeShape mode_shape(const Eigen::VectorXcd& eigenvector, std::span<const Agent> at);
 
 struct StabilityVerdict {
-  bool stable = false;             ///< exactly one zero eigenvalue, the rotation, and the rest Re < -decay_tol
-  int zero_modes = 0;              ///< eigenvalues with |lambda| < zero_tol
-  int non_decaying = 0;            ///< other eigenvalues with Re >= -decay_tol
-  double rotation_residual = 0.0;  ///< |A v_rot| / |v_rot| (1/s): ~0 when rotation is neutral
+  bool stable = false;  ///< exactly one zero eigenvalue, the rotation, and the rest Re < -tolerance x spectral_radius
+  double spectral_radius = 0.0;    ///< max |lambda| (1/s): the scale of the tolerances
+  int zero_modes = 0;              ///< eigenvalues with |lambda| < tolerance x spectral_radius
+  int non_decaying = 0;            ///< other eigenvalues with Re >= -tolerance x spectral_radius
+  double rotation_residual = 0.0;  ///< |K v_rot| / (|v_rot| |K|_inf), K = du/dq: ~0 when rotation is neutral
   double slowest_rate = 0.0;       ///< -max Re over the modes other than the rotation (1/s); <= 0: not decaying
   std::complex<double> slowest_eigenvalue;  ///< that mode's eigenvalue (largest Re but the rotation's)
   ModeShape slowest_mode;
 };
 
 /// Classifies the eigenvalues of `lin` at `at`. The rotation's eigenvalue is the one closest
-/// to 0; tolerances in 1/s.
-StabilityVerdict classify(const ClosedLoopLinearisation& lin, std::span<const Agent> at, double zero_tol = 1e-6,
-                          double decay_tol = 1e-6);
+/// to 0. `tolerance` is relative: to the spectral radius for eigenvalues, to |K| for the
+/// rotation residual, so that scaling every gain leaves the verdict unchanged.
+StabilityVerdict classify(const ClosedLoopLinearisation& lin, std::span<const Agent> at, double tolerance = 1e-6);
 
 }  // namespace polyform
