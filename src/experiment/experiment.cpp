@@ -27,6 +27,7 @@ PlanSpec followable_plan() {
   plan.align_time = 2.0;
   plan.centre_max_acceleration = 0.5;
   plan.centre_max_speed = 4.0;
+  plan.agents = PlanSpec::Agents::Unicycle;
   return plan;
 }
 

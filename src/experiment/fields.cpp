@@ -24,6 +24,7 @@ const Choices<LawParams::Adjacency> kAdjacency{{{LawParams::Adjacency::Binary, "
                                                 {LawParams::Adjacency::Complete, "complete"}}};
 const Choices<LawParams::ObstacleInterior> kInterior{
     {{LawParams::ObstacleInterior::PushOut, "push_out"}, {LawParams::ObstacleInterior::Literal, "literal"}}};
+const Choices<PlanSpec::Agents> kAgents{{{PlanSpec::Agents::Point, "point"}, {PlanSpec::Agents::Unicycle, "unicycle"}}};
 const Choices<LawParams::Gamma> kGamma{{{LawParams::Gamma::Centre, "centre"}, {LawParams::Gamma::Ring, "ring"}}};
 const Choices<LawParams::FailedRobots> kFailed{
     {{LawParams::FailedRobots::Obstacle, "obstacle"}, {LawParams::FailedRobots::Ignore, "ignore"}}};
@@ -270,6 +271,10 @@ void visit_plan(FieldVisitor& v, PlanSpec& p) {
            p.centre_max_acceleration, kNonNegative);
   v.number({"centre_max_speed", "m/s", "limit on the centre point's `|p_c|` (0: unlimited)"}, p.centre_max_speed,
            kNonNegative);
+  v.choice({"agents", "",
+            "the virtual feed's agents: \"point\" (the paper's double integrators) or \"unicycle\" (they move as "
+            "a differential-drive robot can: along their heading, turning at most 1 rad/s, on the spot when slow)"},
+           p.agents, kAgents);
 }
 
 void visit_render(FieldVisitor& v, RenderSpec& r) {

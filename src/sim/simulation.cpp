@@ -2,12 +2,14 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <string>
 
 #include "polyform/control/acceleration_cap.hpp"
 #include "polyform/metrics/polygon.hpp"
 #include "polyform/models/point_mass_plant.hpp"
+#include "polyform/models/unicycle_plant.hpp"
 
 namespace polyform {
 
@@ -17,7 +19,13 @@ Simulation::Simulation(const Experiment& experiment, std::unique_ptr<Plant> plan
       law_(make_law(experiment.law.name, experiment.law)),
       plan_limits_(resolve_plan_limits(experiment)) {
   if (experiment_.physics.feed == PhysicsSpec::Feed::Virtual && !plant_->ideal()) {
-    reference_ = std::make_unique<PointMassPlant>();
+    if (experiment_.plan.agents == PlanSpec::Agents::Unicycle) {
+      auto unicycles = std::make_unique<UnicyclePlant>();
+      unicycles_ = unicycles.get();
+      reference_ = std::move(unicycles);
+    } else {
+      reference_ = std::make_unique<PointMassPlant>();
+    }
   }
   const auto& poses = experiment_.robots.initial_poses;
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -110,6 +118,27 @@ void Simulation::collect_law_inputs() {
   }
 }
 
+void Simulation::follow_unicycle(int id) {
+  // The agent's own acceleration is the feed-forward. Where the agent turns on the spot, a robot
+  // that is slow too turns with it (either way round): tracking a point that does not move would
+  // leave it facing elsewhere, and then ask it to move sideways, which it cannot.
+  constexpr double kSpotSpeed = 0.3;   // m/s: the agent below it turns on the spot
+  constexpr double kRobotSpeed = 0.5;  // m/s: a robot below it turns with its agent
+  constexpr double kSpotAngle = 0.15;  // rad: heading difference worth turning for
+  const auto i = static_cast<std::size_t>(id);
+  const UnicycleMotion m = unicycles_->motion(id, state_.u[i]);
+  Command& c = commands_[i];
+  c.u = m.acceleration;
+  const RobotState& robot = state_.robots[i];
+  if (std::abs(unicycles_->speed(id)) >= kSpotSpeed || robot.p.norm() >= kRobotSpeed) return;
+  const double theta_agent = std::atan2(m.heading.y(), m.heading.x());
+  const double gap = std::remainder(theta_agent - robot.theta, std::numbers::pi);  // either driving direction
+  if (std::abs(gap) > kSpotAngle) {
+    c.align = true;
+    c.align_to = m.heading;
+  }
+}
+
 void Simulation::step() {
   const double dt = experiment_.sim.dt;
   collect_law_inputs();
@@ -132,6 +161,8 @@ void Simulation::step() {
       commands_[id].has_reference = true;
       commands_[id].q_d = state_.agents[id].q;
       commands_[id].p_d = state_.agents[id].p;
+      if (unicycles_ != nullptr && state_.agents[id].active && !commands_[id].align)
+        follow_unicycle(static_cast<int>(id));
     }
   }
   plant_->advance(commands_, dt);

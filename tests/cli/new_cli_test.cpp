@@ -53,6 +53,52 @@ TEST(NewCli, WritesAWholeExperimentWithTheLawAndThePlanOfGains) {
   EXPECT_EQ(run.code, 0) << run.output;
 }
 
+// Polygons far smaller than the paper's, down to near the smallest diff_drive allows, as a user
+// writes them with `polyform new`, on the physical robots with both feeds. Measured (seeds 21,
+// 22): every run regular with the requested side, no contact, closest pair 3.22 m (9-gon of
+// side 12 m) to 4.8 m; the virtual feed's worst tracking error 0.18 ... 0.71 m but 4.4 m for the
+// hexagon of side 8 m from seed 21 (small polygons are where the unicycle agents' robots still
+// lag, docs/formation.md).
+TEST(NewCli, TheRobotsFormTheSmallPolygonsItWrites) {
+  const auto dir = testing::temp_dir("new-cli-small");
+  struct Polygon {
+    int n;
+    double side;
+  };
+  for (const Polygon& p : {Polygon{4, 6.0}, Polygon{6, 8.0}, Polygon{9, 12.0}}) {
+    std::string file = "n";  // appended piece by piece: GCC 12 warns (-Wrestrict) on the one-line sum
+    file += std::to_string(p.n);
+    file += ".json";
+    std::string args = "new --robots ";
+    args += std::to_string(p.n);
+    args += " --side ";
+    args += std::to_string(p.side);
+    args += " --out ";
+    args += file;
+    const auto made = run_polyform(args, dir);
+    ASSERT_EQ(made.code, 0) << made.output;
+    nlohmann::json doc = read_json_file((dir / file).string());
+    for (const char* feed : {"virtual", "measured"}) {
+      for (int seed : {21, 22}) {
+        doc["physics"] = {{"feed", feed}};
+        doc["render"] = {{"enabled", false}};
+        doc["robots"]["placement"]["seed"] = seed;
+        const auto m = testing::run_doc(doc, dir / "out");
+        std::string what = file;
+        what += " ";
+        what += feed;
+        what += " seed ";
+        what += std::to_string(seed);
+        EXPECT_EQ(m["shape_final"], std::to_string(p.n) + "+0") << what;
+        EXPECT_LE(m["polygon_error_final"].get<double>(), 0.02) << what;
+        EXPECT_NEAR(m["polygon_side_final_m"].get<double>(), p.side, 0.02 * p.side) << what;
+        EXPECT_EQ(m["robot_contacts"], 0) << what;
+        EXPECT_GE(m["min_robot_distance_m"].get<double>(), 3.0) << what;
+      }
+    }
+  }
+}
+
 TEST(NewCli, RefusesWhatWouldNotRunAndWritesNothing) {
   const auto dir = testing::temp_dir("new-cli-bad");
   // An obstacle over the whole start box: the loader's own message, exit 2, no file.

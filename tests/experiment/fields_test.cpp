@@ -96,7 +96,7 @@ json every_field_random() {
                 "feed": "measured", "islands": "merged", "solver_rows": "bullet", "threads": 3, "k_p": 5,
                 "k_d": 3},
     "plan": {"max_acceleration": 2.5, "robot_fraction": 0.5, "ramp_time": 1, "max_speed": 5,
-             "align_time": 1.5, "centre_max_acceleration": 0.4, "centre_max_speed": 3},
+             "align_time": 1.5, "centre_max_acceleration": 0.4, "centre_max_speed": 3, "agents": "unicycle"},
     "render": {"enabled": false, "width": 640, "height": 360, "fps": 24, "camera": "top_down",
                "png_frames": false, "png_every": 2, "video": false, "png_compression": 3, "figures": false,
                "trail_seconds": 10}

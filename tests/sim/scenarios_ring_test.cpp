@@ -110,13 +110,38 @@ TEST(RingScenarios, AligningFirstKeepsTheHexagonsRobotsNearTheirAgents) {
   // plan.align_time: the robots turn in place toward their agents' first command before the plan
   // moves; without it they start at rest facing the goal while the ring pulls their agents
   // sideways, which a differential-drive robot cannot follow from rest.
+  // With the paper's double-integrator agents; unicycle agents (the shipped plan) turn on the
+  // spot themselves and need no alignment (measured 0.17 m without it).
   nlohmann::json doc = with("hexagon", "bullet", 1);
   doc["sim"]["duration"] = 40;
+  doc["plan"]["agents"] = "point";
   const auto aligned = run(doc, "ring-track");
   doc["plan"]["align_time"] = 0;
   const auto unaligned = run(doc, "ring-track-0");
   EXPECT_LT(aligned["tracking_error_max_m"].get<double>(), 1.0);    // measured 0.47 m
   EXPECT_GT(unaligned["tracking_error_max_m"].get<double>(), 5.0);  // measured 9.3 m
+}
+
+TEST(RingScenarios, UnicycleAgentsKeepTheRobotsNearTheirAgents) {
+  // plan.agents: the paper's double-integrator agents reverse on the spot and move sideways as
+  // the ring forms around the departing centre point, which a differential-drive robot cannot
+  // follow; unicycle agents move only as it can. The same plan otherwise, on the three seeds of
+  // 1-12 where the point agents' lag was largest. Measured: unicycle 0.25, 0.26, 0.21 m;
+  // point 3.75, 1.76, 2.57 m; both regular without contacts.
+  for (unsigned seed : {3U, 11U, 12U}) {
+    nlohmann::json doc = with("hexagon", "bullet", seed);
+    doc["plan"]["agents"] = "unicycle";
+    const auto unicycle = run(doc, "ring-unicycle");
+    doc["plan"]["agents"] = "point";
+    const auto point = run(doc, "ring-point");
+    const std::string what = "seed " + std::to_string(seed);
+    for (const auto* m : {&unicycle, &point}) {
+      expect_regular(*m, 6, what);
+      EXPECT_EQ((*m)["robot_contacts"], 0) << what;
+    }
+    EXPECT_LT(unicycle["tracking_error_max_m"].get<double>(), 0.5) << what;
+    EXPECT_GT(point["tracking_error_max_m"].get<double>(), 1.5) << what;
+  }
 }
 
 }  // namespace

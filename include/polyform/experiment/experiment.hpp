@@ -187,14 +187,19 @@ struct PlanSpec {
   /// Centre point: |p_c'| <= centre_max_acceleration and |p_c| <= centre_max_speed (<= 0: none).
   double centre_max_acceleration = 0.0;  ///< m/s^2
   double centre_max_speed = 0.0;         ///< m/s
+  /// The virtual feed's agents: Point, the paper's double integrators; Unicycle, agents that
+  /// move as a differential-drive robot can (along their heading, turning at a bounded rate),
+  /// so that the robots are not asked to move sideways or to reverse on the spot.
+  enum class Agents { Point, Unicycle };
+  Agents agents = Agents::Point;
 
   bool operator==(const PlanSpec&) const = default;
 };
 
-/// The plan a robot model can follow, in its own terms: agents at 0.6 of the model's
+/// The plan a robot model can follow, in its own terms: unicycle agents at 0.6 of the model's
 /// acceleration cap and 6 m/s, the centre point at 0.5 m/s^2 and 4 m/s, a 2 s wait while the
-/// robots turn toward their first command (docs/formation.md, "The plan"). `polyform gains` and
-/// `polyform new` write it; configs/hexagon.json carries the same values.
+/// robots turn toward their first command (docs/formation.md, "A plan the robots can follow").
+/// `polyform gains` and `polyform new` write it; configs/hexagon.json carries the same values.
 [[nodiscard]] PlanSpec followable_plan();
 
 /// Rendering options (the render section). The defaults keep the default run (150 s of the

@@ -14,6 +14,8 @@
 
 namespace polyform {
 
+class UnicyclePlant;
+
 /// A failure while running (e.g. a non-finite state), naming the robot and the time.
 class RunError : public std::runtime_error {
  public:
@@ -58,7 +60,10 @@ class Simulation {
   const Experiment& experiment_;
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Plant> reference_;  // virtual agents (virtual feed only)
-  std::unique_ptr<Law> law_;          // the law named by law.name
+  UnicyclePlant* unicycles_ = nullptr;
+  void follow_unicycle(
+      int id);  ///< robot id's command from its unicycle agent  // reference_ when plan.agents is "unicycle"
+  std::unique_ptr<Law> law_;  // the law named by law.name
   PlanLimits plan_limits_;
   SimState state_;
   long total_steps_ = 0;
