@@ -35,7 +35,7 @@ const char* const kGainsHelp = R"(Usage of gains (docs/formation.md, "The ring o
   --model NAME      robot model assets/robots/NAME.json (default diff_drive): the side
                     must be at least two footprint radii plus --min-spacing
   --min-spacing M   centre-to-centre spacing kept between robots (m, default 3, as
-                    robots.min_spacing); diff_drive's smallest side is then 5.78 m
+                    robots.min_spacing); diff_drive's smallest side is then 5.79 m
   Exit codes: 0 a stable N-gon (and --check-sim confirmed it); 3 none of that size for
   that law (the reason on stderr, nothing on stdout); 2 bad arguments, or a side below
   the robot model's smallest.

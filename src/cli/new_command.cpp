@@ -126,11 +126,12 @@ NewArgs parse(const std::vector<std::string>& argv) {
   return a;
 }
 
-// Long enough to form: 10 s per robot (the ring spaces them one neighbour at a time), and the
-// path to the goal and out to the ring at half the plan's centre speed; at least 150 s.
+// Long enough to form: 15 s per robot (the ring spaces them one neighbour at a time; twenty
+// robots on a 40 m side formed at 178 s, median), and the path to the goal and out to the ring
+// at half the plan's centre speed; at least 150 s.
 double default_duration(const NewArgs& a, const PolygonDesign& d) {
   const double travel = ((a.goal - a.start).norm() + d.radius) / (0.5 * d.plan.centre_max_speed);
-  const double t = std::max({150.0, 10.0 * a.polygon.robots, travel});
+  const double t = std::max({150.0, 15.0 * a.polygon.robots, travel});
   return 10.0 * std::ceil(t / 10.0);
 }
 
