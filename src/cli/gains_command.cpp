@@ -233,13 +233,14 @@ std::optional<PolygonDesign> design_polygon(const PolygonArgs& a, std::ostream& 
     exit_code = kExitNoStablePolygon;
     return std::nullopt;
   }
-  report << "  plan: agents at " << fmt("%.2g", followable_plan().robot_fraction) << " of the " << a.model
+  const PlanSpec plan = followable_plan();
+  report << "  plan: agents at " << fmt("%.2g", plan.robot_fraction) << " of the " << a.model
          << " robot's acceleration cap and "
-         << fmt("%.3g m/s, the centre point at %.3g m/s^2 and %.3g m/s", followable_plan().max_speed,
-                followable_plan().centre_max_acceleration, followable_plan().centre_max_speed)
-         << fmt(", a %.3g s wait while the robots turn toward their first command\n", followable_plan().align_time);
+         << fmt("%.3g m/s, the centre point at %.3g m/s^2 and %.3g m/s", plan.max_speed, plan.centre_max_acceleration,
+                plan.centre_max_speed)
+         << fmt(", a %.3g s wait while the robots turn toward their first command\n", plan.align_time);
   exit_code = kExitOk;
-  return PolygonDesign{g.law, followable_plan(), g.side, g.radius};
+  return PolygonDesign{g.law, plan, g.side, g.radius};
 }
 
 int gains_command(const std::vector<std::string>& argv) {
