@@ -26,6 +26,8 @@ const Choices<LawParams::ObstacleInterior> kInterior{
     {{LawParams::ObstacleInterior::PushOut, "push_out"}, {LawParams::ObstacleInterior::Literal, "literal"}}};
 const Choices<PlanSpec::Agents> kAgents{{{PlanSpec::Agents::Point, "point"}, {PlanSpec::Agents::Unicycle, "unicycle"}}};
 const Choices<LawParams::Gamma> kGamma{{{LawParams::Gamma::Centre, "centre"}, {LawParams::Gamma::Ring, "ring"}}};
+const Choices<LawParams::GammaRoute> kRoute{
+    {{LawParams::GammaRoute::Straight, "straight"}, {LawParams::GammaRoute::AroundObstacles, "around_obstacles"}}};
 const Choices<LawParams::FailedRobots> kFailed{
     {{LawParams::FailedRobots::Obstacle, "obstacle"}, {LawParams::FailedRobots::Ignore, "ignore"}}};
 const Choices<ModelKind> kModel{{{ModelKind::PointMass, "point-mass"}, {ModelKind::Bullet, "bullet"}}};
@@ -204,6 +206,16 @@ void visit_law(FieldVisitor& v, LawParams& p) {
             "added to every obstacle's radius by the barrier: a body's footprint radius and a little (1.39 m for "
             "`diff_drive`)"},
            p.obstacle_margin, kNonNegative);
+  v.choice({"gamma_route", "",
+            "beyond the paper: the way of `u_gamma`'s pull. \"straight\": toward its target, the printed law (a robot "
+            "whose target is behind an obstacle can be held there); \"around_obstacles\": the same magnitude along "
+            "the first leg of the shortest way around the obstacles grown by `obstacle_margin + route_clearance` "
+            "(docs/formation.md)"},
+           p.gamma_route, kRoute);
+  v.number({"route_clearance", "m",
+            "\"around_obstacles\": added to `obstacle_margin` when growing the obstacles for the route; obstacles "
+            "that overlap once grown are passed as one"},
+           p.route_clearance, kNonNegative);
 }
 
 void visit_event(FieldVisitor& v, Event& ev) {

@@ -133,6 +133,8 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
   const bool ring = params_.gamma == LawParams::Gamma::Ring;
   const double R_ref = ring ? ring_reference(static_cast<int>(n)).R_ref : 0.0;
   const Barrier barrier(params_.barrier_range, params_.k_barrier);
+  const bool route = params_.gamma_route == LawParams::GammaRoute::AroundObstacles && !obstacles.empty();
+  if (route) routes_.reset(obstacles, params_.obstacle_margin, params_.route_clearance);
 
   // Verlet candidates (a superset of the neighbours, refreshed by the grid only when needed);
   // each candidate pair's terms are computed once, at the turn of its lower agent, and used by
@@ -239,12 +241,20 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
 
     const Eigen::Vector2d from_centre = ai.q - centre.q_c;
     const Eigen::Vector2d damping = -params_.k_c2 * (ai.p - centre.p_c);
-    if (!ring) {
+    // The pull's target: q_c, or the ring's closest point q_c + R_ref e_i. Around the obstacles
+    // it keeps its magnitude k_c1 ||target - q_i|| and takes the route's first leg.
+    const double rho = from_centre.norm();
+    const bool has_target = !ring || rho >= kRingCentreRadius;
+    const Eigen::Vector2d target = ring ? Eigen::Vector2d(centre.q_c + R_ref / rho * from_centre) : centre.q_c;
+    const std::optional<Eigen::Vector2d> leg =
+        route && has_target ? routes_.first_leg(ai.q, target) : std::optional<Eigen::Vector2d>();
+    if (leg) {
+      terms.u_gamma[i] = params_.k_c1 * (target - ai.q).norm() * *leg + damping;
+    } else if (!ring) {
       // u_gamma = -k_c1 (q_i - q_c) - k_c2 (p_i - p_c)   (14)
       terms.u_gamma[i] = -params_.k_c1 * from_centre + damping;
     } else {
       // u_gamma = -k_c1 (rho_i - R_ref) e_i - k_c2 (p_i - p_c)   (14), ring option
-      const double rho = from_centre.norm();
       terms.u_gamma[i] = damping;
       if (rho >= kRingCentreRadius) terms.u_gamma[i] -= params_.k_c1 * (rho - R_ref) / rho * from_centre;
     }

@@ -120,6 +120,10 @@ void ring_rule(const GainRequest& rq, GainResult& out) {
   ruled.barrier_range = std::min(c.barrier_range, 0.3 * out.side);
   ruled.k_barrier = round_up3(c.barrier_factor * ruled.k_f1);
   ruled.obstacle_margin = c.obstacle_margin;
+  // Around the obstacles, grown to where their term reaches (d_beta): a gap narrower than two
+  // d_beta is pushed shut by the repulsion from both sides, so the route treats it as closed.
+  ruled.gamma_route = LawParams::GammaRoute::AroundObstacles;
+  ruled.route_clearance = std::max(0.0, c.d_beta - c.obstacle_margin);
   Trial t = check(ruled, n, out.radius);
   out.law = t.law;
   out.ring = t.ring;
@@ -132,7 +136,9 @@ void ring_rule(const GainRequest& rq, GainResult& out) {
                              t.law.k_f1 * f_close, c.hierarchy * t.law.k_c1 * d_off));
   out.notes.push_back(format("safety: k_o1 = %.4g, d_beta = %.3g m, ", t.law.k_o1, t.law.d_beta) +
                       format("barrier below %.3g m with k_barrier = %.4g, obstacles grown by %.3g m",
-                             t.law.barrier_range, t.law.k_barrier, t.law.obstacle_margin));
+                             t.law.barrier_range, t.law.k_barrier, t.law.obstacle_margin) +
+                      format("; the pull to the ring goes around the obstacles grown by %.3g m",
+                             t.law.obstacle_margin + t.law.route_clearance));
   if (!out.ok) out.reason = "the rounded gains leave the N-gon " + describe(t.verdict);
 }
 

@@ -99,6 +99,34 @@ TEST(NewCli, TheRobotsFormTheSmallPolygonsItWrites) {
   }
 }
 
+// A gate of two posts (r 5) across the path at the origin, 0.6 of the ring's diameter wide
+// (24 m between the posts for the hexagon of side 20 m): `new` writes the pull around the
+// obstacles, and the robots pass and re-form on both feeds.
+TEST(NewCli, TheRobotsPassAGateNarrowerThanTheRingAndReform) {
+  const auto dir = testing::temp_dir("new-cli-gate");
+  const auto made = run_polyform(
+      "new --robots 6 --side 20 --obstacle 12.021,-12.021,5 --obstacle -12.021,12.021,5 --out gate.json", dir);
+  ASSERT_EQ(made.code, 0) << made.output;
+  nlohmann::json doc = read_json_file((dir / "gate.json").string());
+  EXPECT_EQ(doc["law"]["gamma_route"], "around_obstacles");
+  for (const char* feed : {"virtual", "measured"}) {
+    for (int seed : {31, 32}) {
+      doc["physics"] = {{"feed", feed}};
+      doc["render"] = {{"enabled", false}};
+      doc["robots"]["placement"]["seed"] = seed;
+      const auto m = testing::run_doc(doc, dir / "out");
+      std::string what = feed;
+      what += " seed ";
+      what += std::to_string(seed);
+      EXPECT_EQ(m["shape_final"], "6+0") << what;
+      EXPECT_LE(m["polygon_error_final"].get<double>(), 0.02) << what;
+      EXPECT_EQ(m["robot_contacts"], 0) << what;
+      EXPECT_EQ(m["obstacle_contacts"], 0) << what;
+      EXPECT_GE(m["min_obstacle_clearance_m"].get<double>(), 0.5) << what;
+    }
+  }
+}
+
 TEST(NewCli, RefusesWhatWouldNotRunAndWritesNothing) {
   const auto dir = testing::temp_dir("new-cli-bad");
   // An obstacle over the whole start box: the loader's own message, exit 2, no file.

@@ -11,6 +11,7 @@
 #include "polyform/formation/law.hpp"
 #include "polyform/formation/law_params.hpp"
 #include "polyform/formation/neighbours.hpp"
+#include "polyform/formation/obstacle_route.hpp"
 #include "polyform/formation/potentials.hpp"
 
 namespace polyform {
@@ -97,6 +98,7 @@ class FormationLaw final : public Law {
   std::size_t pair_count_ = 0;
   long paired_search_ = 0;  // verlet_.searches() when the pairs were numbered
   std::unordered_map<int, RingReference> rings_;
+  ObstacleRoutes routes_;  // law.gamma_route "around_obstacles": the grown obstacles of this step
 };
 
 }  // namespace polyform

@@ -69,6 +69,17 @@ struct LawParams {
   double k_barrier = 0.0;        ///< m/s^2
   double obstacle_margin = 0.0;  ///< m, added to each obstacle's radius by the barrier (a body's size)
 
+  /// The way of u_gamma's pull (an option beyond the paper). Straight: toward its target (q_c,
+  /// or the closest point of the ring), the printed law; a robot whose target lies behind an
+  /// obstacle stops where the obstacle's repulsion balances the pull, the local minimum of
+  /// potential fields. AroundObstacles: the same magnitude, along the first leg of the shortest
+  /// way to the target around the obstacles grown by obstacle_margin + route_clearance
+  /// (ObstacleRoutes; docs/formation.md, "The way around the obstacles"); where the straight
+  /// way is free it is the printed term.
+  enum class GammaRoute { Straight, AroundObstacles };
+  GammaRoute gamma_route = GammaRoute::Straight;
+  double route_clearance = 0.0;  ///< m, added to obstacle_margin when growing the obstacles for the route
+
   /// What the others do about a failed robot. Obstacle: it becomes a circular obstacle
   /// (beta-agent) of the robot's footprint radius. Ignore: it is left out of the law.
   enum class FailedRobots { Obstacle, Ignore };
