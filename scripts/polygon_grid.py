@@ -11,19 +11,14 @@ within 1 m, and the median formation time. Runs go to renders/polygon_grid/ (res
   scripts/polygon_grid.py --robots 4 8 12 16 20 --sides 8 12 20 40 --seeds 301-305 --jobs 2
 """
 import argparse
-import concurrent.futures as cf
 import json
 import os
 import statistics
 import subprocess
 import sys
 
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from gridlib import add_common, run_cells, seed_range
 
-
-def seed_range(text):
-    lo, _, hi = text.partition("-")
-    return list(range(int(lo), int(hi or lo) + 1))
 
 
 def run(polyform, out_root, agents, n, side, feed, seed):
@@ -45,42 +40,56 @@ def run(polyform, out_root, agents, n, side, feed, seed):
         return json.load(f)
 
 
-def main():
+def parser():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--robots", type=int, nargs="+", default=[4, 8, 12, 16, 20])
     ap.add_argument("--sides", type=float, nargs="+", default=[8, 12, 20, 40])
     ap.add_argument("--feeds", nargs="+", default=["virtual", "measured"])
     ap.add_argument("--seeds", type=seed_range, default=seed_range("301-305"))
     ap.add_argument("--agents", help="plan.agents instead of what polyform new writes (point, unicycle)")
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--polyform", default=os.path.join(REPO, "build", "polyform"))
-    ap.add_argument("--out", default=os.path.join(REPO, "renders", "polygon_grid"))
-    a = ap.parse_args()
+    add_common(ap, "polygon_grid")
+    return ap
+
+
+def stats(a):
+    """Runs what is missing; one dict per (N, side, feed) cell."""
     cells = [(n, s, f) for n in a.robots for s in a.sides for f in a.feeds]
-    jobs = [(n, s, f, seed) for (n, s, f) in cells for seed in a.seeds]
-    with cf.ThreadPoolExecutor(a.jobs) as ex:
-        results = list(ex.map(lambda j: run(a.polyform, a.out, a.agents, *j), jobs))
-    by_cell = {}
-    for job, m in zip(jobs, results):
-        by_cell.setdefault(job[:3], []).append(m)
-    print("| N | side (m) | feed | regular | runs with a contact | closest pair (m) | "
-          "tracking max: median / worst (m) | runs tracking <= 1 m | formation median (s) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    by_cell = run_cells(cells, a.seeds, a.jobs, lambda *job: run(a.polyform, a.out, a.agents, *job))
+    out = []
     for (n, s, f) in cells:
         ms = by_cell[(n, s, f)]
-        regular = sum(m["shape_final"] == f"{n}+0" and m["polygon_error_final"] <= 0.02 and
-                      abs(m["polygon_side_final_m"] - s) <= 0.02 * s for m in ms)
-        contact = sum((m.get("robot_contacts") or 0) + (m.get("obstacle_contacts") or 0) > 0 for m in ms)
-        closest = min(m["min_robot_distance_m"] for m in ms)
         times = [m["formation_time_s"] for m in ms if m.get("formation_time_s") is not None]
-        formed = f"{statistics.median(times):.1f}" if len(times) * 2 > len(ms) else "-"
-        if f == "virtual":
-            track = [m["tracking_error_max_m"] for m in ms]
-            tracking = f"{statistics.median(track):.2f} / {max(track):.2f}"
-            within = f"{sum(t <= 1.0 for t in track)}/{len(ms)}"
-        else:
-            tracking, within = "-", "-"
-        print(f"| {n} | {s:g} | {f} | {regular}/{len(ms)} | {contact} | {closest:.2f} | {tracking} | {within} | {formed} |")
+        track = [m["tracking_error_max_m"] for m in ms] if f == "virtual" else []
+        out.append({
+            "n": n, "side": s, "feed": f, "runs": len(ms),
+            "regular": sum(m["shape_final"] == f"{n}+0" and m["polygon_error_final"] <= 0.02 and
+                           abs(m["polygon_side_final_m"] - s) <= 0.02 * s for m in ms),
+            "contact": sum((m.get("robot_contacts") or 0) + (m.get("obstacle_contacts") or 0) > 0 for m in ms),
+            "closest": min(m["min_robot_distance_m"] for m in ms),
+            "closer_than_3": sum(m["min_robot_distance_m"] < 3.0 for m in ms),
+            "formation_median": statistics.median(times) if len(times) * 2 > len(ms) else None,
+            "track_median": statistics.median(track) if track else None,
+            "track_worst": max(track) if track else None,
+            "track_within_1m": sum(t <= 1.0 for t in track) if track else None,
+        })
+    return out
+
+
+def table(rows):
+    lines = ["| N | side (m) | feed | regular | runs with a contact | closest pair (m) | runs closer than 3 m | "
+             "tracking max: median / worst (m) | runs tracking <= 1 m | formation median (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        tracking = "-" if r["track_worst"] is None else f"{r['track_median']:.2f} / {r['track_worst']:.2f}"
+        within = "-" if r["track_within_1m"] is None else f"{r['track_within_1m']}/{r['runs']}"
+        formed = "-" if r["formation_median"] is None else f"{r['formation_median']:.1f}"
+        lines.append(f"| {r['n']} | {r['side']:g} | {r['feed']} | {r['regular']}/{r['runs']} | {r['contact']} | "
+                     f"{r['closest']:.2f} | {r['closer_than_3']} | {tracking} | {within} | {formed} |")
+    return lines
+
+
+def main():
+    print("\n".join(table(stats(parser().parse_args()))))
     sys.stdout.flush()
 
 

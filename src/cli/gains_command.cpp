@@ -14,6 +14,7 @@
 #include "polyform/formation/polygon.hpp"
 #include "polyform/metrics/polygon.hpp"
 #include "polyform/physics/robot_model.hpp"
+#include "polyform/sim/plan_limits.hpp"
 
 namespace polyform::cli {
 
@@ -234,13 +235,23 @@ std::optional<PolygonDesign> design_polygon(const PolygonArgs& a, std::ostream& 
     return std::nullopt;
   }
   const PlanSpec plan = followable_plan();
+  // The barrier looks ahead by the braking distance at the plan's agent cap: the agents can
+  // brake no harder, so a gap closing faster is pushed open in time.
+  Experiment with_plan;
+  with_plan.robots.model = a.model;
+  with_plan.plan = plan;
+  LawParams law = g.law;
+  // Rounded down to 0.01 m/s^2: a longer look-ahead, and a number a reader can paste.
+  law.barrier_braking = std::floor(100.0 * resolve_plan_limits(with_plan).agent_max_acceleration) / 100.0;
   report << "  plan: agents at " << fmt("%.2g", plan.robot_fraction) << " of the " << a.model
          << " robot's acceleration cap and "
          << fmt("%.3g m/s, the centre point at %.3g m/s^2 and %.3g m/s", plan.max_speed, plan.centre_max_acceleration,
                 plan.centre_max_speed)
          << fmt(", a %.3g s wait while the robots turn toward their first command\n", plan.align_time);
+  report << fmt("  barrier: its gap less the braking distance v^2 / (2 x %.3g m/s^2) of the speed closing it\n",
+                law.barrier_braking);
   exit_code = kExitOk;
-  return PolygonDesign{g.law, plan, g.side, g.radius};
+  return PolygonDesign{law, plan, g.side, g.radius};
 }
 
 int gains_command(const std::vector<std::string>& argv) {

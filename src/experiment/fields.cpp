@@ -206,6 +206,10 @@ void visit_law(FieldVisitor& v, LawParams& p) {
             "added to every obstacle's radius by the barrier: a body's footprint radius and a little (1.39 m for "
             "`diff_drive`)"},
            p.obstacle_margin, kNonNegative);
+  v.number({"barrier_braking", "m/s^2",
+            "the barrier's gap less the braking distance `v^2 / (2 barrier_braking)` of the speed closing it, so that "
+            "robots that can brake only so hard are pushed apart in time (0: the gap itself)"},
+           p.barrier_braking, kNonNegative);
   v.choice({"gamma_route", "",
             "beyond the paper: the way of `u_gamma`'s pull. \"straight\": toward its target, the printed law (a robot "
             "whose target is behind an obstacle can be held there); \"around_obstacles\": the same magnitude along "

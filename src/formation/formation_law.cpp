@@ -192,7 +192,9 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
       // pair_gradient(q_ij, z), with ||q_ij||^2 and the bump known.
       pair_gradient_[k] = potentials_.phi_alpha(z, pair_bump_[k]) * n_ij(q_ij, norm2, norm);
       if (barrier.on()) {
-        if (const double f = barrier.force(norm); f > 0.0) {
+        // Closing speed -(p_j - p_i) . q_ij / ||q_ij||: the same seen from either agent.
+        const double closing = norm > 0.0 ? -(agents[candidates.index[e]].p - ai.p).dot(q_ij) / norm : 0.0;
+        if (const double f = barrier.force(Barrier::braking_gap(norm, closing, params_.barrier_braking)); f > 0.0) {
           pair_barrier_[k] = f * (norm2 > 0.0 ? Eigen::Vector2d(q_ij / norm) : q_ij);  // q_ij.normalized()
           pair_flags_[k] |= kBarrierOn;
         }
@@ -224,8 +226,11 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
       if (barrier.on()) {  // the barrier, on the obstacle's circle grown by the margin
         const Eigen::Vector2d from = ai.q - obstacle.centre;
         const double dist = from.norm();
-        if (dist > 0.0)
-          terms.u_beta[i] += barrier.force(dist - obstacle.radius - params_.obstacle_margin) / dist * from;
+        if (dist > 0.0) {
+          const double gap = Barrier::braking_gap(dist - obstacle.radius - params_.obstacle_margin,
+                                                  -ai.p.dot(from) / dist, params_.barrier_braking);
+          terms.u_beta[i] += barrier.force(gap) / dist * from;
+        }
       }
       const BetaAgent beta = beta_agent(obstacle, ai.q, ai.p);
       const Eigen::Vector2d q_ik = beta.q_hat - ai.q;

@@ -11,6 +11,8 @@ namespace {
 constexpr double kSameSpot = 1e-9;  // m
 // A disc cut to a robot's distance is cut this much (relative) more, so the robot is outside it.
 constexpr double kEdge = 1e-9;
+// Passes that move a target out of overlapping grown discs.
+constexpr int kAimPasses = 4;
 
 int find_root(std::vector<int>& parent, int k) {
   while (parent[k] != k) k = parent[k] = parent[parent[k]];
@@ -29,11 +31,7 @@ Eigen::Vector2d rotated(const Eigen::Vector2d& v, double angle) {
 
 void ObstacleRoutes::reset(std::span<const Circle> obstacles, double margin, double clearance) {
   discs_.assign(obstacles.begin(), obstacles.end());
-  core_.resize(discs_.size());
-  for (std::size_t k = 0; k < discs_.size(); ++k) {
-    core_[k] = discs_[k].radius + margin;
-    discs_[k].radius = core_[k] + clearance;
-  }
+  for (Circle& disc : discs_) disc.radius += margin + clearance;
   std::vector<int> parent(discs_.size());
   std::iota(parent.begin(), parent.end(), 0);
   for (std::size_t a = 0; a < discs_.size(); ++a) {
@@ -153,16 +151,31 @@ Eigen::Vector2d ObstacleRoutes::tangent_past(int g, const Eigen::Vector2d& q, co
 
 std::optional<Eigen::Vector2d> ObstacleRoutes::first_leg(const Eigen::Vector2d& q, const Eigen::Vector2d& t) const {
   if (discs_.empty() || (t - q).norm() < kSameSpot) return std::nullopt;
+  // A target inside grown discs is aimed at from outside: moved out to the nearest grown circle
+  // (a few passes, for overlapping discs). Then the robot goes round to the near side and, once
+  // the way there is straight, takes the printed pull the rest of the way in.
+  Eigen::Vector2d aim = t;
+  for (int pass = 0; pass < kAimPasses; ++pass) {
+    bool moved = false;
+    for (const Circle& disc : discs_) {
+      const Eigen::Vector2d out = aim - disc.centre;
+      const double dist = out.norm();
+      if (dist >= disc.radius) continue;
+      const Eigen::Vector2d way =
+          dist > 0.0 ? Eigen::Vector2d(out / dist) : Eigen::Vector2d((q - disc.centre).normalized());
+      aim = disc.centre + disc.radius * (1.0 + kEdge) * way;
+      moved = true;
+    }
+    if (!moved) break;
+  }
+  if ((aim - q).norm() < kSameSpot) return std::nullopt;
   // A robot inside a grown disc (nearer an obstacle than the clearance) sees that disc cut to
-  // its own distance: it is on the edge, and its way is along the tangent there; so does a
-  // target. A group whose obstacle (grown by the margin only) holds the target is not avoided.
+  // its own distance: it is on the edge, and its way is along the tangent there.
   Query query;
   query.radius.resize(discs_.size());
   query.group = group_;
-  for (std::size_t k = 0; k < discs_.size(); ++k) {
-    const double nearest = std::min((q - discs_[k].centre).norm(), (t - discs_[k].centre).norm());
-    query.radius[k] = std::min(discs_[k].radius, nearest * (1.0 - kEdge));
-  }
+  for (std::size_t k = 0; k < discs_.size(); ++k)
+    query.radius[k] = std::min(discs_[k].radius, (q - discs_[k].centre).norm() * (1.0 - kEdge));
   // A robot in a hole that a group closes all round (it came in through a gap narrower than
   // the clearance) passes that group's discs one by one: its way out is through a gap.
   for (std::size_t k = 0; k < discs_.size(); ++k) {
@@ -172,12 +185,14 @@ std::optional<Eigen::Vector2d> ObstacleRoutes::first_leg(const Eigen::Vector2d& 
       }
     }
   }
+  // Where no pass found a way out (the target deep in a closed group), that group is not
+  // avoided: the obstacle term keeps the robot off.
   query.skip.assign(discs_.size(), 0);
   for (std::size_t k = 0; k < discs_.size(); ++k) {
-    if ((t - discs_[k].centre).norm() < core_[k]) query.skip[static_cast<std::size_t>(query.group[k])] = 1;
+    if ((aim - discs_[k].centre).norm() < discs_[k].radius) query.skip[static_cast<std::size_t>(query.group[k])] = 1;
   }
   std::optional<Eigen::Vector2d> leg;
-  Eigen::Vector2d target = t;
+  Eigen::Vector2d target = aim;
   // Each pass aims past the first group in the way, at the tangent; a group that lies across
   // that leg is passed in its turn (a pocket between groups), each at most once.
   for (std::size_t pass = 0; pass < discs_.size(); ++pass) {

@@ -43,6 +43,9 @@ TEST(GainsCli, PrintsTheLawAndThePlanThatLoadAndHoldTheHexagon) {
   const nlohmann::json& law = sections["law"];
   EXPECT_EQ(law["gamma"], "ring");
   EXPECT_EQ(law["side"], 20.0);
+  EXPECT_EQ(law["gamma_route"], "around_obstacles");
+  EXPECT_EQ(law["route_clearance"], 8.5);   // the obstacles grown to d_beta = 10 m
+  EXPECT_EQ(law["barrier_braking"], 2.33);  // the plan's agent cap, 0.6 x 3.89 m/s^2
   EXPECT_EQ(sections.size(), 2U);
   // Pasted whole into an experiment on the robots, it loads with the plan they can follow.
   nlohmann::json doc = sections;

@@ -19,6 +19,44 @@ TEST(Barrier, ForceIsMinusThePotentialsSlopeAndGrowsWithoutBoundAsTheGapCloses) 
   EXPECT_FALSE(Barrier(0.0, 20.0).on());
 }
 
+// With barrier_braking the gap is shortened by the braking distance of the speed closing it:
+// two robots 8 m apart (beyond the 6 m range) closing at 6 m/s, which need 7.7 m to stop at
+// 2.33 m/s^2, are pushed apart; at rest, or parting, the law is the one without it.
+TEST(Barrier, TheBrakingGapPushesClosingRobotsApartBeforeTheRange) {
+  EXPECT_DOUBLE_EQ(Barrier::braking_gap(8.0, 6.0, 2.33), 8.0 - 36.0 / 4.66);
+  EXPECT_EQ(Barrier::braking_gap(8.0, -6.0, 2.33), 8.0);
+  EXPECT_EQ(Barrier::braking_gap(8.0, 6.0, 0.0), 8.0);
+  LawParams p;
+  p.barrier_range = 6.0;
+  p.k_barrier = 20.0;
+  p.k_f1 = 0.0;  // only the barrier between the two
+  p.k_f2 = 0.0;
+  p.k_c1 = 0.0;
+  p.k_c2 = 0.0;
+  std::vector<Agent> agents(2);
+  agents[1].q = {8.0, 0.0};
+  const CentreState centre;
+  std::vector<Eigen::Vector2d> without;
+  std::vector<Eigen::Vector2d> with;
+  auto u_of = [&](double braking, std::vector<Eigen::Vector2d>& u) {
+    LawParams q = p;
+    q.barrier_braking = braking;
+    FormationLaw law(q);
+    law.compute(agents, centre, {}, u);
+  };
+  agents[0].p = {3.0, 0.0};
+  agents[1].p = {-3.0, 0.0};
+  u_of(0.0, without);
+  u_of(2.33, with);
+  EXPECT_EQ(without[0], Eigen::Vector2d::Zero());
+  EXPECT_LT(with[0].x(), -1.0);  // robot 0 pushed back, away from robot 1
+  EXPECT_NEAR(with[0].x(), -with[1].x(), 1e-12);
+  agents[0].p = Eigen::Vector2d::Zero();
+  agents[1].p = Eigen::Vector2d::Zero();
+  u_of(2.33, with);
+  EXPECT_EQ(with[0], Eigen::Vector2d::Zero());
+}
+
 TEST(Barrier, TheLawWithTheBarrierIsStillTheNegativeGradientOfItsEnergy) {
   LawParams p;
   p.barrier_range = 6.0;

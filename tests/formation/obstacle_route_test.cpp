@@ -39,9 +39,14 @@ TEST(ObstacleRoute, ADiscInTheWayIsPassedAlongItsTangentOnTheShorterSide) {
   EXPECT_GT(up->y(), 0.0);
 }
 
-TEST(ObstacleRoute, AGroupThatHoldsTheTargetIsNotAvoided) {
+TEST(ObstacleRoute, ATargetInsideAnObstacleIsAimedAtFromItsNearSide) {
   const ObstacleRoutes r = routes({{{0.0, 0.0}, 3.0}});
-  EXPECT_FALSE(r.first_leg({-10.0, 0.0}, {1.0, 0.0}).has_value());
+  // From the far side the robot goes round (the target (1, 0) is moved out to (3, 0))...
+  const auto round = r.first_leg({-10.0, 0.2}, {1.0, 0.0});
+  ASSERT_TRUE(round.has_value());
+  EXPECT_GT(round->y(), 0.2);
+  // ... and from the near side the way is straight: the printed pull takes it in.
+  EXPECT_FALSE(r.first_leg({10.0, 0.0}, {1.0, 0.0}).has_value());
 }
 
 TEST(ObstacleRoute, OverlappingDiscsArePassedAsOneAroundTheOuterDisc) {

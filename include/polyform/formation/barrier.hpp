@@ -18,6 +18,11 @@ class Barrier {
     if (!on() || s >= d_b_) return 0.0;
     return k_ * (d_b_ / std::max(s, kMinGap) - 1.0);
   }
+  /// The gap s (m) less the distance needed to stop a closing speed (m/s, > 0 closing) at a
+  /// deceleration `braking` (m/s^2; 0: the gap itself). Inline: once per pair.
+  [[nodiscard]] static double braking_gap(double s, double closing, double braking) {
+    return braking > 0.0 && closing > 0.0 ? s - closing * closing / (2.0 * braking) : s;
+  }
   /// Potential (m^2/s^2) at gap s; 0 at and beyond the range, continuous with the force.
   [[nodiscard]] double potential(double s) const;
 

@@ -68,6 +68,10 @@ struct LawParams {
   double barrier_range = 0.0;    ///< m
   double k_barrier = 0.0;        ///< m/s^2
   double obstacle_margin = 0.0;  ///< m, added to each obstacle's radius by the barrier (a body's size)
+  /// The barrier's gap less the braking distance v^2 / (2 barrier_braking) of the speed v at
+  /// which it closes, so that a robot whose plan can brake only so hard is pushed off in time
+  /// (m/s^2; 0 = the gap itself, at rest it is the gap either way).
+  double barrier_braking = 0.0;
 
   /// The way of u_gamma's pull (an option beyond the paper). Straight: toward its target (q_c,
   /// or the closest point of the ring), the printed law; a robot whose target lies behind an

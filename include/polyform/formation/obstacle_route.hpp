@@ -18,15 +18,13 @@ namespace polyform {
 /// between them, so a route goes around the whole group.
 class ObstacleRoutes {
  public:
-  /// Grows each circle by `margin + clearance` (m, >= 0) and groups the overlapping ones; the
-  /// margin alone is a body's size (a target nearer than that cannot be reached).
+  /// Grows each circle by `margin + clearance` (m, >= 0) and groups the overlapping ones.
   void reset(std::span<const Circle> obstacles, double margin, double clearance);
 
   /// The unit direction of the first leg of a route from q to t around the grown discs, or
-  /// nothing when the straight segment is free (then the route is the straight line). A group
-  /// whose circle grown by the margin holds t is not avoided: t cannot be reached and the obstacle
-  /// term keeps the robot off. A grown disc that holds q or t is cut to its distance from the
-  /// centre.
+  /// nothing when the straight segment is free (then the route is the straight line). A target
+  /// inside grown discs is moved out to the nearest grown circle, so the robot goes round to the
+  /// near side first; a grown disc that holds q is cut to q's distance from its centre.
   /// Each blocking group is passed on the side whose tangent leg plus the straight line on to t
   /// is shorter.
   [[nodiscard]] std::optional<Eigen::Vector2d> first_leg(const Eigen::Vector2d& q, const Eigen::Vector2d& t) const;
@@ -65,7 +63,6 @@ class ObstacleRoutes {
                                              const Query& query) const;
 
   std::vector<Circle> discs_;
-  std::vector<double> core_;  // radius + margin
   std::vector<int> group_;
 };
 
