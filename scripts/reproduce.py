@@ -24,6 +24,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import general_targets  # noqa: E402  (beside this script)
+
 try:
     import matplotlib
     matplotlib.use("Agg")
@@ -339,6 +342,9 @@ def main():
     ap.add_argument("--bullet-seeds", type=int, default=100, help="starts per Bullet sweep")
     ap.add_argument("--quick", action="store_true", help="10 seeds everywhere (smoke test)")
     ap.add_argument("--report-only", action="store_true", help="run nothing, rebuild the doc")
+    ap.add_argument("--obstacle-seeds", default="5000-5099", help="seeds of the clutter and gate layouts")
+    ap.add_argument("--event-seeds", default="6000-6049", help="seeds of the failure and join runs")
+    ap.add_argument("--polygon-seeds", default="401-405", help="starts per cell of the free-space N x S grid")
     ap.add_argument("--only", choices=["all", "pm", "bullet"], default="all",
                     help="run only the point-mass or only the Bullet sweeps (two invocations can "
                          "run at the same time; the doc reads every sweep's results from --out)")
@@ -346,6 +352,7 @@ def main():
     if args.quick:
         args.seeds = 10
         args.bullet_seeds = 10
+        args.obstacle_seeds, args.event_seeds, args.polygon_seeds = "5000-5004", "6000-6001", "401"
     S, SB = args.seeds, args.bullet_seeds
     S6, S15 = math.ceil(S / 6), math.ceil(S / 15)
     SB6 = math.ceil(SB / 6)
@@ -411,7 +418,8 @@ def main():
     # ------------------------------------------------------------------------- the document
     L = []
     w = L.append
-    cmd = "scripts/reproduce.py --jobs %d --seeds %d --bullet-seeds %d" % (args.jobs, S, SB)
+    cmd = "scripts/reproduce.py --jobs %d --seeds %d --bullet-seeds %d --obstacle-seeds %s --event-seeds %s --polygon-seeds %s" % (
+        args.jobs, S, SB, args.obstacle_seeds, args.event_seeds, args.polygon_seeds)
     if args.quick:
         cmd = "scripts/reproduce.py --quick --jobs %d" % args.jobs
     w("# Reproduction of the paper's four claims\n")
@@ -730,6 +738,13 @@ def main():
             w("In every virtual-feed run the tracking error is below 1 m after t = 10 s: the excess "
               "is confined to the start, where robots at rest facing the goal lag their agents, "
               "which accelerate at once in the law's direction.\n")
+
+    hex_virtual = split(hex_bu, "/physics/feed").get("virtual", [])
+    hex_formation = median(vals(hex_virtual, "formation_time_s"))
+    L.extend(general_targets.section(
+        os.path.join(run.out), run.polyform, args.jobs,
+        {"obstacle": args.obstacle_seeds, "event": args.event_seeds, "polygon": args.polygon_seeds},
+        IMG_DIR, IMG_REL, hex_formation))
 
     w("## Run times of the sweeps\n")
     if run.timings:

@@ -30,7 +30,10 @@ const char* const kGainsHelp = R"(Usage of gains (docs/formation.md, "The ring o
                     slowest decay rate) and, with --check-sim, 60 s of ideal agents from
                     the N-gon perturbed by up to 0.5 m
   --law ring        (default) attraction to a circle around the centre point (law.gamma
-                    "ring") with gains from the ring rule
+                    "ring") with gains from the ring rule; the pull goes around the
+                    obstacles (law.gamma_route "around_obstacles") and the collision
+                    barrier looks ahead by the braking distance at the plan's cap
+                    (law.barrier_braking)
   --law centre      the paper's printed law (gamma "centre"): k_c1 = F_out(R)/R, the
                     sensing range widened until the N-gon is stable, if it ever is
   --model NAME      robot model assets/robots/NAME.json (default diff_drive): the side

@@ -1,0 +1,189 @@
+"""The polygon on the physical robots in general: the targets of issue 20, measured by the grid
+scripts on layouts, starts, goals, sizes and counts generated from seeds (scripts/reproduce.py
+calls this; it writes the section of docs/REPRODUCTION.md).
+
+The grids run what is missing and read what is there (renders/reproduction/<grid>/), so the
+section is rebuilt from the same runs by `scripts/reproduce.py --report-only`.
+"""
+import math
+import os
+import subprocess
+
+import event_grid
+import obstacle_grid
+import polygon_grid
+from gridlib import REPO
+
+GAINS_NS = [3, 4, 5, 6, 7, 8, 10, 12, 15, 20, 25, 30, 35, 40]
+GAINS_SIDES = [5.79, 6, 8, 12, 20, 50, 100, 200]
+
+
+def gains_grid(polyform):
+    """(points with a stable verdict and --check-sim passing, points, refusal below the minimum)."""
+    ok = 0
+    for n in GAINS_NS:
+        for s in GAINS_SIDES:
+            r = subprocess.run([polyform, "gains", "--robots", str(n), "--side", f"{s:g}", "--check-sim"],
+                               capture_output=True, text=True)
+            ok += r.returncode == 0 and "linearisation: stable" in r.stderr and "simulation:" in r.stderr
+    below = subprocess.run([polyform, "gains", "--robots", "6", "--side", "5"], capture_output=True, text=True)
+    refused = below.returncode == 2 and "below the smallest" in below.stderr
+    return ok, len(GAINS_NS) * len(GAINS_SIDES), refused, below.stderr.strip().splitlines()[-1]
+
+
+def grid_args(module, out, polyform, jobs, extra):
+    return module.parser().parse_args(extra + ["--out", out, "--polyform", polyform, "--jobs", str(jobs)])
+
+
+def gate_figure(run_dir, dst):
+    """Trails and final poses of one gate run, with the posts."""
+    import csv
+    import json
+    import matplotlib.pyplot as plt
+    with open(run_dir + ".json") as f:
+        doc = json.load(f)
+    paths = {}
+    with open(os.path.join(run_dir, "trajectory.csv")) as f:
+        for row in csv.DictReader(f):
+            paths.setdefault(int(row["robot"]), []).append((float(row["x"]), float(row["y"])))
+    fig, ax = plt.subplots(figsize=(6, 6))
+    for o in doc["obstacles"]:
+        ax.add_patch(plt.Circle(o["centre"], o["radius"], color="0.4"))
+    for r, pts in sorted(paths.items()):
+        xs, ys = zip(*pts)
+        ax.plot(xs, ys, lw=0.8)
+        ax.plot(xs[-1], ys[-1], "o", ms=4)
+    ax.plot(*doc["goal"]["position"], "k+", ms=10)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title("Gate 0.6 x the ring's diameter, N = %d, Bullet (%s feed)" % (
+        doc["robots"]["count"], doc.get("physics", {}).get("feed", "virtual")))
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(dst), exist_ok=True)
+    fig.savefig(dst, dpi=100)
+    plt.close(fig)
+
+
+def verdict(count, runs, need_fraction):
+    need = math.ceil(need_fraction * runs)
+    return "met" if count >= need else "missed by %d" % (need - count)
+
+
+def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
+    """Markdown lines. seeds: dict of 'obstacle', 'event', 'polygon' seed-range strings."""
+    L = []
+    w = L.append
+    pm_rows = obstacle_grid.stats(grid_args(obstacle_grid, os.path.join(root, "obstacle_grid"), polyform, jobs,
+                                            ["--models", "point-mass", "--pulls", "straight", "around_obstacles",
+                                             "--seeds", seeds["obstacle"]]))
+    bu_rows = obstacle_grid.stats(grid_args(obstacle_grid, os.path.join(root, "obstacle_grid"), polyform, jobs,
+                                            ["--models", "bullet", "--seeds", seeds["obstacle"]]))
+    ev_rows = event_grid.stats(grid_args(event_grid, os.path.join(root, "event_grid"), polyform, jobs,
+                                         ["--seeds", seeds["event"]]))
+    pg_rows = polygon_grid.stats(grid_args(polygon_grid, os.path.join(root, "polygon_grid"), polyform, jobs,
+                                           ["--seeds", seeds["polygon"]]))
+    g_ok, g_n, refused, refusal = gains_grid(polyform)
+
+    targets = []
+    targets.append(("`polyform gains`, N = 3 ... 40, side from the minimum (5.79 m) to 200 m",
+                    "stable verdict and `--check-sim` at every grid point; a clear refusal below the minimum",
+                    "%d of %d points (N in %s, S in %s m); side 5 m: %s" % (
+                        g_ok, g_n, GAINS_NS, GAINS_SIDES, "exit 2, \"%s\"" % refusal if refused else "not refused"),
+                    "met" if g_ok == g_n and refused else "missed"))
+    reg = sum(r["regular"] for r in pg_rows)
+    runs = sum(r["runs"] for r in pg_rows)
+    contact = sum(r["contact"] for r in pg_rows)
+    close = sum(r["closer_than_3"] for r in pg_rows)
+    targets.append(("Bullet, N = 4 ... 20, sides 8, 12, 20, 40 m, free space, both feeds",
+                    ">= 99 of 100 regular, 0 contacts, never closer than 3 m",
+                    "%d of %d regular (%d starts per cell, 40 cells), runs with a contact %d, runs closer than 3 m %d "
+                    "(closest %.2f m)" % (reg, runs, len(polygon_grid.seed_range(seeds["polygon"])), contact, close,
+                                          min(r["closest"] for r in pg_rows)),
+                    "; ".join(x for x in (verdict(reg, runs, 0.99), "contacts met" if contact == 0 else
+                                          "%d runs with a contact" % contact,
+                                          "3 m met" if close == 0 else "%d runs closer than 3 m" % close))))
+    parts, met = [], True
+    for r in bu_rows:
+        ok = r["formed"] >= math.ceil(0.99 * r["runs"]) and r["contact"] == 0 and r["clearance"] >= 0.5 and r["apart"] == 0
+        met &= ok
+        parts.append("%s N = %d %s: %d/%d, apart %d, contacts %d, clearance %.2f m" % (
+            r["case"], r["n"], r["feed"], r["formed"], r["runs"], r["apart"], r["contact"], r["clearance"]))
+    targets.append(("Bullet, 1-5 obstacles along the path, and a gate 0.6x the ring's diameter, N = 6 and 12, both feeds",
+                    ">= 99 of 100 re-formed, 0 contacts, footprint clearance >= 0.5 m, no robot held behind an obstacle",
+                    "<br>".join(parts), "met" if met else "missed (see below)"))
+    parts, met = [], True
+    for r in pm_rows:
+        if r["pull"] != "around_obstacles":
+            continue
+        ok = r["formed"] == r["runs"] and r["closer_than_3"] == 0
+        met &= ok
+        parts.append("%s N = %d: %d/%d, closer than 3 m in %d (closest %.2f m)" % (
+            r["case"], r["n"], r["formed"], r["runs"], r["closer_than_3"], r["closest"]))
+    targets.append(("Point masses, the same layouts", "100 of 100, never closer than 3 m", "<br>".join(parts),
+                    "met" if met else "missed (see below)"))
+    within = [(r["track_within_1m"], r["runs"], "%s N = %d" % (r["case"], r["n"])) for r in bu_rows
+              if r["track_within_1m"] is not None]
+    within += [(r["track_within_1m"], r["runs"], "%s N = %d" % (r["event"], r["n"])) for r in ev_rows
+               if r["track_within_1m"] is not None]
+    within += [(r["track_within_1m"], r["runs"], "free N = %d S = %g" % (r["n"], r["side"])) for r in pg_rows
+               if r["track_within_1m"] is not None]
+    tw, tn = sum(x[0] for x in within), sum(x[1] for x in within)
+    worst_cells = sorted(within, key=lambda x: x[0] / x[1])[:3]
+    targets.append(("Tracking on the virtual feed (every case above)", "<= 1 m at all times in >= 95 of 100 runs",
+                    "%d of %d runs (%.0f %%); least: %s" % (tw, tn, 100.0 * tw / tn, ", ".join(
+                        "%s %d/%d" % (c, a, b) for a, b, c in worst_cells)),
+                    "met" if all(a >= math.ceil(0.95 * b) for a, b, _ in within) else "missed"))
+    parts, met = [], True
+    for r in ev_rows:
+        ok = r["settled"] >= math.ceil(0.99 * r["runs"]) and r["contact"] == 0
+        met &= ok
+        parts.append("%s N = %d %s: %d/%d within 60 s, contacts %d" % (
+            r["event"], r["n"], r["feed"], r["settled"], r["runs"], r["contact"]))
+    targets.append(("Failure of any one robot and a join at a random time and place, N = 6 and 12, Bullet, both feeds",
+                    ">= 99 of 100 regular (N-1)- or (N+1)-gon within 60 s of the event, 0 contacts",
+                    "<br>".join(parts), "met" if met else "missed (see below)"))
+    targets.append(("Formation time, N = 6, side 20 m, free space", "median <= 30 s on Bullet",
+                    "median %.1f s (`configs/hexagon.json` on Bullet, 100 starts per feed; `polyform new --robots 6 "
+                    "--side 20` writes the same law and plan, the route and braking acting only near obstacles "
+                    "and closing robots)" % hex_formation if hex_formation is not None else "not run",
+                    "met" if hex_formation is not None and hex_formation <= 30 else "missed"))
+
+    w("## The polygon on the physical robots in general (issue 20)\n")
+    w("What a new user gets from `polyform new` (the gain rule's law with the pull around the "
+      "obstacles and the braking barrier, the plan the robots can follow) on counts, sizes, "
+      "layouts, goals and starts generated from seeds that nothing was tuned on. Generated by "
+      "`scripts/general_targets.py` (called by `scripts/reproduce.py`) from the grid scripts:\n")
+    w("```sh")
+    w("scripts/obstacle_grid.py --models point-mass --pulls straight around_obstacles --seeds %s" % seeds["obstacle"])
+    w("scripts/obstacle_grid.py --models bullet --seeds %s" % seeds["obstacle"])
+    w("scripts/event_grid.py --seeds %s" % seeds["event"])
+    w("scripts/polygon_grid.py --seeds %s" % seeds["polygon"])
+    w("```\n")
+    w("(each with `--out %s/<grid>`). \"Apart\": the run ends with a robot not on the polygon "
+      "(held behind an obstacle, or still on its way).\n" % os.path.relpath(root, REPO))
+    w("| case | target | measured | verdict |")
+    w("|---|---|---|---|")
+    for t in targets:
+        w("| %s | %s | %s | %s |" % t)
+    w("")
+    w("### Obstacles: clutter and a gate\n")
+    w("Clutter: 1 to 5 cylinders (r 3-9 m) along the path from a random start 150-260 m from a "
+      "random goal; gate: two cylinders of r 5 m across the path, 0.6 of the ring's diameter apart "
+      "(`scripts/obstacle_grid.py --help`). \"straight\" is the printed pull (`law.gamma_route`), "
+      "the rest what `polyform new` writes.\n")
+    L.extend(obstacle_grid.table(pm_rows + bu_rows))
+    w("")
+    dst = os.path.join(img_dir, "gate_passage.png")
+    gate_run = os.path.join(root, "obstacle_grid", "gate_n06_bullet_virtual_around_obstacles_%d" %
+                            polygon_grid.seed_range(seeds["obstacle"])[0])
+    if os.path.exists(os.path.join(gate_run, "trajectory.csv")):
+        gate_figure(gate_run, dst)
+        w("![A gate passage](%s/gate_passage.png)\n" % img_rel)
+    w("### A robot fails or joins at a random time and place\n")
+    L.extend(event_grid.table(ev_rows))
+    w("")
+    w("### Free space, N = 4 ... 20, sides 8 ... 40 m\n")
+    L.extend(polygon_grid.table(pg_rows))
+    w("")
+    return L
