@@ -161,10 +161,13 @@ Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
                         file);
     }
     for (const Event& join : e.events) {
-      if (join.kind == Event::Kind::Join && join.robot == ev.robot && join.time > ev.time) {
+      // At the same time too: events at one time run in the order listed, and a robot that
+      // fails as it joins never was part of the formation.
+      if (join.kind == Event::Kind::Join && join.robot == ev.robot && join.time >= ev.time) {
         throw ConfigError(path,
-                          "robot " + std::to_string(ev.robot) + " fails at t = " + format_number(ev.time) +
-                              " s, before it joins at t = " + format_number(join.time) + " s",
+                          "robot " + std::to_string(ev.robot) + " fails at t = " + format_number(ev.time) + " s, " +
+                              (join.time > ev.time ? "before" : "as") + " it joins at t = " + format_number(join.time) +
+                              " s (a joining robot can fail only after it joins)",
                           file);
       }
     }

@@ -188,6 +188,14 @@ TEST(LoadExperimentErrors, EventsNamingMissingRobots) {
   early["events"] =
       json::parse(R"([{"time": 9, "type": "join", "position": [0, 0]}, {"time": 4, "type": "fail", "robot": 3}])");
   expect_error(early, "/events/1/robot", "before it joins");
+  // The same time, the fail listed first (it used to pass validation and stop the run with a
+  // range error): refused too, in either order.
+  json same = minimal();
+  same["events"] =
+      json::parse(R"([{"time": 2, "type": "fail", "robot": 3}, {"time": 2, "type": "join", "position": [0, 0]}])");
+  expect_error(same, "/events/0/robot", "fails at t = 2 s, as it joins at t = 2 s");
+  std::swap(same["events"][0], same["events"][1]);
+  expect_error(same, "/events/1/robot", "as it joins");
   json type = minimal();
   type["events"] = json::parse(R"([{"time": 4, "type": "explode", "robot": 0}])");
   expect_error(type, "/events/0/type", "\"fail\"");
