@@ -41,8 +41,8 @@ const char* const kGainsHelp = R"(Usage of gains (docs/formation.md, "The ring o
   --min-spacing M   centre-to-centre spacing kept between robots (m, default 3, as
                     robots.min_spacing); diff_drive's smallest side is then 5.79 m
   Exit codes: 0 a stable N-gon (and --check-sim confirmed it); 3 none of that size for
-  that law (the reason on stderr, nothing on stdout); 2 bad arguments, or a side below
-  the robot model's smallest.
+  that law (the reason on stderr, nothing on stdout); 2 bad arguments, a side below
+  the robot model's smallest or above 10 km.
 )";
 
 namespace {
@@ -50,7 +50,10 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitNoStablePolygon = 3;
-constexpr double kResidualLimit = 1e-9;   // relative, equilibrium_residual
+constexpr double kResidualLimit = 1e-9;  // relative, equilibrium_residual
+// m: the largest side asked of the gain rule. 10 km still gives a stable hexagon; far beyond,
+// the sigma-norms and gains overflow (1e154 m used to end with an internal error).
+constexpr double kLargestSide = 1e4;
 constexpr double kSimDuration = 60.0;     // s
 constexpr double kSimDt = 0.01;           // s
 constexpr double kSimPerturbation = 0.5;  // m
@@ -180,6 +183,13 @@ double minimum_side(const std::string& model, double min_spacing) {
 std::optional<PolygonDesign> design_polygon(const PolygonArgs& a, std::ostream& report, int& exit_code) {
   const double side = a.side ? *a.side : polygon_side(a.robots, *a.radius);
   const double smallest = minimum_side(a.model, a.min_spacing);
+  if (!(side <= kLargestSide)) {
+    report << "polyform: side " << fmt("%.4g m", side)
+           << fmt(" is above the largest the gain rule covers, %.4g m (its gains search reaches that far)\n",
+                  kLargestSide);
+    exit_code = kExitBadInput;
+    return std::nullopt;
+  }
   if (side < smallest) {
     report << "polyform: side " << fmt("%.4g m", side) << " is below the smallest a " << a.model
            << fmt(" polygon allows, %.4g m: two footprint radii (%.4g m) plus the spacing kept between robots",

@@ -77,6 +77,16 @@ TEST(GainsCli, AStableNGonForEveryCountAndSide) {
   }
 }
 
+// Sizes far outside the rule's reach are refused with the reason, not an internal error.
+TEST(GainsCli, RefusesSidesBeyondTheRulesReach) {
+  for (const char* args : {"--robots 6 --side 1e154", "--robots 6 --radius 1e308", "--robots 6 --side 2e4"}) {
+    const Result r = gains(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.err.find("above the largest the gain rule covers"), std::string::npos) << args << '\n' << r.err;
+  }
+  EXPECT_EQ(gains("--robots 6 --side 1e4").code, 0);
+}
+
 TEST(GainsCli, ASideBelowTheRobotModelsSmallestIsRefusedWithTheReason) {
   // diff_drive: footprint radius 1.393 m, so two radii plus robots.min_spacing (3 m) = 5.786 m.
   const Result r = gains("--robots 6 --side 5.5");
