@@ -126,8 +126,8 @@ void visit_robots(FieldVisitor& v, RobotsSpec& r) {
   v.integer({"count", "", "initial robots (with explicit poses: their number)"}, r.count, 1, 100000);
   v.text({"model", "", "robot model file `assets/robots/<model>.json` (bullet model; docs/physics.md)"}, r.model);
   v.number({"min_spacing", "m",
-            "centre to centre: random placement keeps robots this far apart; closer explicit or joining robots are "
-            "refused as overlapping"},
+            "centre to centre: random placement keeps robots this far apart; closer explicit starts, or joins "
+            "(at one time, or next to a robot still at its start) are refused as overlapping"},
            r.min_spacing, kNonNegative);
   v.section({"placement", "", "where the initial robots stand"}, [&] { visit_placement(v, r.placement); });
 }

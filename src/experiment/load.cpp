@@ -32,6 +32,44 @@ double distance(const std::vector<Pose2>& poses, std::pair<std::size_t, std::siz
   return (poses[ij.first].position - poses[ij.second].position).norm();
 }
 
+// Joining robots against the robots where they are sure to be: two joins at one time, and a
+// join during the plan's alignment wait (the robots stand at their starts until align_time).
+void check_joins(const Experiment& e, const std::vector<std::string>& event_paths, const std::string& file) {
+  const auto& poses = e.robots.initial_poses;
+  const double spacing = e.robots.min_spacing;
+  for (std::size_t a = 0; a < e.events.size(); ++a) {
+    const Event& join = e.events[a];
+    if (join.kind != Event::Kind::Join) continue;
+    const Eigen::Vector2d& x = join.pose.position;
+    const std::string who = "joining robot " + std::to_string(join.robot) + " at " + two(x.x(), x.y());
+    if (join.time <= e.plan.align_time) {
+      for (std::size_t i = 0; i < poses.size(); ++i) {
+        const double d = (poses[i].position - x).norm();
+        if (d < spacing) {
+          throw ConfigError(event_paths[a] + "/position",
+                            who + " is " + format_number(d) + " m from robot " + std::to_string(i) +
+                                ", which stands at its start until t = " + format_number(e.plan.align_time) +
+                                " s (plan.align_time): closer than robots.min_spacing = " + format_number(spacing) +
+                                " m",
+                            file);
+        }
+      }
+    }
+    for (std::size_t b = 0; b < a; ++b) {
+      const Event& other = e.events[b];
+      if (other.kind != Event::Kind::Join || other.time != join.time) continue;
+      const double d = (other.pose.position - x).norm();
+      if (d < spacing) {
+        throw ConfigError(event_paths[a] + "/position",
+                          who + " joins at t = " + format_number(join.time) + " s " + format_number(d) +
+                              " m from joining robot " + std::to_string(other.robot) +
+                              ", at the same time: closer than robots.min_spacing = " + format_number(spacing) + " m",
+                          file);
+      }
+    }
+  }
+}
+
 void check_placement(const Experiment& e, const std::string& file) {
   const auto& poses = e.robots.initial_poses;
   const std::string where =
@@ -183,6 +221,7 @@ Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
     }
   }
   check_placement(e, file);
+  check_joins(e, event_paths, file);
   check_plan(e, file);  // last, so that a file's other mistakes are named first
   return e;
 }

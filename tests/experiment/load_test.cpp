@@ -196,6 +196,18 @@ TEST(LoadExperimentErrors, EventsNamingMissingRobots) {
   expect_error(same, "/events/0/robot", "fails at t = 2 s, as it joins at t = 2 s");
   std::swap(same["events"][0], same["events"][1]);
   expect_error(same, "/events/1/robot", "as it joins");
+  // Two joins at one place and time, and a join onto a robot that still stands at its start.
+  json twice = minimal();
+  twice["events"] = json::parse(
+      R"([{"time": 5, "type": "join", "position": [40, 40]}, {"time": 5, "type": "join", "position": [41, 40]}])");
+  expect_error(twice, "/events/1/position", "1 m from joining robot 3, at the same time");
+  twice["events"][1]["time"] = 6;  // a second later the first may have moved on: allowed
+  EXPECT_NO_THROW((void)load_experiment(twice));
+  json onto = json::parse(
+      R"({"robots": {"count": 2, "placement": {"kind": "explicit", "poses": [[0, 0], [10, 0]]}},
+          "plan": {"max_acceleration": "unlimited", "align_time": 2},
+          "events": [{"time": 1, "type": "join", "position": [10, 1]}]})");
+  expect_error(onto, "/events/0/position", "from robot 1, which stands at its start until t = 2 s");
   json type = minimal();
   type["events"] = json::parse(R"([{"time": 4, "type": "explode", "robot": 0}])");
   expect_error(type, "/events/0/type", "\"fail\"");
