@@ -16,7 +16,14 @@
 namespace polyform {
 namespace {
 
-std::string two(double a, double b) { return "(" + format_number(a) + ", " + format_number(b) + ")"; }
+std::string two(double a, double b) {
+  std::string s = "(";  // piece by piece: GCC 12 warns (-Wrestrict) on the one-line sum once inlined
+  s += format_number(a);
+  s += ", ";
+  s += format_number(b);
+  s += ")";
+  return s;
+}
 
 // The first pair of poses closer than `min_distance` (or coincident), if any.
 // The first obstacle that a disc of radius `radius` at `x` overlaps, if any.

@@ -77,6 +77,11 @@ std::string stale_reason(const fs::path& staging) {
   return "left by a run that stopped before finishing (killed or crashed)";
 }
 
+// Linux's NAME_MAX and PATH_MAX, and the longest suffix a run adds (".replaced-" and a pid).
+constexpr std::size_t kMaxName = 255;
+constexpr std::size_t kMaxPath = 4095;
+constexpr std::size_t kLongestSuffix = 24;
+
 int open_lock(const fs::path& path, int flags) { return ::open(path.c_str(), flags | O_RDWR | O_CLOEXEC, 0644); }
 
 }  // namespace
@@ -86,6 +91,21 @@ fs::path normalise_out_dir(const fs::path& out) {
   fs::path p = fs::absolute(out).lexically_normal();
   if (!p.has_filename()) p = p.parent_path();  // "t2/" is "t2"
   if (p == p.root_path()) throw OutputError("output folder " + out.string() + ": cannot replace the root folder");
+  // The folder is staged beside itself as NAME.partial and swapped through NAME.replaced-PID:
+  // those names must fit the file system's limits too (checked here, before anything is made).
+  for (const fs::path& part : p.relative_path()) {
+    const std::size_t limit = part == p.filename() ? kMaxName - kLongestSuffix : kMaxName;
+    if (part.string().size() > limit) {
+      throw OutputError("output folder " + out.string() + ": the name \"" + part.string().substr(0, 40) + "...\" is " +
+                        std::to_string(part.string().size()) + " bytes, longer than the " + std::to_string(limit) +
+                        " a folder name may have here (with the suffixes a run adds)");
+    }
+  }
+  if (p.string().size() + kLongestSuffix > kMaxPath) {
+    throw OutputError("output folder " + out.string().substr(0, 60) + "...: the path is " +
+                      std::to_string(p.string().size()) + " bytes, longer than the " +
+                      std::to_string(kMaxPath - kLongestSuffix) + " a path may have here");
+  }
   std::error_code ec;
   const fs::path cwd = fs::weakly_canonical(fs::current_path(), ec);
   const fs::path real = fs::weakly_canonical(p, ec);

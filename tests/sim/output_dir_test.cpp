@@ -60,6 +60,22 @@ TEST(OutputDir, TrailingSlashAndDotNameTheSameFolder) {
   EXPECT_EQ(d.staging(), root / "t2.partial");  // not t2/.partial, inside the folder it replaces
 }
 
+// A name the file system cannot hold (with the .partial and .replaced-PID suffixes a run adds)
+// is refused before anything is made: it used to end in a raw filesystem error with an empty
+// parent folder left behind.
+TEST(OutputDir, RefusesNamesTooLongForTheFileSystemBeforeMakingAnything) {
+  const fs::path root = testing::temp_dir("out-long");
+  const fs::path parent = root / "made";
+  EXPECT_THROW(OutputDir(parent / std::string(250, 'a'), nullptr), OutputError);
+  EXPECT_THROW(OutputDir(parent / std::string(256, 'b') / "run", nullptr), OutputError);
+  std::string deep;
+  for (int k = 0; k < 40; ++k) deep += std::string(100, 'c') + "/";
+  EXPECT_THROW(OutputDir(parent / deep, nullptr), OutputError);
+  EXPECT_FALSE(fs::exists(parent));
+  EXPECT_NO_THROW(OutputDir(parent / std::string(231, 'd'), nullptr));
+  fs::remove_all(root);
+}
+
 TEST(OutputDir, RefusesTheCurrentFolderAndItsParents) {
   const auto root = testing::temp_dir("outdir-cwd");
   fs::create_directories(root / "a" / "b");
