@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "polyform/sim/output_error.hpp"
 #include "polyform/sim/output_file.hpp"
@@ -74,6 +76,7 @@ std::string stale_reason(const fs::path& staging) {
     return "left by a run interrupted by " + j.value("signal", std::string("a signal")) + at_time(*t);
   }
   if (const auto t = marker_time(staging / kFailedFile, j)) return "left by a run that failed" + at_time(*t);
+  if (fs::exists(staging / kCompleteFile)) return "left complete by a run that could not put it in place";
   return "left by a run that stopped before finishing (killed or crashed)";
 }
 
@@ -128,6 +131,7 @@ OutputDir::OutputDir(const fs::path& out, const Notice& notice)
   std::error_code ec;
   fs::create_directories(target_.parent_path(), ec);
   if (ec) throw OutputError("cannot create the folder " + target_.parent_path().string() + ": " + ec.message());
+  finish_broken_swap(notice);
 
   for (int attempt = 0; attempt < 3; ++attempt) {
     const fs::file_status st = fs::symlink_status(staging_);
@@ -212,6 +216,42 @@ void OutputDir::release_lock() {
   lock_fd_ = -1;
 }
 
+void OutputDir::finish_broken_swap(const Notice& notice) {
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(target_))) return;
+  const std::string prefix = target_.filename().string() + ".replaced-";
+  std::vector<fs::path> replaced;
+  for (const auto& entry : fs::directory_iterator(target_.parent_path(), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with(prefix) && entry.is_directory(ec) && is_output_folder(entry.path()))
+      replaced.push_back(entry.path());
+  }
+  if (replaced.empty()) return;
+  // A staging folder locked now belongs to a run still swapping: leave it to that run.
+  const fs::path lock = staging_ / kStagingLockFile;
+  if (fs::exists(lock)) {
+    const int fd = open_lock(lock, 0);
+    if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd);
+      return;
+    }
+    if (fd >= 0) ::close(fd);
+  }
+  if (fs::exists(staging_ / kCompleteFile)) {
+    fs::rename(staging_, target_, ec);
+    if (ec) throw OutputError("cannot put the complete run " + staging_.string() + " in place: " + ec.message());
+    fs::remove(target_ / kCompleteFile, ec);
+    fs::remove(target_ / kStagingLockFile, ec);
+    for (const fs::path& p : replaced) fs::remove_all(p, ec);
+    if (notice) notice("put in place the complete run a killed run left in " + staging_.string());
+  } else {
+    fs::rename(replaced.front(), target_, ec);
+    if (ec) throw OutputError("cannot put the earlier run " + replaced.front().string() + " back: " + ec.message());
+    if (notice) notice("put back the earlier run a killed run had moved to " + replaced.front().string());
+  }
+  sync_folder(target_.parent_path());
+}
+
 void OutputDir::commit() {
   sync_folder(staging_);
   std::error_code ec;
@@ -220,10 +260,27 @@ void OutputDir::commit() {
   } else if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
     fs::remove_all(staging_, ec);  // now the earlier run; a crash here leaves it, and the next run removes it
   } else {
-    // No atomic exchange on this file system: move the earlier run aside, then the new one in.
+    // No atomic exchange on this file system (NFS and others): mark the new run complete, move
+    // the earlier one aside, then the new one in. Killed between the two, the next run of this
+    // folder finishes the swap (finish_broken_swap); failing between them, the earlier run goes
+    // back and the new one stays in staging.
+    write_file(staging_ / kCompleteFile, "");
     const fs::path old = with_suffix(target_, ".replaced-" + std::to_string(::getpid()));
-    fs::rename(target_, old);
-    fs::rename(staging_, target_);
+    keep_ = true;  // from here on the new run is never deleted
+    fs::rename(target_, old, ec);
+    if (ec) {
+      throw std::runtime_error("cannot move the earlier run " + target_.string() + " aside (" + ec.message() +
+                               "); the new run is complete in " + staging_.string());
+    }
+    fs::rename(staging_, target_, ec);
+    if (ec) {
+      std::error_code back;
+      fs::rename(old, target_, back);
+      throw std::runtime_error("cannot move the new run into " + target_.string() + " (" + ec.message() + "); " +
+                               (back ? "the earlier run is in " + old.string() : "the earlier run is back in place") +
+                               ", the new run complete in " + staging_.string());
+    }
+    fs::remove(target_ / kCompleteFile, ec);
     fs::remove_all(old, ec);
   }
   keep_ = true;

@@ -75,8 +75,13 @@ void write_file(const std::filesystem::path& path, std::string_view text) {
 void sync_folder(const std::filesystem::path& dir) {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;
-  (void)::fsync(fd);
+  const int rc = ::fsync(fd);
+  const int error = errno;
   ::close(fd);
+  // Some file systems cannot sync a folder (EINVAL, ENOTSUP); any other error is a real one.
+  if (rc != 0 && error != EINVAL && error != ENOTSUP) {
+    throw std::runtime_error("cannot sync the folder " + dir.string() + ": " + std::strerror(error));
+  }
 }
 
 }  // namespace polyform

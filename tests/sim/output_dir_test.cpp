@@ -76,6 +76,41 @@ TEST(OutputDir, RefusesNamesTooLongForTheFileSystemBeforeMakingAnything) {
   fs::remove_all(root);
 }
 
+// A run killed between the two renames of a swap that is not atomic (a file system without
+// RENAME_EXCHANGE) leaves no DIR: the earlier run in DIR.replaced-PID and, if the new one was
+// complete, DIR.partial with the complete marker. The next run finishes the swap instead of
+// deleting the new run as stale (and leaving the earlier one stranded).
+TEST(OutputDir, TheNextRunFinishesASwapThatWasKilledHalfWay) {
+  const fs::path root = testing::temp_dir("out-broken-swap");
+  const fs::path dir = root / "run";
+  auto leave = [&](bool complete) {
+    fs::remove_all(root);
+    fs::create_directories(root / "run.replaced-4242");
+    write(root / "run.replaced-4242" / "metrics.json", "old");
+    fs::create_directories(root / "run.partial");
+    write(root / "run.partial" / "metrics.json", "new");
+    write(root / "run.partial" / kStagingLockFile, "4243");
+    if (complete) write(root / "run.partial" / kCompleteFile, "");
+  };
+  std::vector<std::string> notices;
+  const OutputDir::Notice notice = [&](const std::string& n) { notices.push_back(n); };
+  leave(true);
+  { OutputDir next(dir, notice); }  // the next run of the folder, abandoned at once
+  EXPECT_EQ(testing::read_file(dir / "metrics.json"), "new");
+  EXPECT_FALSE(fs::exists(dir / kCompleteFile));
+  EXPECT_FALSE(fs::exists(root / "run.replaced-4242"));
+  ASSERT_FALSE(notices.empty());
+  EXPECT_NE(notices.front().find("put in place the complete run"), std::string::npos) << notices.front();
+  // Killed before the new run was complete: the earlier one goes back.
+  leave(false);
+  notices.clear();
+  { OutputDir next(dir, notice); }
+  EXPECT_EQ(testing::read_file(dir / "metrics.json"), "old");
+  EXPECT_FALSE(fs::exists(root / "run.replaced-4242"));
+  EXPECT_FALSE(fs::exists(root / "run.partial"));
+  fs::remove_all(root);
+}
+
 TEST(OutputDir, RefusesTheCurrentFolderAndItsParents) {
   const auto root = testing::temp_dir("outdir-cwd");
   fs::create_directories(root / "a" / "b");

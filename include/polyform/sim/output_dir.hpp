@@ -20,6 +20,9 @@ inline constexpr const char* kStagingLockFile = ".polyform-run.lock";
 inline constexpr const char* kInterruptedFile = "interrupted.json";
 /// Written into a staging folder left behind by a run that failed (RunError).
 inline constexpr const char* kFailedFile = "failed.json";
+/// Written into a complete staging folder before a swap that is not atomic (two renames through
+/// `<out>.replaced-PID`): a run killed between them is put in place by the next run of `out`.
+inline constexpr const char* kCompleteFile = ".polyform-complete";
 
 class OutputDir {
  public:
@@ -41,7 +44,9 @@ class OutputDir {
   [[nodiscard]] const std::filesystem::path& target() const { return target_; }
 
   /// Puts the staging folder in place of the target; the earlier run is removed only after the
-  /// new one is in place. Every file in staging must be closed.
+  /// new one is in place. Every file in staging must be closed. Where the swap cannot be done in
+  /// one step and its second step fails, the earlier run is put back and the new one kept in
+  /// staging (std::runtime_error says where each is).
   void commit();
   /// Keeps the staging folder (unlocked: the next run of this folder removes it), with a marker
   /// file (kInterruptedFile, kFailedFile) saying why and when.
@@ -49,6 +54,9 @@ class OutputDir {
 
  private:
   void release_lock();
+  /// A swap of two renames stopped between them (the run was killed): `target_` is missing, the
+  /// earlier run is in `<out>.replaced-PID` and the complete new one in staging. Finishes it.
+  void finish_broken_swap(const Notice& notice);
 
   std::filesystem::path target_;
   std::filesystem::path staging_;

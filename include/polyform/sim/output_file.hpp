@@ -38,8 +38,8 @@ class OutputFile {
 /// Writes `text` to `path` as one checked file (OutputFile: written, flushed, synced, closed).
 void write_file(const std::filesystem::path& path, std::string_view text);
 
-/// fsync of a folder, so that renames and new entries in it survive a power cut; errors ignored
-/// (some file systems cannot sync a folder, and the files themselves are already synced).
+/// fsync of a folder, so that renames and new entries in it survive a power cut. A file system
+/// that cannot sync a folder (EINVAL, ENOTSUP) is let be; other errors throw std::runtime_error.
 void sync_folder(const std::filesystem::path& dir);
 
 }  // namespace polyform
