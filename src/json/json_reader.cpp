@@ -246,16 +246,29 @@ std::size_t quoted_length(const std::string& what) {
 
 // Tracks where the parser is (JSON pointer of each open object or array) and refuses a key that
 // an object already has: JSON leaves duplicates undefined, and "last one wins" hides mistakes.
+// Objects and arrays nested deeper than this are refused.
+constexpr int kMaxDepth = 64;
+
 class DuplicateKeyCheck {
  public:
   DuplicateKeyCheck(const std::string& text, const std::string& file, const std::size_t& offset)
       : text_(text), file_(file), offset_(offset) {}
 
-  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
+  bool operator()(int depth, nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
     using E = nlohmann::json::parse_event_t;
     switch (event) {
       case E::object_start:
-      case E::array_start: frames_.push_back({event == E::array_start, child_path(), {}, {}, 0}); break;
+      case E::array_start:
+        // Refused early: no file of ours nests deeply, and each open level keeps its path, so
+        // deep nesting costs time and memory quadratic in the depth.
+        if (depth >= kMaxDepth) {
+          throw ConfigError(child_path().substr(0, 120),
+                            "nested deeper than " + std::to_string(kMaxDepth) + " levels at " +
+                                at(line_column(text_, offset_ == 0 ? 0 : offset_ - 1)) + ": no experiment needs that",
+                            file_);
+        }
+        frames_.push_back({event == E::array_start, child_path(), {}, {}, 0});
+        break;
       case E::key: key(parsed.get<std::string>()); break;
       case E::object_end:
       case E::array_end:

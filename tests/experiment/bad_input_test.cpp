@@ -88,6 +88,21 @@ TEST(BadInput, TheTopLevelMustBeAnObject) {
   }
 }
 
+// Deep nesting is refused at once (a million levels used to run past two minutes and gigabytes:
+// each open level kept its whole path); 64 levels are enough for any file of ours.
+TEST(BadInput, DeepNestingIsRefusedEarly) {
+  std::string deep;
+  for (int k = 0; k < 1000000; ++k) deep += "{\"a\":";
+  deep += "1";
+  deep += std::string(1000000, '}');
+  const auto start = std::chrono::steady_clock::now();
+  const std::string e = text_error(deep);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+  EXPECT_NE(e.find("nested deeper than 64 levels at line 1"), std::string::npos) << e.substr(0, 300);
+  const std::string fine = R"({"sim": {"model": "point-mass"}, "obstacles": [{"centre": [40, 40], "radius": 3}]})";
+  EXPECT_EQ(text_error(fine), "");
+}
+
 TEST(BadInput, DuplicateKeysAreRefusedNamingBothLines) {
   const std::string e = text_error("{\"robots\": {\n  \"count\": 6,\n  \"count\": 7\n}}");
   EXPECT_NE(e.find("/robots/count: the key \"count\" appears twice in this object, at line 2 and at line 3"),
