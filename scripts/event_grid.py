@@ -67,7 +67,7 @@ def run(a, kind, n, feed, seed):
             if float(row["t"]) >= ev["time"] + SETTLE - 1e-9:
                 settled = row["shape"] == f"{k}+0" and float(row["polygon_error"]) <= 0.02
                 break
-    return m, k, bool(settled)
+    return m, k, bool(settled), ev["time"]
 
 
 def parser():
@@ -91,13 +91,15 @@ def stats(a):
         rs = by_cell[cell]
         out.append({
             "event": e, "n": n, "feed": f, "runs": len(rs),
-            "settled": sum(s for _, _, s in rs),
+            "settled": sum(s for _, _, s, _ in rs),
+            # Misses whose event came at 60 s or later (the formation near or at the goal).
+            "late_misses": sum(not s and t >= 60.0 for _, _, s, t in rs),
             "end": sum(m["shape_final"] == f"{k}+0" and m["polygon_error_final"] <= 0.02 and
-                       abs(m["polygon_side_final_m"] - a.side) <= 0.02 * a.side for m, k, _ in rs),
-            "contact": sum((m.get("robot_contacts") or 0) + (m.get("obstacle_contacts") or 0) > 0 for m, _, _ in rs),
-            "closest": min(m["min_robot_distance_m"] for m, _, _ in rs),
-            "track_worst": max(m["tracking_error_max_m"] for m, _, _ in rs) if f == "virtual" else None,
-            "track_within_1m": sum(m["tracking_error_max_m"] <= 1.0 for m, _, _ in rs) if f == "virtual" else None,
+                       abs(m["polygon_side_final_m"] - a.side) <= 0.02 * a.side for m, k, _, _ in rs),
+            "contact": sum((m.get("robot_contacts") or 0) + (m.get("obstacle_contacts") or 0) > 0 for m, _, _, _ in rs),
+            "closest": min(m["min_robot_distance_m"] for m, _, _, _ in rs),
+            "track_worst": max(m["tracking_error_max_m"] for m, _, _, _ in rs) if f == "virtual" else None,
+            "track_within_1m": sum(m["tracking_error_max_m"] <= 1.0 for m, _, _, _ in rs) if f == "virtual" else None,
         })
     return out
 

@@ -65,6 +65,40 @@ def gate_figure(run_dir, dst):
     plt.close(fig)
 
 
+def apart_detail(grid_dir, seeds):
+    """Bullet obstacle runs that end with a robot apart: (between two obstacles, by one, elsewhere),
+    judged from the robots' last positions (an obstacle counts within d_beta + 2 m of its surface)."""
+    import csv
+    import glob
+    import json
+    between = by_one = elsewhere = 0
+    for metrics in glob.glob(os.path.join(grid_dir, "*_bullet_*_around_obstacles_*", "metrics.json")):
+        run = os.path.dirname(metrics)
+        if int(run.rsplit("_", 1)[1]) not in seeds:
+            continue
+        with open(metrics) as f:
+            m = json.load(f)
+        n = int(os.path.basename(run).split("_")[1][1:])
+        if m["shape_final"] == f"{n}+0":
+            continue
+        with open(run + ".json") as f:
+            doc = json.load(f)
+        reach = doc["law"]["d_beta"] + 2.0
+        last = {}
+        with open(os.path.join(run, "trajectory.csv")) as f:
+            for row in csv.DictReader(f):
+                last[row["robot"]] = (float(row["x"]), float(row["y"]))
+        most = max(sum(math.hypot(x - o["centre"][0], y - o["centre"][1]) - o["radius"] < reach
+                       for o in doc["obstacles"]) for x, y in last.values())
+        if most >= 2:
+            between += 1
+        elif most == 1:
+            by_one += 1
+        else:
+            elsewhere += 1
+    return between, by_one, elsewhere
+
+
 def verdict(count, runs, need_fraction):
     need = math.ceil(need_fraction * runs)
     return "met" if count >= need else "missed by %d" % (need - count)
@@ -100,7 +134,7 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
                     "%d of %d regular (%d starts per cell, 40 cells), runs with a contact %d, runs closer than 3 m %d "
                     "(closest %.2f m)" % (reg, runs, len(polygon_grid.seed_range(seeds["polygon"])), contact, close,
                                           min(r["closest"] for r in pg_rows)),
-                    "; ".join(x for x in (verdict(reg, runs, 0.99), "contacts met" if contact == 0 else
+                    "; ".join(x for x in ("regular " + verdict(reg, runs, 0.99), "contacts met" if contact == 0 else
                                           "%d runs with a contact" % contact,
                                           "3 m met" if close == 0 else "%d runs closer than 3 m" % close))))
     parts, met = [], True
@@ -180,9 +214,33 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     if os.path.exists(os.path.join(gate_run, "trajectory.csv")):
         gate_figure(gate_run, dst)
         w("![A gate passage](%s/gate_passage.png)\n" % img_rel)
+    settling = sum(r["settling"] for r in bu_rows if r["feed"] == "measured")
+    missed_measured = sum(r["runs"] - r["formed"] for r in bu_rows if r["feed"] == "measured")
+    apart_bu = sum(r["apart"] for r in bu_rows)
+    between, by_one, elsewhere = apart_detail(os.path.join(root, "obstacle_grid"),
+                                              set(polygon_grid.seed_range(seeds["obstacle"])))
+    w("Why the Bullet obstacle cells miss: of the %d measured-feed runs not re-formed, %d end as one "
+      "polygon of all the robots whose error is still above 0.02 at 250 s (the measured feed's robots "
+      "settle slowly: a robot at rest cannot move sideways, and the small corrections left near the "
+      "polygon become slow manoeuvres of the feedback linearization). Of the %d runs that end with a "
+      "robot apart, %d end with it between two obstacles (within `d_beta` + 2 m of both: it went into "
+      "a gap narrower than the route's clearance and the repulsion from both sides holds it there), "
+      "%d next to one obstacle and %d elsewhere. No run has a contact.\n" % (
+          missed_measured, settling, apart_bu, between, by_one, elsewhere))
     w("### A robot fails or joins at a random time and place\n")
     L.extend(event_grid.table(ev_rows))
     w("")
+    fail_miss = sum(r["runs"] - r["settled"] for r in ev_rows if r["event"] == "fail")
+    fail_late = sum(r["late_misses"] for r in ev_rows if r["event"] == "fail")
+    w("Why failures miss: %d of the %d failure runs that are not a regular (N-1)-gon 60 s after the "
+      "event had the failure at 60 s or later, when the formation is near or at the goal: the failed "
+      "robot stays where it stopped, on or near the ring, and as an obstacle (`law.failed_robots`: "
+      "\"obstacle\") it keeps its neighbours off their places on the circle, so the survivors end as "
+      "one (N-1)-gon whose error stays above 0.02. Failures earlier, on the way, are passed and "
+      "left behind. Tracking: the virtual feed's agents move as soon as the law asks, and robots "
+      "lag them by metres where the law's command turns sharply (around an obstacle, after an "
+      "event, when a barrier pushes); on the measured feed there is no agent to lag.\n" % (
+          fail_late, fail_miss))
     w("### Free space, N = 4 ... 20, sides 8 ... 40 m\n")
     L.extend(polygon_grid.table(pg_rows))
     w("")

@@ -114,6 +114,8 @@ def stats(a):
             "formed": sum(x["shape_final"] == f"{n}+0" and x["polygon_error_final"] <= 0.02 and
                           abs(x["polygon_side_final_m"] - a.side) <= 0.02 * a.side for x in ms),
             "apart": sum(x["shape_final"] != f"{n}+0" for x in ms),
+            # One polygon of all N, but above the error bound at the end (still settling).
+            "settling": sum(x["shape_final"] == f"{n}+0" and x["polygon_error_final"] > 0.02 for x in ms),
             "contact": sum((x.get("robot_contacts") or 0) + (x.get("obstacle_contacts") or 0) > 0 for x in ms)
             if m == "bullet" else None,
             "clearance": min(x["min_obstacle_clearance_m"] for x in ms),
