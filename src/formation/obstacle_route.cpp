@@ -116,6 +116,7 @@ ObstacleRoutes::Shadow ObstacleRoutes::shadow(int g, const Eigen::Vector2d& from
     if (query.group[k] != g || radius[k] <= 0.0) continue;
     const Eigen::Vector2d v = discs_[k].centre - from;
     const double dist = v.norm();
+    if (!(dist > 0.0)) continue;  // an aim point on a centre (a leg's end): no shadow to take
     const double r = std::min(radius[k], dist * (1.0 - kEdge));  // `from` is never inside
     const double theta = std::atan2(cross(w, v), w.dot(v));
     const double alpha = std::asin(r / dist);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 namespace polyform {
 namespace {
@@ -110,6 +111,28 @@ TEST(ObstacleRoute, ARobotClosedInByAGroupPassesItsDiscsOneByOne) {
   ASSERT_TRUE(leg.has_value());
   EXPECT_GT(leg->x(), 0.0);
   EXPECT_GT(std::abs(leg->y()), 0.3);
+}
+
+// Whatever the layout, the robot and the target (inside discs, on a centre, in holes), a leg is a
+// finite unit vector: the law multiplies it into the robots' commands.
+TEST(ObstacleRoute, EveryLegIsAFiniteUnitVector) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(-30.0, 30.0);
+  std::uniform_real_distribution<double> size(0.5, 8.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<Circle> discs;
+    const int k = 1 + trial % 6;
+    for (int i = 0; i < k; ++i) discs.push_back({{coord(rng), coord(rng)}, size(rng)});
+    const ObstacleRoutes r = routes(discs, trial % 3 == 0 ? 0.0 : 4.0);
+    Eigen::Vector2d q(coord(rng), coord(rng));
+    Eigen::Vector2d t(coord(rng), coord(rng));
+    if (trial % 7 == 0) q = discs[0].centre;  // on a centre
+    if (trial % 11 == 0) t = discs[k - 1].centre;
+    const auto leg = r.first_leg(q, t);
+    if (!leg) continue;
+    ASSERT_TRUE(leg->allFinite()) << trial;
+    EXPECT_NEAR(leg->norm(), 1.0, 1e-9) << trial;
+  }
 }
 
 }  // namespace
