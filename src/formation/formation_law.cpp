@@ -134,7 +134,9 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
   const double R_ref = ring ? ring_reference(static_cast<int>(n)).R_ref : 0.0;
   const Barrier barrier(params_.barrier_range, params_.k_barrier);
   const bool route = params_.gamma_route == LawParams::GammaRoute::AroundObstacles && !obstacles.empty();
-  if (route) routes_.reset(obstacles, params_.obstacle_margin, params_.route_clearance);
+  // The obstacles are regrouped only when they change (a failure adds one), not every step.
+  if (route && !routes_.built_for(obstacles))
+    routes_.reset(obstacles, params_.obstacle_margin, params_.route_clearance);
 
   // Verlet candidates (a superset of the neighbours, refreshed by the grid only when needed);
   // each candidate pair's terms are computed once, at the turn of its lower agent, and used by
@@ -193,7 +195,9 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
       pair_gradient_[k] = potentials_.phi_alpha(z, pair_bump_[k]) * n_ij(q_ij, norm2, norm);
       if (barrier.on()) {
         // Closing speed -(p_j - p_i) . q_ij / ||q_ij||: the same seen from either agent.
-        const double closing = norm > 0.0 ? -(agents[candidates.index[e]].p - ai.p).dot(q_ij) / norm : 0.0;
+        const double closing = params_.barrier_braking > 0.0 && norm > 0.0
+                                   ? -(agents[candidates.index[e]].p - ai.p).dot(q_ij) / norm
+                                   : 0.0;
         if (const double f = barrier.force(Barrier::braking_gap(norm, closing, params_.barrier_braking)); f > 0.0) {
           pair_barrier_[k] = f * (norm2 > 0.0 ? Eigen::Vector2d(q_ij / norm) : q_ij);  // q_ij.normalized()
           pair_flags_[k] |= kBarrierOn;
@@ -249,10 +253,12 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
     // The pull's target: q_c, or the ring's closest point q_c + R_ref e_i. Around the obstacles
     // it keeps its magnitude k_c1 ||target - q_i|| and takes the route's first leg.
     const double rho = from_centre.norm();
-    const bool has_target = !ring || rho >= kRingCentreRadius;
-    const Eigen::Vector2d target = ring ? Eigen::Vector2d(centre.q_c + R_ref / rho * from_centre) : centre.q_c;
-    const std::optional<Eigen::Vector2d> leg =
-        route && has_target ? routes_.first_leg(ai.q, target) : std::optional<Eigen::Vector2d>();
+    Eigen::Vector2d target = centre.q_c;
+    std::optional<Eigen::Vector2d> leg;
+    if (route && (!ring || rho >= kRingCentreRadius)) {
+      if (ring) target += R_ref / rho * from_centre;
+      leg = routes_.first_leg(ai.q, target);
+    }
     if (leg) {
       terms.u_gamma[i] = params_.k_c1 * (target - ai.q).norm() * *leg + damping;
     } else if (!ring) {

@@ -30,7 +30,8 @@ Eigen::Vector2d rotated(const Eigen::Vector2d& v, double angle) {
 }  // namespace
 
 void ObstacleRoutes::reset(std::span<const Circle> obstacles, double margin, double clearance) {
-  discs_.assign(obstacles.begin(), obstacles.end());
+  given_.assign(obstacles.begin(), obstacles.end());
+  discs_ = given_;
   for (Circle& disc : discs_) disc.radius += margin + clearance;
   std::vector<int> parent(discs_.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -46,6 +47,12 @@ void ObstacleRoutes::reset(std::span<const Circle> obstacles, double margin, dou
   }
   group_.resize(discs_.size());
   for (std::size_t k = 0; k < discs_.size(); ++k) group_[k] = find_root(parent, static_cast<int>(k));
+}
+
+bool ObstacleRoutes::built_for(std::span<const Circle> obstacles) const {
+  return !given_.empty() &&
+         std::equal(obstacles.begin(), obstacles.end(), given_.begin(), given_.end(),
+                    [](const Circle& a, const Circle& b) { return a.centre == b.centre && a.radius == b.radius; });
 }
 
 std::optional<int> ObstacleRoutes::first_blocking(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

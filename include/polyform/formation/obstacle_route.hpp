@@ -20,6 +20,9 @@ class ObstacleRoutes {
  public:
   /// Grows each circle by `margin + clearance` (m, >= 0) and groups the overlapping ones.
   void reset(std::span<const Circle> obstacles, double margin, double clearance);
+  /// Whether the last reset was for exactly these obstacles (centres and radii; a law resets
+  /// with its own margin and clearance, which do not change).
+  [[nodiscard]] bool built_for(std::span<const Circle> obstacles) const;
 
   /// The unit direction of the first leg of a route from q to t around the grown discs, or
   /// nothing when the straight segment is free (then the route is the straight line). A target
@@ -62,6 +65,7 @@ class ObstacleRoutes {
   [[nodiscard]] Eigen::Vector2d tangent_past(int g, const Eigen::Vector2d& q, const Eigen::Vector2d& t,
                                              const Query& query) const;
 
+  std::vector<Circle> given_;  // the obstacles of the last reset, as given
   std::vector<Circle> discs_;
   std::vector<int> group_;
 };
