@@ -33,7 +33,8 @@ const char* const kGainsHelp = R"(Usage of gains (docs/formation.md, "The ring o
                     "ring") with gains from the ring rule; the pull goes around the
                     obstacles (law.gamma_route "around_obstacles") and the collision
                     barrier looks ahead by the braking distance at the plan's cap
-                    (law.barrier_braking)
+                    (law.barrier_braking); a failed robot is kept off by the barrier
+                    as a live neighbour is (law.failed_robots "neighbour")
   --law centre      the paper's printed law (gamma "centre"): k_c1 = F_out(R)/R, the
                     sensing range widened until the N-gon is stable, if it ever is
   --model NAME      robot model assets/robots/NAME.json (default diff_drive): the side

@@ -28,8 +28,9 @@ const Choices<PlanSpec::Agents> kAgents{{{PlanSpec::Agents::Point, "point"}, {Pl
 const Choices<LawParams::Gamma> kGamma{{{LawParams::Gamma::Centre, "centre"}, {LawParams::Gamma::Ring, "ring"}}};
 const Choices<LawParams::GammaRoute> kRoute{
     {{LawParams::GammaRoute::Straight, "straight"}, {LawParams::GammaRoute::AroundObstacles, "around_obstacles"}}};
-const Choices<LawParams::FailedRobots> kFailed{
-    {{LawParams::FailedRobots::Obstacle, "obstacle"}, {LawParams::FailedRobots::Ignore, "ignore"}}};
+const Choices<LawParams::FailedRobots> kFailed{{{LawParams::FailedRobots::Obstacle, "obstacle"},
+                                                {LawParams::FailedRobots::Ignore, "ignore"},
+                                                {LawParams::FailedRobots::Neighbour, "neighbour"}}};
 const Choices<ModelKind> kModel{{{ModelKind::PointMass, "point-mass"}, {ModelKind::Bullet, "bullet"}}};
 const Choices<PhysicsSpec::Feed> kFeed{
     {{PhysicsSpec::Feed::Virtual, "virtual"}, {PhysicsSpec::Feed::Measured, "measured"}}};
@@ -176,7 +177,8 @@ void visit_law(FieldVisitor& v, LawParams& p) {
            p.obstacle_interior, kInterior);
   v.choice({"failed_robots", "",
             "\"obstacle\": a failed robot becomes a circular obstacle (its footprint; 0 for point masses) for "
-            "`u_beta`; \"ignore\": left out of the law"},
+            "`u_beta`; \"ignore\": left out of the law; \"neighbour\": kept off by the collision barrier alone, as a "
+            "live neighbour is (needs `barrier_range` and `k_barrier` > 0)"},
            p.failed_robots, kFailed);
   v.choice({"gamma", "",
             "`u_gamma`, eq. (14): \"centre\", the printed pull to `q_c`; \"ring\", a pull to the circle `R_ref(N)` "

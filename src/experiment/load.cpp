@@ -129,6 +129,11 @@ void check_fields(const nlohmann::json& doc, Experiment& e, const std::string& f
     fail("/law/barrier_range", "expected at most the sensing range r (" + format_number(r_m) +
                                    " m): the barrier acts on sensed neighbours only");
   }
+  if (law.failed_robots == LawParams::FailedRobots::Neighbour && !(law.barrier_range > 0.0 && law.k_barrier > 0.0)) {
+    fail("/law/failed_robots",
+         "\"neighbour\" keeps the others off a failed robot by the collision barrier alone: it "
+         "needs law.barrier_range and law.k_barrier > 0");
+  }
   if (law.gamma == LawParams::Gamma::Ring) {
     // The ring's radius and its balance R_ref = R - F_out/k_c1 need a side and k_c1 > 0, and
     // only in-range ring neighbours space the robots along the ring.

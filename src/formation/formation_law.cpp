@@ -227,6 +227,15 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
 
     // u_beta = k_o1 sum phi_beta(||q_hat - q_i||_s) n_ik + k_o2 sum b_ik (p_hat - p_i)   (26)
     for (const Circle& obstacle : obstacles) {
+      if (obstacle.barrier_only) {  // a stopped robot: the pair barrier on the distance to its centre
+        const Eigen::Vector2d from = ai.q - obstacle.centre;
+        const double dist = from.norm();
+        if (dist > 0.0) {
+          const double gap = Barrier::braking_gap(dist, -ai.p.dot(from) / dist, params_.barrier_braking);
+          terms.u_beta[i] += barrier.force(gap) / dist * from;
+        }
+        continue;
+      }
       if (barrier.on()) {  // the barrier, on the obstacle's circle grown by the margin
         const Eigen::Vector2d from = ai.q - obstacle.centre;
         const double dist = from.norm();
@@ -289,6 +298,10 @@ Energy FormationLaw::energy(std::span<const Agent> agents, const CentreState& ce
       if (barrier.on()) e.V_barrier += barrier.potential((agents[j].q - agents[i].q).norm());
     }
     for (const Circle& obstacle : obstacles) {
+      if (obstacle.barrier_only) {
+        if (barrier.on()) e.V_barrier += barrier.potential((agents[i].q - obstacle.centre).norm());
+        continue;
+      }
       if (barrier.on()) {
         e.V_barrier +=
             barrier.potential((agents[i].q - obstacle.centre).norm() - obstacle.radius - params_.obstacle_margin);

@@ -124,6 +124,9 @@ void ring_rule(const GainRequest& rq, GainResult& out) {
   // d_beta is pushed shut by the repulsion from both sides, so the route treats it as closed.
   ruled.gamma_route = LawParams::GammaRoute::AroundObstacles;
   ruled.route_clearance = std::max(0.0, c.d_beta - c.obstacle_margin);
+  // A failed robot stops where it was, often on or next to the new ring: as a beta obstacle its
+  // reach d_beta would hold the survivors off their places, so only the barrier keeps them off.
+  ruled.failed_robots = LawParams::FailedRobots::Neighbour;
   Trial t = check(ruled, n, out.radius);
   out.law = t.law;
   out.ring = t.ring;

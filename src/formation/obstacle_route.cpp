@@ -31,8 +31,10 @@ Eigen::Vector2d rotated(const Eigen::Vector2d& v, double angle) {
 
 void ObstacleRoutes::reset(std::span<const Circle> obstacles, double margin, double clearance) {
   given_.assign(obstacles.begin(), obstacles.end());
-  discs_ = given_;
-  for (Circle& disc : discs_) disc.radius += margin + clearance;
+  discs_.clear();
+  for (const Circle& o : given_) {
+    if (!o.barrier_only) discs_.push_back({o.centre, o.radius + margin + clearance});  // no way around a stopped robot
+  }
   std::vector<int> parent(discs_.size());
   std::iota(parent.begin(), parent.end(), 0);
   for (std::size_t a = 0; a < discs_.size(); ++a) {
@@ -50,9 +52,11 @@ void ObstacleRoutes::reset(std::span<const Circle> obstacles, double margin, dou
 }
 
 bool ObstacleRoutes::built_for(std::span<const Circle> obstacles) const {
-  return !given_.empty() &&
-         std::equal(obstacles.begin(), obstacles.end(), given_.begin(), given_.end(),
-                    [](const Circle& a, const Circle& b) { return a.centre == b.centre && a.radius == b.radius; });
+  return !given_.empty() && std::equal(obstacles.begin(), obstacles.end(), given_.begin(), given_.end(),
+                                       [](const Circle& a, const Circle& b) {
+                                         return a.centre == b.centre && a.radius == b.radius &&
+                                                a.barrier_only == b.barrier_only;
+                                       });
 }
 
 std::optional<int> ObstacleRoutes::first_blocking(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

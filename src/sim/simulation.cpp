@@ -105,15 +105,16 @@ void Simulation::collect_law_inputs() {
   law_ids_.clear();
   circles_.clear();
   for (const auto& o : experiment_.obstacles) circles_.push_back({o.centre, o.radius});
-  const bool avoid_failed = experiment_.law.failed_robots == LawParams::FailedRobots::Obstacle;
+  const LawParams::FailedRobots failed = experiment_.law.failed_robots;
   for (std::size_t id = 0; id < state_.agents.size(); ++id) {
     const RobotState& a = state_.agents[id];
     if (a.active) {
       law_agents_.push_back({a.q, a.p});
       law_ids_.push_back(static_cast<int>(id));
-    } else if (avoid_failed) {
-      // A failed robot is a circular obstacle of the footprint radius where it stands.
-      circles_.push_back({state_.robots[id].q, plant_->footprint_radius()});
+    } else if (failed != LawParams::FailedRobots::Ignore) {
+      // A failed robot is a circle of the footprint radius where it stands.
+      circles_.push_back(
+          {state_.robots[id].q, plant_->footprint_radius(), failed == LawParams::FailedRobots::Neighbour});
     }
   }
 }

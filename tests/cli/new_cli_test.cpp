@@ -127,6 +127,41 @@ TEST(NewCli, TheRobotsPassAGateNarrowerThanTheRingAndReform) {
   }
 }
 
+// Robot 2 of the hexagon `new` writes fails at 90 s, on the ring by then: `new` writes
+// law.failed_robots "neighbour", so only the barrier keeps the others off it, and the pentagon
+// is exact 60 s later on both feeds (measured: error 0.0025 ... 0.0038). As a beta obstacle (the
+// paper's treatment) its reach holds the survivors off their places: error 0.045 ... 0.048.
+TEST(NewCli, AFailedRobotOnTheRingIsPassedAndThePentagonReforms) {
+  const auto dir = testing::temp_dir("new-cli-fail");
+  const auto made = run_polyform("new --robots 6 --side 20 --out fail.json", dir);
+  ASSERT_EQ(made.code, 0) << made.output;
+  nlohmann::json doc = read_json_file((dir / "fail.json").string());
+  EXPECT_EQ(doc["law"]["failed_robots"], "neighbour");
+  doc["events"] = nlohmann::json::parse(R"([{"time": 90, "type": "fail", "robot": 2}])");
+  doc["sim"]["duration"] = 150.0;
+  doc["render"] = {{"enabled", false}};
+  for (int seed : {31, 33}) {
+    doc["robots"]["placement"]["seed"] = seed;
+    for (const char* feed : {"virtual", "measured"}) {
+      doc["physics"] = {{"feed", feed}};
+      const auto m = testing::run_doc(doc, dir / "out");
+      std::string what = feed;
+      what += " seed ";
+      what += std::to_string(seed);
+      EXPECT_EQ(m["shape_final"], "5+0") << what;
+      EXPECT_LE(m["polygon_error_final"].get<double>(), 0.02) << what;
+      EXPECT_NEAR(m["polygon_side_final_m"].get<double>(), 20.0, 0.4) << what;
+      EXPECT_EQ(m["robot_contacts"], 0) << what;
+      EXPECT_GE(m["min_robot_distance_m"].get<double>(), 3.0) << what;
+    }
+    nlohmann::json paper = doc;
+    paper["physics"] = {{"feed", "virtual"}};
+    paper["law"]["failed_robots"] = "obstacle";
+    const auto m = testing::run_doc(paper, dir / "out");
+    EXPECT_GT(m["polygon_error_final"].get<double>(), 0.04) << "obstacle, seed " << seed;
+  }
+}
+
 TEST(NewCli, RefusesWhatWouldNotRunAndWritesNothing) {
   const auto dir = testing::temp_dir("new-cli-bad");
   // An obstacle over the whole start box: the loader's own message, exit 2, no file.

@@ -60,6 +60,15 @@ TEST(BadInput, AFailBeforeItsJoinNamesTheEventAsListed) {
   }
 }
 
+TEST(BadInput, FailedRobotsAsNeighboursNeedTheBarrier) {
+  const std::string e = text_error(R"({"sim": {"model": "point-mass"}, "law": {"failed_robots": "neighbour"}})");
+  EXPECT_NE(e.find("/law/failed_robots"), std::string::npos) << e;
+  EXPECT_NE(e.find("needs law.barrier_range and law.k_barrier > 0"), std::string::npos) << e;
+  EXPECT_EQ(text_error(R"({"sim": {"model": "point-mass"},
+                                  "law": {"failed_robots": "neighbour", "barrier_range": 6, "k_barrier": 20}})"),
+            "");
+}
+
 TEST(BadInput, OneToleranceForTheWholeNumberOfPhysicsSteps) {
   PhysicsSpec p;
   p.rate_hz = 240.0;

@@ -57,6 +57,40 @@ TEST(Barrier, TheBrakingGapPushesClosingRobotsApartBeforeTheRange) {
   EXPECT_EQ(with[0], Eigen::Vector2d::Zero());
 }
 
+// law.failed_robots "neighbour": a stopped robot is kept off by the barrier alone, exactly as a
+// live neighbour at rest is, and beyond the barrier's range by nothing (as a beta obstacle,
+// the same circle pushes from up to d_beta away).
+TEST(Barrier, AStoppedRobotIsKeptOffAsALiveNeighbourIsAndNoFurther) {
+  LawParams p;
+  p.barrier_range = 6.0;
+  p.k_barrier = 20.0;
+  p.barrier_braking = 2.33;
+  p.k_f1 = 0.0;  // only the barrier between the two
+  p.k_f2 = 0.0;
+  p.k_c1 = 0.0;
+  p.k_c2 = 0.0;
+  const CentreState centre;
+  for (const double x : {1.5, 4.0, 5.9}) {
+    std::vector<Agent> pair(2);
+    pair[0].p = {0.5, 0.2};
+    pair[1].q = {x, 0.0};
+    std::vector<Eigen::Vector2d> live;
+    FormationLaw(p).compute(pair, centre, {}, live);
+    const std::vector<Agent> one = {pair[0]};
+    const std::vector<Circle> stopped = {{{x, 0.0}, 1.1, true}};
+    std::vector<Eigen::Vector2d> u;
+    FormationLaw(p).compute(one, centre, stopped, u);
+    EXPECT_LT(u[0].x(), 0.0) << x;
+    EXPECT_NEAR((u[0] - live[0]).norm(), 0.0, 1e-12) << x;
+  }
+  const std::vector<Agent> one(1);
+  std::vector<Eigen::Vector2d> u;
+  FormationLaw(p).compute(one, centre, std::vector<Circle>{{{8.0, 0.0}, 1.1, true}}, u);
+  EXPECT_EQ(u[0], Eigen::Vector2d::Zero());
+  FormationLaw(p).compute(one, centre, std::vector<Circle>{{{8.0, 0.0}, 1.1, false}}, u);
+  EXPECT_LT(u[0].x(), 0.0);  // the same circle as a beta obstacle
+}
+
 TEST(Barrier, TheLawWithTheBarrierIsStillTheNegativeGradientOfItsEnergy) {
   LawParams p;
   p.barrier_range = 6.0;
@@ -70,7 +104,7 @@ TEST(Barrier, TheLawWithTheBarrierIsStillTheNegativeGradientOfItsEnergy) {
   agents[0].q = {0.0, 0.0};
   agents[1].q = {2.5, 0.5};
   agents[2].q = {1.0, 3.0};
-  const std::vector<Circle> obstacles = {{{0.0, -4.0}, 1.0}};
+  const std::vector<Circle> obstacles = {{{0.0, -4.0}, 1.0}, {{4.0, 3.0}, 1.1, true}};  // and a stopped robot
   const CentreState centre{{1.0, 1.0}, {0.0, 0.0}};
   std::vector<Eigen::Vector2d> u;
   law.compute(agents, centre, obstacles, u);

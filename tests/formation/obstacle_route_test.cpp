@@ -21,6 +21,16 @@ TEST(ObstacleRoute, AFreeSegmentIsTheStraightLine) {
   EXPECT_FALSE(routes({}).first_leg({0.0, 0.0}, {5.0, 0.0}).has_value());
 }
 
+TEST(ObstacleRoute, AStoppedRobotIsNotGoneAround) {
+  // law.failed_robots "neighbour": the barrier alone keeps robots off it.
+  const ObstacleRoutes r = routes({{{0.0, 0.0}, 1.1, true}, {{0.0, 30.0}, 3.0}}, 2.0);
+  ASSERT_EQ(r.discs().size(), 1u);
+  EXPECT_FALSE(r.first_leg({-10.0, 0.0}, {10.0, 0.0}).has_value());
+  EXPECT_TRUE(r.first_leg({-10.0, 30.0}, {10.0, 30.0}).has_value());
+  EXPECT_TRUE(r.built_for(std::vector<Circle>{{{0.0, 0.0}, 1.1, true}, {{0.0, 30.0}, 3.0}}));
+  EXPECT_FALSE(r.built_for(std::vector<Circle>{{{0.0, 0.0}, 1.1, false}, {{0.0, 30.0}, 3.0}}));
+}
+
 TEST(ObstacleRoute, ADiscInTheWayIsPassedAlongItsTangentOnTheShorterSide) {
   // Disc of radius 3 (1 + a clearance of 2) at the origin, q 10 m to its left, slightly below
   // the line through its centre: the way below is shorter, so the leg is the lower tangent.

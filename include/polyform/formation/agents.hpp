@@ -20,6 +20,9 @@ struct CentreState {
 struct Circle {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< m
   double radius = 0.0;                               ///< m
+  /// A stopped robot kept off as a live neighbour is, by the collision barrier on the distance
+  /// to its centre alone: no beta-agent, no route around it (law.failed_robots "neighbour").
+  bool barrier_only = false;
 };
 
 /// The beta-agent of an agent at (q, p) on a circle: the closest point of the boundary and

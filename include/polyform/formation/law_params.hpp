@@ -85,8 +85,12 @@ struct LawParams {
   double route_clearance = 0.0;  ///< m, added to obstacle_margin when growing the obstacles for the route
 
   /// What the others do about a failed robot. Obstacle: it becomes a circular obstacle
-  /// (beta-agent) of the robot's footprint radius. Ignore: it is left out of the law.
-  enum class FailedRobots { Obstacle, Ignore };
+  /// (beta-agent) of the robot's footprint radius, whose reach d_beta on or near the ring keeps
+  /// the survivors off their places. Ignore: it is left out of the law. Neighbour (an option
+  /// beyond the paper; needs the barrier): the collision barrier keeps the others off it as off
+  /// a live neighbour (barrier_range of its centre), and nothing else does, so the (N-1)-gon
+  /// turns until no vertex is within that range and is then exact.
+  enum class FailedRobots { Obstacle, Ignore, Neighbour };
   FailedRobots failed_robots = FailedRobots::Obstacle;
 
   bool operator==(const LawParams&) const = default;

@@ -18,7 +18,8 @@ namespace polyform {
 /// between them, so a route goes around the whole group.
 class ObstacleRoutes {
  public:
-  /// Grows each circle by `margin + clearance` (m, >= 0) and groups the overlapping ones.
+  /// Grows each circle by `margin + clearance` (m, >= 0) and groups the overlapping ones;
+  /// circles that are barrier_only (stopped robots) are not gone around.
   void reset(std::span<const Circle> obstacles, double margin, double clearance);
   /// Whether the last reset was for exactly these obstacles (centres and radii; a law resets
   /// with its own margin and clearance, which do not change).
