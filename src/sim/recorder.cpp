@@ -73,6 +73,7 @@ void Recorder::record(const Simulation& sim, const Sample& s) {
   samples_.push_back(s);
   if (sim.virtual_feed()) {
     for (std::size_t id = 0; id < st.robots.size(); ++id) {
+      if (!st.robots[id].active) continue;  // as in Sample::tracking_error_max
       tracking_sum2_ += (st.robots[id].q - st.agents[id].q).squaredNorm();
       ++tracking_count_;
     }

@@ -235,6 +235,8 @@ Sample Simulation::sample() {
 
   if (reference_) {
     for (std::size_t id = 0; id < state_.robots.size(); ++id) {
+      // A failed robot tracks nothing: it brakes to rest past the point where its agent stopped.
+      if (!state_.robots[id].active) continue;
       s.tracking_error_max = std::max(s.tracking_error_max, (state_.robots[id].q - state_.agents[id].q).norm());
     }
   }

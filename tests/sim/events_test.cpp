@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "polyform/models/point_mass_plant.hpp"
+#include "polyform/sim/run.hpp"
 #include "polyform/sim/simulation.hpp"
 #include "support/scenario.hpp"
 
@@ -51,6 +52,27 @@ TEST(Events, OthersKeepClearOfAFailedRobotOnlyWhenItIsAnObstacle) {
   // Measured with seed 2: 11.3 m as an obstacle; 0.73 m when it is left out of the law.
   EXPECT_GT(closest_to_failed_robot("obstacle", 2), 10.0);
   EXPECT_LT(closest_to_failed_robot("ignore", 2), 1.0);
+}
+
+// On the virtual feed a failed robot brakes to rest past the point where its agent stopped; it
+// tracks nothing then, and the tracking error is the active robots' alone.
+TEST(Events, AFailedRobotIsNotCountedInTheTrackingError) {
+  const Experiment e = load_experiment(testing::scenario_doc(
+      "hexagon", {{"events", nlohmann::json::parse(R"([{"time": 20, "type": "fail", "robot": 2}])")},
+                  {"sim", {{"model", "bullet"}, {"duration", 30}}},
+                  {"render", {{"enabled", false}}}}));
+  Simulation sim(e, make_plant(e));
+  ASSERT_TRUE(sim.virtual_feed());
+  while (!sim.done()) sim.step();
+  const auto& s = sim.state();
+  ASSERT_FALSE(s.robots[2].active);
+  const double failed_off = (s.robots[2].q - s.agents[2].q).norm();
+  double active_max = 0.0;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    if (s.robots[i].active) active_max = std::max(active_max, (s.robots[i].q - s.agents[i].q).norm());
+  }
+  EXPECT_GT(failed_off, active_max);  // so counting it would change the figure
+  EXPECT_DOUBLE_EQ(sim.sample().tracking_error_max, active_max);
 }
 
 TEST(Goal, AMovingGoalIsFollowed) {
