@@ -140,6 +140,32 @@ void Simulation::follow_unicycle(int id) {
   }
 }
 
+void Simulation::turn_toward_command(int id) {
+  // A differential-drive robot at rest cannot move sideways: the linearization pushes it along
+  // its axis and curves it round (at least min_turn_radius), and where the command points far
+  // off that axis (a neighbour's barrier pressing from the side, a place beside it) it rocks to
+  // and fro without getting there. Slow, with such a command, it turns on the spot instead,
+  // until its axis (either way) is within kTurnDone of the command.
+  constexpr double kTurnSpeed = 0.1;    // m/s: a robot below it may turn on the spot
+  constexpr double kTurnCommand = 0.1;  // m/s^2: a smaller command is a stop (the stop zone's)
+  constexpr double kTurnStart = 0.5;    // rad off the axis: turn on the spot
+  constexpr double kTurnDone = 0.1;     // rad off the axis: drive
+  const auto i = static_cast<std::size_t>(id);
+  const RobotState& robot = state_.robots[i];
+  Command& c = commands_[i];
+  const double u_norm = c.u.norm();
+  if (robot.p.norm() >= kTurnSpeed || u_norm < kTurnCommand) {
+    turning_[i] = 0;
+    return;
+  }
+  const double off = std::abs(std::remainder(std::atan2(c.u.y(), c.u.x()) - robot.theta, std::numbers::pi));
+  turning_[i] = off > (turning_[i] != 0 ? kTurnDone : kTurnStart) ? 1 : 0;
+  if (turning_[i] != 0) {
+    c.align = true;
+    c.align_to = c.u;
+  }
+}
+
 void Simulation::step() {
   const double dt = experiment_.sim.dt;
   collect_law_inputs();
@@ -151,6 +177,7 @@ void Simulation::step() {
   for (std::size_t k = 0; k < law_ids_.size(); ++k)
     state_.u[law_ids_[k]] = limit_agent(u_law_[k], law_agents_[k].p, state_.t, dt, plan_limits_);
   commands_.assign(n, Command{});
+  turning_.resize(n, 0);
   const bool aligning = plan_limits_.aligning(state_.t);
   for (std::size_t k = 0; aligning && k < law_ids_.size(); ++k) {
     commands_[law_ids_[k]].align = true;  // turn toward the law's first command while the plan waits
@@ -164,6 +191,8 @@ void Simulation::step() {
       commands_[id].p_d = state_.agents[id].p;
       if (unicycles_ != nullptr && state_.agents[id].active && !commands_[id].align)
         follow_unicycle(static_cast<int>(id));
+    } else if (!plant_->ideal() && state_.robots[id].active && !commands_[id].align) {
+      turn_toward_command(static_cast<int>(id));
     }
   }
   plant_->advance(commands_, dt);

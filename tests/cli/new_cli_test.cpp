@@ -162,6 +162,34 @@ TEST(NewCli, AFailedRobotOnTheRingIsPassedAndThePentagonReforms) {
   }
 }
 
+// On the measured feed a robot at rest whose command points far off its axis turns on the spot
+// toward it. Without that, survivors of these failures (event grid seeds 6016 and 6044, robot 0
+// or 4 failing at 103.4 s and 104.4 s) stood rocking beside their places, error 0.033 and 0.025
+// 60 s after; with it 0.0033 and 0.0028 (measured).
+TEST(NewCli, OnTheMeasuredFeedARobotTurnsOnTheSpotToReachItsPlace) {
+  const auto dir = testing::temp_dir("new-cli-turn");
+  struct Case {
+    int seed;
+    int robot;
+    double time;
+  };
+  for (const Case& c : {Case{6016, 0, 103.4}, Case{6044, 4, 104.4}}) {
+    std::string args = "new --robots 6 --side 20 --seed ";
+    args += std::to_string(c.seed);
+    const auto made = stdout_of(args, dir);
+    ASSERT_EQ(made.code, 0);
+    nlohmann::json doc = nlohmann::json::parse(made.output);
+    doc["events"] = {{{"time", c.time}, {"type", "fail"}, {"robot", c.robot}}};
+    doc["sim"]["duration"] = c.time + 60.0;
+    doc["physics"] = {{"feed", "measured"}};
+    doc["render"] = {{"enabled", false}};
+    const auto m = testing::run_doc(doc, dir / "out");
+    EXPECT_EQ(m["shape_final"], "5+0") << c.seed;
+    EXPECT_LE(m["polygon_error_final"].get<double>(), 0.02) << c.seed;
+    EXPECT_EQ(m["robot_contacts"], 0) << c.seed;
+  }
+}
+
 TEST(NewCli, RefusesWhatWouldNotRunAndWritesNothing) {
   const auto dir = testing::temp_dir("new-cli-bad");
   // An obstacle over the whole start box: the loader's own message, exit 2, no file.

@@ -58,8 +58,10 @@ TEST(PaperScenariosBullet, FailureLeavesFourPlusOne) {
 
 TEST(PaperScenariosBullet, MeasuredFeedHexagonIsIrregularAndOffTheGoal) {
   const auto m = bullet("printed_hexagon", "measured");
-  EXPECT_EQ(m["shape_final"], "6+0");
-  EXPECT_NEAR(num(m, "polygon_error_final"), 0.273, 0.02);
+  // As irregular as before robots at rest turned on the spot toward a command far off their
+  // axis (0.273, "6+0" then): the shape's count of robots apart flips with so large an error.
+  EXPECT_EQ(m["shape_final"], "5+1");
+  EXPECT_NEAR(num(m, "polygon_error_final"), 0.278, 0.02);
   EXPECT_TRUE(m["formation_time_s"].is_null());
   EXPECT_EQ(m["robot_contacts"], 0);
   EXPECT_TRUE(m["tracking_error_max_m"].is_null());

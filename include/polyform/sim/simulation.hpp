@@ -63,6 +63,9 @@ class Simulation {
   UnicyclePlant* unicycles_ = nullptr;
   void follow_unicycle(
       int id);  ///< robot id's command from its unicycle agent  // reference_ when plan.agents is "unicycle"
+  /// Measured feed on a physical robot: a slow robot whose command points well off its axis
+  /// turns on the spot toward it first (commands_[id].align).
+  void turn_toward_command(int id);
   std::unique_ptr<Law> law_;  // the law named by law.name
   PlanLimits plan_limits_;
   SimState state_;
@@ -74,6 +77,7 @@ class Simulation {
   std::vector<Circle> circles_;
   std::vector<Eigen::Vector2d> u_law_;
   std::vector<Command> commands_;
+  std::vector<char> turning_;  // per robot: turning on the spot toward its command (measured feed)
   std::vector<Command> reference_commands_;
   std::vector<Eigen::Vector2d> points_;
 };
