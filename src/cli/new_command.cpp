@@ -24,6 +24,10 @@ const char* const kNewHelp = R"(Usage of new:
   --goal X,Y        the goal (m, default 80,80)
   --start X,Y       centre of the random placement box (m, default -90,-90)
   --spread H        the box is start +- H in x and y (m; default max(10, spacing x sqrt N))
+  --feed F          what the law reads (physics.feed): measured (default), the robots'
+                    own states; virtual, ideal agents the robots track (the paper's
+                    architecture; the robots lag them by metres where the law turns
+                    sharply: docs/REPRODUCTION.md)
   --seed K          placement seed (default 1)
   --name NAME       the experiment's name, its default output folder (default polygon_N)
   --duration T      simulated seconds (default: at least 150 s, longer for large N and
@@ -77,6 +81,8 @@ struct NewArgs {
   std::optional<std::string> name;
   std::optional<double> duration;
   std::optional<std::string> out;
+  // The robots' own states feed the law (closed loop): no agent for a robot to lag behind.
+  PhysicsSpec::Feed feed = PhysicsSpec::Feed::Measured;
   std::vector<std::string> words;  // the command line, for the description
 };
 
@@ -102,6 +108,15 @@ NewArgs parse(const std::vector<std::string>& argv) {
       if (!h || !(*h >= 0.0) || !std::isfinite(*h))
         throw UsageError("--spread expects a number >= 0 (m), got \"" + v + "\"");
       a.spread = *h;
+    } else if (s == "--feed") {
+      const std::string& v = value();
+      if (v == "measured") {
+        a.feed = PhysicsSpec::Feed::Measured;
+      } else if (v == "virtual") {
+        a.feed = PhysicsSpec::Feed::Virtual;
+      } else {
+        throw UsageError("--feed expects measured or virtual, got \"" + v + "\"");
+      }
     } else if (s == "--seed") {
       const std::string& v = value();
       const auto k = whole_integer(v);
@@ -166,6 +181,7 @@ int new_command(const std::vector<std::string>& argv) {
     e.plan = d->plan;
     e.goal.position = a.goal;
     e.obstacles = a.obstacles;
+    e.physics.feed = a.feed;
     e.sim.duration = a.duration.value_or(default_duration(a, *d));
     std::ostringstream side;
     side << d->side;

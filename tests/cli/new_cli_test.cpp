@@ -44,6 +44,10 @@ TEST(NewCli, WritesAWholeExperimentWithTheLawAndThePlanOfGains) {
   EXPECT_EQ(e.law.gamma, LawParams::Gamma::Ring);
   EXPECT_EQ(e.law.side, 12.0);
   EXPECT_EQ(e.sim.model, ModelKind::Bullet);
+  EXPECT_EQ(e.physics.feed, PhysicsSpec::Feed::Measured);  // closed loop: no agent to lag behind
+  const auto virtual_feed = stdout_of("new --robots 7 --side 12 --feed virtual", dir);
+  ASSERT_EQ(virtual_feed.code, 0);
+  EXPECT_EQ(nlohmann::json::parse(virtual_feed.output)["physics"]["feed"], "virtual");
   // The same law as `polyform gains` prints for that polygon.
   const auto gains = stdout_of("gains --robots 7 --side 12", dir);
   ASSERT_EQ(gains.code, 0);
@@ -206,6 +210,7 @@ TEST(NewCli, RefusesWhatWouldNotRunAndWritesNothing) {
   // Bad arguments, and an existing file is never overwritten.
   EXPECT_EQ(run_polyform("new --robots 6 --side 20 --obstacle 1,2", dir).code, 2);
   EXPECT_EQ(run_polyform("new --robots 6 --side 20 --goal 1", dir).code, 2);
+  EXPECT_EQ(run_polyform("new --robots 6 --side 20 --feed ideal", dir).code, 2);
   EXPECT_EQ(run_polyform("new --side 20", dir).code, 2);
   std::ofstream(dir / "mine.json") << "precious";
   EXPECT_EQ(run_polyform("new --robots 6 --side 20 --out mine.json", dir).code, 2);
