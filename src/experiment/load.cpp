@@ -238,6 +238,19 @@ Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
   return e;
 }
 
+std::optional<Experiment> with_seed(const Experiment& e, unsigned seed, const std::string& file) {
+  if (e.robots.placement.kind != Placement::Kind::Random) return std::nullopt;
+  const auto early_join = [&](const Event& ev) { return ev.kind == Event::Kind::Join && ev.time <= e.plan.align_time; };
+  if (std::any_of(e.events.begin(), e.events.end(), early_join)) return std::nullopt;  // check_joins
+  // Everything else load_experiment checks is the same for every seed (to_json does not write
+  // the poses), and the joins' checks against each other do not involve the placed robots.
+  Experiment out = e;
+  out.robots.placement.seed = seed;
+  out.robots.initial_poses = place_robots(out.robots, out.goal, out.obstacles, file);
+  check_placement(out, file);
+  return out;
+}
+
 Experiment load_experiment_file(const std::string& path) { return load_experiment(read_json_file(path), path); }
 
 void check_footprint(const Experiment& e, double radius) {
