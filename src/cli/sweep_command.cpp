@@ -121,9 +121,9 @@ void print_ids(std::ostream& out, const Sweep& sweep, const std::vector<RunRecor
     if (records[i].status != status) continue;
     if (status == RunStatus::Failed && shown < 20) {
       const std::string values = sweep.axes.empty() ? "" : " (" + sweep.describe(sweep.runs[i]) + ")";
-      out << "  " << sweep.runs[i].id << values << ": " << records[i].message << "\n";
+      out << "  " << sweep.runs.id(i) << values << ": " << records[i].message << "\n";
     } else if (status == RunStatus::Missing && shown < 40) {
-      out << (shown == 0 ? "  " : " ") << sweep.runs[i].id;
+      out << (shown == 0 ? "  " : " ") << sweep.runs.id(i);
     }
     ++shown;
   }
@@ -159,7 +159,9 @@ int submit_to_slurm(const Sweep& sweep, const fs::path& out, const SweepArgs& a)
   dir.check(sweep);
   std::size_t complete = 0;
   if (fs::exists(dir.root())) {
-    for (const auto& run : sweep.runs) complete += dir.read(run.id).status != RunStatus::Missing ? 1U : 0U;
+    for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
+      complete += dir.read(sweep.runs.id(i)).status != RunStatus::Missing ? 1U : 0U;
+    }
   }
   SlurmOptions o;
   o.polyform_binary = this_executable();
@@ -215,7 +217,7 @@ int execute(const SweepArgs& a) {
   }
   report(sweep, out, r, a);
   for (const auto& e : r.errors) {
-    std::cerr << "polyform: run " << sweep.runs[e.index].id << " did not finish: " << e.message << "\n";
+    std::cerr << "polyform: run " << sweep.runs.id(e.index) << " did not finish: " << e.message << "\n";
   }
   if (!r.errors.empty()) {
     std::cerr << "polyform: " << r.errors.size() << " run(s) did not finish; rerun the same command to redo them\n";

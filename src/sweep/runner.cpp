@@ -78,12 +78,13 @@ void write_all(int fd, const std::string& message) {
 }  // namespace
 
 int execute_run(const Sweep& sweep, const SweepDir& dir, std::size_t index) {
-  const Run& run = sweep.runs.at(index);
+  const Run run = sweep.runs.at(index);
+  const Experiment experiment = sweep.experiment(run);  // built here, in the worker: the sweep keeps none
   const auto start = Clock::now();
   RunOptions options;
   options.out_dir = dir.run_dir(run.id);
   try {
-    (void)run_experiment(run.experiment, options);
+    (void)run_experiment(experiment, options);
     return 0;
   } catch (const RunError& e) {
     dir.record_failure(run.id, e.what(), std::chrono::duration<double>(Clock::now() - start).count());
@@ -146,7 +147,7 @@ std::vector<Outcome> run_pool(const Sweep& sweep, const SweepDir& dir, const std
     o.wall_time_s = std::chrono::duration<double>(Clock::now() - w.start).count();
     const std::string message = read_all(w.message_fd);
     ::close(w.message_fd);
-    const std::string& id = sweep.runs[w.index].id;
+    const std::string id = sweep.runs.id(w.index);
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
       o.kind = Outcome::Kind::Ok;
     } else if (WIFEXITED(status) && WEXITSTATUS(status) == kWorkerFailed) {

@@ -52,17 +52,14 @@ void add_into(std::optional<long long>& acc, const json& m, const char* key) {
 }
 
 // The run that stands for group g (its first run): where the group's axis values are read.
-const Run& group_run(const Sweep& sweep, std::size_t g) {
-  const std::size_t per_group = sweep.runs.size() / sweep.groups;
-  return sweep.runs[g * per_group];
-}
+Run group_run(const Sweep& sweep, std::size_t g) { return sweep.runs[g * sweep.runs.per_group()]; }
 
 }  // namespace
 
 std::vector<RunRecord> read_records(const Sweep& sweep, const SweepDir& dir) {
   std::vector<RunRecord> records;
   records.reserve(sweep.runs.size());
-  for (const auto& run : sweep.runs) records.push_back(dir.read(run.id));
+  for (std::size_t i = 0; i < sweep.runs.size(); ++i) records.push_back(dir.read(sweep.runs.id(i)));
   return records;
 }
 
@@ -80,7 +77,8 @@ std::vector<GroupStats> group_stats(const Sweep& sweep, const std::vector<RunRec
   std::vector<std::vector<double>> times(sweep.groups);
   std::vector<std::vector<double>> goal_errors(sweep.groups);
   for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
-    GroupStats& g = groups[sweep.runs[i].group];
+    const std::size_t group = i / sweep.runs.per_group();
+    GroupStats& g = groups[group];
     const RunRecord& r = records[i];
     ++g.runs;
     if (r.status == RunStatus::Missing) {
@@ -96,13 +94,13 @@ std::vector<GroupStats> group_stats(const Sweep& sweep, const std::vector<RunRec
     // Formed: the polygon error fell to the threshold and stayed there to the end (recorder).
     if (const auto t = number(m, "formation_time_s")) {
       ++g.formed;
-      times[sweep.runs[i].group].push_back(*t);
+      times[group].push_back(*t);
     }
     min_into(g.min_robot_distance, number(m, "min_robot_distance_m"));
     min_into(g.min_obstacle_clearance, number(m, "min_obstacle_clearance_m"));
     add_into(g.robot_contacts, m, "robot_contacts");
     add_into(g.obstacle_contacts, m, "obstacle_contacts");
-    if (const auto e = number(m, "goal_error_m")) goal_errors[sweep.runs[i].group].push_back(*e);
+    if (const auto e = number(m, "goal_error_m")) goal_errors[group].push_back(*e);
   }
   for (std::size_t k = 0; k < groups.size(); ++k) {
     GroupStats& g = groups[k];
@@ -144,7 +142,7 @@ std::string summary_csv(const Sweep& sweep, const std::vector<RunRecord>& record
   for (const auto& k : keys) add(out, ",", csv_field(k));
   out += "\n";
   for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
-    const Run& run = sweep.runs[i];
+    const Run run = sweep.runs[i];
     const RunRecord& r = records[i];
     out += run.id;
     for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
@@ -164,8 +162,7 @@ std::string timings_csv(const Sweep& sweep, const std::vector<RunRecord>& record
   std::string out = "run_id,status,wall_time_s\n";
   for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
     const RunRecord& r = records[i];
-    out +=
-        sweep.runs[i].id + "," + to_string(r.status) + "," + (r.wall_time_s ? json(*r.wall_time_s).dump() : "") + "\n";
+    add(out, sweep.runs.id(i), ",", to_string(r.status), ",", r.wall_time_s ? json(*r.wall_time_s).dump() : "", "\n");
   }
   return out;
 }
@@ -181,8 +178,8 @@ json summary_json(const Sweep& sweep, const std::vector<RunRecord>& records) {
   for (std::size_t i = 0; i < records.size(); ++i) {
     switch (records[i].status) {
       case RunStatus::Ok: ++ok; break;
-      case RunStatus::Failed: failed.push_back({{"id", sweep.runs[i].id}, {"message", records[i].message}}); break;
-      case RunStatus::Missing: missing.push_back(sweep.runs[i].id); break;
+      case RunStatus::Failed: failed.push_back({{"id", sweep.runs.id(i)}, {"message", records[i].message}}); break;
+      case RunStatus::Missing: missing.push_back(sweep.runs.id(i)); break;
     }
   }
   j["ok"] = ok;
@@ -196,7 +193,7 @@ json summary_json(const Sweep& sweep, const std::vector<RunRecord>& records) {
   for (std::size_t g = 0; g < stats.size(); ++g) {
     const GroupStats& s = stats[g];
     json values = json::object();
-    const Run& run = group_run(sweep, g);
+    const Run run = group_run(sweep, g);
     for (std::size_t k = 0; k < sweep.group_axes(); ++k)
       values[sweep.axes[k].column] = sweep.axes[k].values[run.values[k]];
     groups.push_back({{"values", values},
@@ -233,7 +230,7 @@ std::string summary_table(const Sweep& sweep, const std::vector<RunRecord>& reco
   out += rule;
   for (std::size_t g = 0; g < stats.size(); ++g) {
     const GroupStats& s = stats[g];
-    const Run& run = group_run(sweep, g);
+    const Run run = group_run(sweep, g);
     out += "|";
     for (std::size_t k = 0; k < sweep.group_axes(); ++k) {
       add(out, " ", value_text(sweep.axes[k].values[run.values[k]]), " |");
@@ -274,14 +271,14 @@ std::string summary_md(const Sweep& sweep, const std::vector<RunRecord>& records
     for (std::size_t i = 0; i < records.size(); ++i) {
       if (records[i].status == RunStatus::Failed) {
         const std::string values = sweep.axes.empty() ? "" : " (" + sweep.describe(sweep.runs[i]) + ")";
-        out += "- " + sweep.runs[i].id + values + ": " + records[i].message + "\n";
+        add(out, "- ", sweep.runs.id(i), values, ": ", records[i].message, "\n");
       }
     }
   }
   if (missing > 0) {
     out += "\nMissing runs:";
     for (std::size_t i = 0; i < records.size(); ++i) {
-      if (records[i].status == RunStatus::Missing) out += " " + sweep.runs[i].id;
+      if (records[i].status == RunStatus::Missing) add(out, " ", sweep.runs.id(i));
     }
     out += "\n";
   }

@@ -12,7 +12,7 @@ namespace {
 void count_share(const Sweep& sweep, const SweepDir& dir, const std::vector<std::size_t>& indices, SweepResult& r) {
   r.ok = r.failed = r.missing = 0;
   for (std::size_t i : indices) {
-    const RunStatus s = r.records.empty() ? dir.read(sweep.runs[i].id).status : r.records[i].status;
+    const RunStatus s = r.records.empty() ? dir.read(sweep.runs.id(i)).status : r.records[i].status;
     r.ok += s == RunStatus::Ok ? 1 : 0;
     r.failed += s == RunStatus::Failed ? 1 : 0;
     r.missing += s == RunStatus::Missing ? 1 : 0;
@@ -60,7 +60,7 @@ SweepResult run_sweep(const Sweep& sweep, const SweepOptions& options) {
   result.total = indices.size();
   std::vector<std::size_t> todo;
   for (std::size_t i : indices) {
-    const std::string& id = sweep.runs[i].id;
+    const std::string id = sweep.runs.id(i);
     if (dir.read(id).status != RunStatus::Missing) {
       fs::remove_all(dir.staging_dir(id));  // a stale staging folder beside a complete run
       continue;
@@ -75,7 +75,7 @@ SweepResult run_sweep(const Sweep& sweep, const SweepOptions& options) {
   std::size_t done = result.skipped;
   std::size_t failed = 0;
   for (std::size_t i : indices) {
-    if (dir.read(sweep.runs[i].id).status == RunStatus::Failed) ++failed;
+    if (dir.read(sweep.runs.id(i)).status == RunStatus::Failed) ++failed;
   }
   if (!todo.empty()) progress.update(done, failed, 0);
   const unsigned jobs = options.jobs > 0 ? options.jobs : available_cpus();

@@ -1,18 +1,17 @@
 #include "polyform/sweep/sweep_spec.hpp"
 
-#include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <optional>
 #include <set>
 
+#include "polyform/experiment/load.hpp"
 #include "polyform/json/config_error.hpp"
 #include "polyform/json/json_reader.hpp"
-#include "polyform/experiment/load.hpp"
 #include "polyform/physics/robot_model.hpp"
 #include "polyform/render/video_encoder.hpp"
+#include "polyform/sweep/identity_hash.hpp"
 
 namespace polyform::sweep {
 namespace fs = std::filesystem;
@@ -102,13 +101,22 @@ std::string default_name(const std::string& file) {
   return stem.empty() ? "sweep" : stem;
 }
 
-std::size_t digits(std::size_t n) {
-  std::size_t d = 1;
-  while (n >= 10) {
-    n /= 10;
-    ++d;
+// Sets `s` in `doc`; an error names the setter's place in the sweep file.
+void apply_setter(json& doc, const Setter& s, const Sweep& sweep) {
+  try {
+    apply(doc, s.pointer, *s.value);
+  } catch (const ApplyError& e) {
+    throw ConfigError(s.sweep_path, e.message + " in " + sweep.base_label, sweep.file);
   }
-  return d;
+}
+
+// Sets the run's axis values in `doc`. Every run sets the same fields, so applied over another
+// run's document it gives the same document as over run_base.
+void apply_axes(json& doc, const Run& run, const Sweep& sweep) {
+  for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+    const Axis& a = sweep.axes[k];
+    apply_setter(doc, {a.pointer, &a.values[run.values[k]], a.value_path(run.values[k])}, sweep);
+  }
 }
 
 // The setter a bad experiment's error (at `error_path` of the experiment) is blamed on: one that
@@ -145,7 +153,6 @@ class Loader {
     check_conflicts();
     expand();
     validate_runs();
-    sweep_.hash = fnv1a_hex(sweep_.identity().dump());
     return std::move(sweep_);
   }
 
@@ -295,47 +302,20 @@ class Loader {
   }
 
   void expand() {
+    std::vector<std::size_t> sizes;
     std::size_t total = 1;
     for (const auto& a : sweep_.axes) {
       if (a.values.size() > kMaxRuns / total) {
         throw error(a.sweep_path, "the sweep has more than " + std::to_string(kMaxRuns) + " runs");
       }
       total *= a.values.size();
+      sizes.push_back(a.values.size());
     }
-    const std::size_t seeds = !sweep_.axes.empty() && sweep_.axes.back().seed ? sweep_.axes.back().values.size() : 1;
-    sweep_.groups = total / seeds;
-    const std::size_t width = std::max<std::size_t>(4, digits(total - 1));
-    json base_doc = sweep_.base;
-    for (const auto& s : setters_) apply_or_throw(base_doc, s);
-    check_base(base_doc);
-    sweep_.runs.reserve(total);
-    for (std::size_t index = 0; index < total; ++index) {
-      Run run;
-      run.index = index;
-      const std::string n = std::to_string(index);
-      run.id = std::string(width - n.size(), '0') + n;
-      run.group = index / seeds;
-      run.values.resize(sweep_.axes.size());
-      std::size_t rest = index;
-      for (std::size_t k = sweep_.axes.size(); k-- > 0;) {
-        run.values[k] = rest % sweep_.axes[k].values.size();
-        rest /= sweep_.axes[k].values.size();
-      }
-      run.document = base_doc;
-      for (std::size_t k = 0; k < sweep_.axes.size(); ++k) {
-        const Axis& a = sweep_.axes[k];
-        apply_or_throw(run.document, {a.pointer, &a.values[run.values[k]], a.value_path(run.values[k])});
-      }
-      sweep_.runs.push_back(std::move(run));
-    }
-  }
-
-  void apply_or_throw(json& doc, const Setter& s) const {
-    try {
-      apply(doc, s.pointer, *s.value);
-    } catch (const ApplyError& e) {
-      throw error(s.sweep_path, e.message + " in " + sweep_.base_label);
-    }
+    sweep_.runs = RunList(sizes, !sweep_.axes.empty() && sweep_.axes.back().seed);
+    sweep_.groups = sweep_.runs.groups();
+    sweep_.run_base = sweep_.base;
+    for (const auto& s : setters_) apply_setter(sweep_.run_base, s, sweep_);
+    check_base(sweep_.run_base);
   }
 
   // The base with the overrides alone: an error that no axis can be responsible for is the
@@ -355,38 +335,64 @@ class Loader {
   }
 
   // Every run's document must load, and for physical robots its robot model must load and fit.
+  // Each run is built, checked, fed to the hash and dropped: a million runs of kilobytes each
+  // would not fit in memory. A group's first run is loaded from its document; its other seeds
+  // redo only what a seed changes (with_seed: the random placement and its checks), which finds
+  // the same errors, and hash as the first run's text with their seed.
   void validate_runs() {
-    std::map<std::string, double> footprints;  // robot model name -> footprint radius
-    bool ffmpeg_checked = false;
-    for (auto& run : sweep_.runs) {
-      std::string path;
-      try {
-        path.clear();
-        run.experiment = load_experiment(run.document);
-        const Experiment& e = run.experiment;
-        if (e.sim.model == ModelKind::Bullet) {
-          path = "/robots/model";
-          auto it = footprints.find(e.robots.model);
-          if (it == footprints.end()) {
-            it =
-                footprints.emplace(e.robots.model, footprint_radius(load_robot_model(robot_model_path(e.robots.model))))
-                    .first;
-          }
-          path.clear();
-          check_footprint(e, it->second);
+    IdentityHash hash(sweep_.axes);
+    const bool seeds = !sweep_.axes.empty() && sweep_.axes.back().seed;
+    json doc = sweep_.run_base;
+    std::optional<Experiment> first;  // the group's first run
+    for (std::size_t index = 0; index < sweep_.runs.size(); ++index) {
+      const Run run = sweep_.runs[index];
+      const json values = sweep_.values(run);
+      if (seeds && index % sweep_.runs.per_group() != 0) {
+        const auto seed = sweep_.axes.back().values[run.values.back()].get<unsigned>();
+        if (const auto e = validated(run, [&] { return with_seed(*first, seed); })) {
+          if (!hash.add_seed(run, values, seed)) hash.add(run, values, *e);
+          continue;
         }
-        if (e.render.enabled && e.render.video && !ffmpeg_checked) {
-          path = "/render/video";
-          try {
-            render::check_ffmpeg();
-          } catch (const std::exception& ex) {
-            throw ConfigError("/render/video", ex.what());
-          }
-          ffmpeg_checked = true;
-        }
-      } catch (const ConfigError& e) {
-        throw run_error(run, path.empty() ? e.path() : path, e.what());
       }
+      apply_axes(doc, run, sweep_);
+      const auto e = validated(run, [&] { return std::optional<Experiment>(load_experiment(doc)); });
+      hash.add(run, values, *e);
+      if (index % sweep_.runs.per_group() == 0) first = e;
+    }
+    sweep_.hash = hash.finish();
+  }
+
+  // The run's experiment (`load` gives it, or nullopt) and what load_experiment leaves to the
+  // sweep: the robot model and its footprint for physical robots, ffmpeg for video. Errors name
+  // the run and the sweep file's value to blame.
+  template <typename Load>
+  std::optional<Experiment> validated(const Run& run, const Load& load) {
+    std::string path;
+    try {
+      std::optional<Experiment> e = load();
+      if (!e) return e;
+      if (e->sim.model == ModelKind::Bullet) {
+        path = "/robots/model";
+        auto it = footprints_.find(e->robots.model);
+        if (it == footprints_.end()) {
+          const double radius = footprint_radius(load_robot_model(robot_model_path(e->robots.model)));
+          it = footprints_.emplace(e->robots.model, radius).first;
+        }
+        path.clear();
+        check_footprint(*e, it->second);
+      }
+      if (e->render.enabled && e->render.video && !ffmpeg_checked_) {
+        path = "/render/video";
+        try {
+          render::check_ffmpeg();
+        } catch (const std::exception& ex) {
+          throw ConfigError("/render/video", ex.what());
+        }
+        ffmpeg_checked_ = true;
+      }
+      return e;
+    } catch (const ConfigError& e) {
+      throw run_error(run, path.empty() ? e.path() : path, e.what());
     }
   }
 
@@ -412,7 +418,9 @@ class Loader {
   const json& doc_;
   std::string file_;
   Sweep sweep_;
-  std::vector<Setter> setters_;  // overrides and the render flag
+  std::vector<Setter> setters_;               // overrides and the render flag
+  std::map<std::string, double> footprints_;  // robot model name -> footprint radius
+  bool ffmpeg_checked_ = false;
 };
 
 }  // namespace
@@ -420,18 +428,6 @@ class Loader {
 std::string Axis::value_path(std::size_t i) const { return range ? sweep_path : sweep_path + "/" + std::to_string(i); }
 
 std::size_t Sweep::group_axes() const { return !axes.empty() && axes.back().seed ? axes.size() - 1 : axes.size(); }
-
-nlohmann::json Sweep::identity() const {
-  json runs_json = json::array();
-  for (const auto& run : runs) {
-    json values = json::array();
-    for (std::size_t k = 0; k < axes.size(); ++k) values.push_back(axes[k].values[run.values[k]]);
-    runs_json.push_back({{"id", run.id}, {"values", values}, {"experiment", to_json(run.experiment)}});
-  }
-  json columns = json::array();
-  for (const auto& a : axes) columns.push_back({{"column", a.column}, {"pointer", a.pointer}});
-  return {{"axes", columns}, {"runs", runs_json}};
-}
 
 std::string Sweep::describe(const Run& run) const {
   std::string out;
@@ -441,6 +437,20 @@ std::string Sweep::describe(const Run& run) const {
   }
   return out;
 }
+
+json Sweep::values(const Run& run) const {
+  json out = json::array();
+  for (std::size_t k = 0; k < axes.size(); ++k) out.push_back(axes[k].values[run.values[k]]);
+  return out;
+}
+
+json Sweep::document(const Run& run) const {
+  json doc = run_base;
+  apply_axes(doc, run, *this);
+  return doc;
+}
+
+Experiment Sweep::experiment(const Run& run) const { return load_experiment(document(run)); }
 
 Sweep load_sweep(const nlohmann::json& doc, const std::string& file) { return Loader(doc, file).load(); }
 
@@ -455,17 +465,6 @@ std::vector<std::size_t> share(std::size_t runs, std::size_t task, std::size_t o
 
 std::string value_text(const nlohmann::json& value) {
   return value.is_string() ? value.get<std::string>() : value.dump();
-}
-
-std::string fnv1a_hex(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
 }
 
 }  // namespace polyform::sweep

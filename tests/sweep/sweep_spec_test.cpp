@@ -7,6 +7,7 @@
 #include <set>
 
 #include "polyform/json/config_error.hpp"
+#include "polyform/sweep/fnv1a.hpp"
 #include "sweep/sweep_support.hpp"
 
 namespace polyform::sweep {
@@ -31,17 +32,18 @@ TEST(SweepSpec, RunsAreTheProductWithAxesSortedByPointerAndSeedsInnermost) {
   EXPECT_EQ(s.groups, 6U);
   EXPECT_EQ(s.name, "sweep");
   for (std::size_t i = 0; i < s.runs.size(); ++i) {
-    const sweep::Run& r = s.runs[i];
+    const sweep::Run r = s.runs[i];
+    const Experiment e = s.experiment(r);
     EXPECT_EQ(r.index, i);
     EXPECT_EQ(r.group, i / 2);
     const double k_c1 = 0.1 * static_cast<double>(i / 4 + 1);
     const int count = 5 + static_cast<int>((i / 2) % 2);
     const unsigned seed = 3 + static_cast<unsigned>(i % 2);
-    EXPECT_DOUBLE_EQ(r.experiment.law.k_c1, k_c1) << i;
-    EXPECT_EQ(r.experiment.robots.count, count) << i;
-    EXPECT_EQ(r.experiment.robots.placement.seed, seed) << i;
-    EXPECT_EQ(r.experiment.sim.model, ModelKind::PointMass);
-    EXPECT_FALSE(r.experiment.render.enabled);  // rendering is off unless the sweep turns it on
+    EXPECT_DOUBLE_EQ(e.law.k_c1, k_c1) << i;
+    EXPECT_EQ(e.robots.count, count) << i;
+    EXPECT_EQ(e.robots.placement.seed, seed) << i;
+    EXPECT_EQ(e.sim.model, ModelKind::PointMass);
+    EXPECT_FALSE(e.render.enabled);  // rendering is off unless the sweep turns it on
   }
   EXPECT_EQ(s.runs[0].id, "0000");
   EXPECT_EQ(s.runs[11].id, "0011");
@@ -51,17 +53,17 @@ TEST(SweepSpec, RunsAreTheProductWithAxesSortedByPointerAndSeedsInnermost) {
 TEST(SweepSpec, SeedListsRangesAndNoAxes) {
   const Sweep list = load_sweep({{"base", hexagon_base()}, {"seeds", {7, 2, 9}}}, "");
   ASSERT_EQ(list.runs.size(), 3U);
-  EXPECT_EQ(list.runs[0].experiment.robots.placement.seed, 7U);
-  EXPECT_EQ(list.runs[2].experiment.robots.placement.seed, 9U);
+  EXPECT_EQ(list.experiment(list.runs[0]).robots.placement.seed, 7U);
+  EXPECT_EQ(list.experiment(list.runs[2]).robots.placement.seed, 9U);
   EXPECT_EQ(list.axes[0].value_path(1), "/seeds/1");
   EXPECT_EQ(list.groups, 1U);
   const Sweep range = load_sweep({{"base", hexagon_base()}, {"seeds", {{"from", 1}, {"to", 100}}}}, "");
   ASSERT_EQ(range.runs.size(), 100U);
-  EXPECT_EQ(range.runs[99].experiment.robots.placement.seed, 100U);
+  EXPECT_EQ(range.experiment(range.runs[99]).robots.placement.seed, 100U);
   EXPECT_EQ(range.runs[99].id, "0099");
   const Sweep one = load_sweep({{"base", hexagon_base()}, {"render", true}}, "");
   ASSERT_EQ(one.runs.size(), 1U);
-  EXPECT_TRUE(one.runs[0].experiment.render.enabled);
+  EXPECT_TRUE(one.experiment(one.runs[0]).render.enabled);
   EXPECT_EQ(one.groups, 1U);
 }
 
@@ -88,6 +90,58 @@ TEST(SweepSpec, BaseFileIsRelativeToTheSweepFile) {
   EXPECT_EQ(s.hash.size(), 16U);
   const Sweep other = load_sweep({{"base", hexagon_base()}, {"seeds", {1, 3}}}, "");
   EXPECT_NE(s.hash, other.hash);
+}
+
+// The hash is of the whole identity document's text, fed run by run: sweep folders written when
+// the sweep kept that document (and every run) in memory keep their hash, so resume finds them.
+TEST(SweepSpec, HashIsThatOfTheWholeIdentityDocument) {
+  json joins = testing::scenario_doc("join");
+  joins["events"][0]["time"] = 0;  // checked against the placed robots: each seed loads its document
+  json heading = hexagon_base();
+  heading["robots"]["placement"]["heading"] = "random";
+  const std::vector<json> docs = {
+      {{"base", hexagon_base()}, {"seeds", {{"from", 3}, {"to", 9}}}, {"axes", {{"/law/k_c1", {0.1, 0.2}}}}},
+      {{"base", heading}, {"seeds", {4, 1, 7}}, {"axes", {{"/robots/count", {4, 6}}, {"/sim/model", {"point-mass"}}}}},
+      {{"base", testing::scenario_doc("obstacle")}, {"seeds", {1, 2}}},
+      {{"base", joins}, {"seeds", {1, 2, 3}}},
+      {{"base", testing::scenario_doc("join")}, {"axes", {{"/law/k_c1", {0.5, 1.151}}}}},
+      {{"base", hexagon_base()}},
+      json::parse(R"({"base": {"robots": {"placement": {"kind": "explicit", "poses": [[0, 0], [5, 0]]}},
+                               "sim": {"model": "point-mass"}},
+                      "axes": {"/law/k_c1": [0.5, 1.0]}})"),
+  };
+  for (const json& doc : docs) {
+    const Sweep s = load_sweep(doc, "");
+    json runs = json::array();
+    for (std::size_t i = 0; i < s.runs.size(); ++i) {
+      const sweep::Run run = s.runs[i];
+      runs.push_back({{"id", run.id}, {"values", s.values(run)}, {"experiment", to_json(s.experiment(run))}});
+    }
+    json columns = json::array();
+    for (const auto& a : s.axes) columns.push_back({{"column", a.column}, {"pointer", a.pointer}});
+    const json identity = {{"axes", columns}, {"runs", runs}};
+    EXPECT_EQ(s.hash, fnv1a_hex(identity.dump())) << doc.dump().substr(0, 200);
+  }
+}
+
+// A seed can make a run bad (here two robots' bodies overlap where min_spacing lets them): that
+// is found before anything runs, on the run it makes bad, whichever seeds come before it.
+TEST(SweepSpec, ASeedThatMakesABadRunIsFoundUpFront) {
+  const json doc = {{"base", hexagon_base()},
+                    {"overrides", {{"/robots/min_spacing", 2.5}}},
+                    {"seeds", {{"from", 1}, {"to", 3}}},
+                    {"axes", {{"/law/k_c1", {0.2, 0.4}}}}};
+  try {
+    (void)load_sweep(doc, "s.json");
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "/seeds");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "s.json: /seeds: /robots/placement/seed = 2 makes a bad experiment, run 0001 (/law/k_c1 = 0.2, seed = 2): "
+        "/robots/placement: robots 1 and 4 are 2.73401 m apart: their bodies (footprint radius 1.39284 m) "
+        "overlap");
+  }
 }
 
 TEST(SweepSpec, SharesAreDisjointAndCoverEveryRun) {

@@ -1,7 +1,8 @@
 #pragma once
 // A sweep file: a base experiment, overrides, and axes whose product is the list of runs.
 // Parsed, expanded and every run validated by load_sweep() before anything runs; the format
-// and the order of the runs are described in docs/sweeps.md.
+// and the order of the runs are described in docs/sweeps.md. A run's document and experiment
+// are built when asked for (Sweep::document, Sweep::experiment), never kept for every run.
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "polyform/experiment/experiment.hpp"
+#include "polyform/sweep/run_list.hpp"
 
 namespace polyform::sweep {
 
@@ -28,16 +30,6 @@ struct Axis {
   [[nodiscard]] std::string value_path(std::size_t i) const;
 };
 
-/// One run: a point of the product of the axes.
-struct Run {
-  std::size_t index = 0;            ///< position in the fixed run order, 0-based
-  std::string id;                   ///< the zero-padded index ("0007"): its folder runs/<id>/
-  std::vector<std::size_t> values;  ///< index into each axis's values, in axis order
-  std::size_t group = 0;            ///< index of its combination of the non-seed axes
-  nlohmann::json document;          ///< the experiment document it runs (base + overrides + values)
-  Experiment experiment;            ///< document, loaded and validated
-};
-
 struct Sweep {               // NOLINT(bugprone-exception-escape): as RunRecord, nlohmann::json's noexcept move
   std::string name;          ///< "name", default: the sweep file's stem
   std::string file;          ///< the sweep file ("" for an in-memory document)
@@ -46,17 +38,24 @@ struct Sweep {               // NOLINT(bugprone-exception-escape): as RunRecord,
   nlohmann::json overrides;  ///< pointer -> value, applied to every run
   bool render = false;       ///< "render": runs keep their render section when true
   std::vector<Axis> axes;    ///< non-seed axes sorted by pointer, then the seeds axis
-  std::vector<Run> runs;     ///< the product, first axis outermost, seeds innermost
+  nlohmann::json run_base;   ///< the base with the overrides and the render flag: every run's start
+  RunList runs;              ///< the product, first axis outermost, seeds innermost
   std::size_t groups = 1;    ///< number of combinations of the non-seed axes
-  std::string hash;          ///< identity of the resolved sweep (16 hex digits)
+  /// Identity of the resolved sweep (16 hex digits): FNV-1a of the JSON text
+  /// {"axes": [{"column", "pointer"} ...], "runs": [{"experiment", "id", "values"} ...]} with each
+  /// run's resolved experiment (to_json). sweep.json in the output folder stores it.
+  std::string hash;
 
   /// The non-seed axes (all but a trailing seeds axis).
   [[nodiscard]] std::size_t group_axes() const;
-  /// What identifies the sweep: each run's id, axis values and resolved experiment.
-  /// `hash` is computed from it; sweep.json in the output folder stores it.
-  [[nodiscard]] nlohmann::json identity() const;
   /// "seed = 3, /law/k_c1 = 0.5" for a run.
   [[nodiscard]] std::string describe(const Run& run) const;
+  /// The run's axis values, in axis order.
+  [[nodiscard]] nlohmann::json values(const Run& run) const;
+  /// The experiment document the run runs: run_base with the run's axis values.
+  [[nodiscard]] nlohmann::json document(const Run& run) const;
+  /// That document loaded. load_sweep validated every run, so for a loaded sweep it does not throw.
+  [[nodiscard]] Experiment experiment(const Run& run) const;
 };
 
 /// Reads, expands and validates a sweep file. Throws ConfigError naming the sweep file's JSON
@@ -71,8 +70,5 @@ std::vector<std::size_t> share(std::size_t runs, std::size_t task, std::size_t o
 
 /// An axis or override value as a summary cell: strings as they are, everything else as JSON.
 std::string value_text(const nlohmann::json& value);
-
-/// 64-bit FNV-1a of `text`, as 16 lowercase hex digits.
-std::string fnv1a_hex(const std::string& text);
 
 }  // namespace polyform::sweep
