@@ -63,8 +63,13 @@ TEST(SweepScale, AHundredThousandSeedsAreValidatedInLittleMemory) {
   const std::string output = testing::read_file(dir / "output.txt");
   EXPECT_EQ(m.code, 2) << output;
   EXPECT_NE(output.find("holds no sweep (no sweep.json): nothing to collect"), std::string::npos) << output;
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // A sanitized binary's shadow memory and slowdown are the sanitizer's, not the product's:
+  // there only the behaviour is checked (scripts/sanitizers.sh; the Release suite checks the rest).
+#else
   EXPECT_LT(m.peak_kb, 200 * 1024) << "peak RSS " << m.peak_kb / 1024 << " MB";
   EXPECT_LT(m.seconds, 8.0);
+#endif
   std::filesystem::remove_all(dir);
 }
 
