@@ -76,8 +76,12 @@ UnicycleCommand FeedbackLinearization::command(const Eigen::Vector2d& u, double 
 }
 
 void FeedbackLinearization::advance(double xi_dot_achieved, double v_measured, double dt) {
+  // m/s: a speed below any that matters. Holding decays xi geometrically and, left alone, into
+  // the denormals, where omega' above comes out 0/0 (S^(3/2) underflows while S > 0).
+  constexpr double kNegligibleSpeed = 1e-12;
   xi_ += xi_dot_achieved * dt;
   xi_ = std::clamp(xi_, v_measured - params_.max_lead, v_measured + params_.max_lead);
+  if (std::abs(xi_) < kNegligibleSpeed) xi_ = 0.0;
 }
 
 }  // namespace polyform

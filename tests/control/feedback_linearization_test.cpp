@@ -23,6 +23,24 @@ struct Unicycle {
   }
 };
 
+// A robot held at rest for minutes (a command just under the stop threshold) and then asked to
+// move: xi had decayed into the denormals, where omega' was 0/0 (a Bullet run of 20 robots ended
+// "non-finite state" at 296.6 s).
+TEST(FeedbackLinearization, AfterALongHoldTheCommandIsFinite) {
+  FeedbackLinearization dfl({}, 0.01);
+  const double dt = 1.0 / 60.0;
+  for (int k = 0; k < 60 * 400; ++k) {
+    const auto cmd = dfl.command({0.03, 0.035}, -2.2);
+    ASSERT_TRUE(cmd.holding) << k;
+    dfl.advance(cmd.v_dot, 0.0, dt);
+  }
+  EXPECT_EQ(dfl.xi(), 0.0);
+  const auto cmd = dfl.command({0.08, 0.09}, -2.2);
+  EXPECT_FALSE(cmd.holding);
+  EXPECT_TRUE(std::isfinite(cmd.v) && std::isfinite(cmd.v_dot) && std::isfinite(cmd.omega) &&
+              std::isfinite(cmd.omega_dot));
+}
+
 TEST(FeedbackLinearization, AwayFromZeroTheLinearizedSystemIsADoubleIntegrator) {
   // xi0 = 6 m/s, outside the singular zone (epsilon 1 m/s) for the whole second (xi' = u_par
   // keeps it above 3 m/s): the exact law, so the point moves as q0 + p0 t + u t^2 / 2. The
