@@ -7,6 +7,18 @@
 namespace polyform {
 namespace {
 
+// The barrier (range 6 m, gain 20) and nothing else: no pair potential, consensus or pull.
+LawParams only_the_barrier() {
+  LawParams p;
+  p.barrier_range = 6.0;
+  p.k_barrier = 20.0;
+  p.k_f1 = 0.0;
+  p.k_f2 = 0.0;
+  p.k_c1 = 0.0;
+  p.k_c2 = 0.0;
+  return p;
+}
+
 TEST(Barrier, ForceIsMinusThePotentialsSlopeAndGrowsWithoutBoundAsTheGapCloses) {
   const Barrier b(6.0, 20.0);
   for (double s : {0.05, 0.5, 1.0, 3.0, 5.9}) {
@@ -26,13 +38,7 @@ TEST(Barrier, TheBrakingGapPushesClosingRobotsApartBeforeTheRange) {
   EXPECT_DOUBLE_EQ(Barrier::braking_gap(8.0, 6.0, 2.33), 8.0 - 36.0 / 4.66);
   EXPECT_EQ(Barrier::braking_gap(8.0, -6.0, 2.33), 8.0);
   EXPECT_EQ(Barrier::braking_gap(8.0, 6.0, 0.0), 8.0);
-  LawParams p;
-  p.barrier_range = 6.0;
-  p.k_barrier = 20.0;
-  p.k_f1 = 0.0;  // only the barrier between the two
-  p.k_f2 = 0.0;
-  p.k_c1 = 0.0;
-  p.k_c2 = 0.0;
+  const LawParams p = only_the_barrier();
   std::vector<Agent> agents(2);
   agents[1].q = {8.0, 0.0};
   const CentreState centre;
@@ -61,14 +67,8 @@ TEST(Barrier, TheBrakingGapPushesClosingRobotsApartBeforeTheRange) {
 // live neighbour at rest is, and beyond the barrier's range by nothing (as a beta obstacle,
 // the same circle pushes from up to d_beta away).
 TEST(Barrier, AStoppedRobotIsKeptOffAsALiveNeighbourIsAndNoFurther) {
-  LawParams p;
-  p.barrier_range = 6.0;
-  p.k_barrier = 20.0;
+  LawParams p = only_the_barrier();
   p.barrier_braking = 2.33;
-  p.k_f1 = 0.0;  // only the barrier between the two
-  p.k_f2 = 0.0;
-  p.k_c1 = 0.0;
-  p.k_c2 = 0.0;
   const CentreState centre;
   for (const double x : {1.5, 4.0, 5.9}) {
     std::vector<Agent> pair(2);
