@@ -202,11 +202,14 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     targets.append(("Failure of any one robot and a join at a random time and place, N = 6 and 12, Bullet, both feeds",
                     ">= 99 of 100 regular (N-1)- or (N+1)-gon within 60 s of the event, 0 contacts",
                     "<br>".join(parts), "met" if met else "missed (see below)"))
+    # hex_formation: {feed: median formation time (s) or None}
+    ran = {f: t for f, t in hex_formation.items() if t is not None}
     targets.append(("Formation time, N = 6, side 20 m, free space", "median <= 30 s on Bullet",
-                    "median %.1f s (`configs/hexagon.json` on Bullet, 100 starts per feed; `polyform new --robots 6 "
-                    "--side 20` writes the same law and plan, the route and braking acting only near obstacles "
-                    "and closing robots)" % hex_formation if hex_formation is not None else "not run",
-                    "met" if hex_formation is not None and hex_formation <= 30 else "missed"))
+                    "median %s (`configs/hexagon.json` on Bullet, 100 starts per feed; `polyform new --robots 6 "
+                    "--side 20` writes the same law and plan, the route, braking and failed-robot rule acting only "
+                    "near obstacles, closing robots and failures)" % ", ".join(
+                        "%.1f s (%s feed)" % (t, f) for f, t in ran.items()) if ran else "not run",
+                    "met" if ran and all(t <= 30 for t in ran.values()) else "missed"))
 
     w("## The polygon on the physical robots in general (issue 20)\n")
     w("What a new user gets from `polyform new` (the gain rule's law with the pull around the "

@@ -739,8 +739,9 @@ def main():
               "is confined to the start, where robots at rest facing the goal lag their agents, "
               "which accelerate at once in the law's direction.\n")
 
-    hex_virtual = split(hex_bu, "/physics/feed").get("virtual", [])
-    hex_formation = median(vals(hex_virtual, "formation_time_s"))
+    hex_feeds = split(hex_bu, "/physics/feed")
+    hex_formation = {feed: median(vals(hex_feeds.get(feed, []), "formation_time_s"))
+                     for feed in ("virtual", "measured")}
     L.extend(general_targets.section(
         os.path.join(run.out), run.polyform, args.jobs,
         {"obstacle": args.obstacle_seeds, "event": args.event_seeds, "polygon": args.polygon_seeds},
