@@ -207,7 +207,21 @@ int run(const Args& a) {
       if (!fs::exists(d / "trajectory.csv"))
         throw UsageError(d.string() + " holds no trajectory.csv (not a run's output folder)");
     }
-    std::cout << polyform::compare_trajectories(dir_a / "trajectory.csv", dir_b / "trajectory.csv").dump(2) << '\n';
+    nlohmann::json result;
+    try {
+      result = polyform::compare_trajectories(dir_a / "trajectory.csv", dir_b / "trajectory.csv");
+    } catch (const std::runtime_error& e) {  // a file that is not a whole trajectory.csv is bad input
+      throw UsageError(e.what());
+    }
+    std::cout << result.dump(2) << '\n';
+    const long only_a = result["rows_only_in_a"];
+    const long only_b = result["rows_only_in_b"];
+    if (only_a > 0 || only_b > 0) {
+      std::cerr << "polyform: compare: " << only_a << " rows of " << dir_a.string() << " and " << only_b << " of "
+                << dir_b.string()
+                << " have no counterpart (runs of different lengths or robot counts); compared over the "
+                << result["rows_compared"] << " rows in common\n";
+    }
     return kExitOk;
   }
   const std::string config = a.config ? *a.config : default_config();

@@ -1,5 +1,6 @@
 #include "polyform/sim/compare.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -34,10 +35,17 @@ TrajectoryPositions parse_trajectory_positions(std::istream& in, const std::stri
   std::string line;
   std::getline(in, line);
   if (line.rfind("t,robot,x,y,", 0) != 0) throw std::runtime_error(name + " is not a polyform trajectory.csv");
+  // Every row has the header's cells and ends with a newline: a row cut short (a file copied or
+  // written only in part) is refused, not read as a shorter number.
+  const auto cells = std::count(line.begin(), line.end(), ',');
   TrajectoryPositions out;
   long row = 1;
   while (std::getline(in, line)) {
     ++row;
+    if (in.eof() || std::count(line.begin(), line.end(), ',') != cells) {
+      throw std::runtime_error(name + ":" + std::to_string(row) + ": a row cut short (expected " +
+                               std::to_string(cells + 1) + " cells ending with a newline)");
+    }
     std::istringstream s(line);
     std::string t, robot, x, y;
     if (!std::getline(s, t, ',') || !std::getline(s, robot, ',') || !std::getline(s, x, ',') ||
@@ -67,9 +75,13 @@ nlohmann::json compare_trajectories(const std::filesystem::path& a, const std::f
   };
   std::map<int, Acc> per_robot;
   Acc all;
+  long only_a = 0;
   for (const auto& [key, xa] : pa) {
     const auto it = pb.find(key);
-    if (it == pb.end()) continue;
+    if (it == pb.end()) {
+      ++only_a;
+      continue;
+    }
     const double d = std::hypot(xa.first - it->second.first, xa.second - it->second.second);
     for (Acc* acc : {&per_robot[key.second], &all}) {
       acc->sum2 += d * d;
@@ -85,6 +97,9 @@ nlohmann::json compare_trajectories(const std::filesystem::path& a, const std::f
   out["a"] = a.string();
   out["b"] = b.string();
   out["rows_compared"] = all.n;
+  // Runs of different lengths or robot counts are compared over the rows they share; say so.
+  out["rows_only_in_a"] = only_a;
+  out["rows_only_in_b"] = static_cast<long>(pb.size()) - all.n;
   out["rms_m"] = std::sqrt(all.sum2 / static_cast<double>(all.n));
   out["max_m"] = all.max;
   out["max_time_s"] = all.max_t;

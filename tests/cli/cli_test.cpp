@@ -180,6 +180,29 @@ TEST(Cli, CompareGivesThePathDeviationBetweenTwoRuns) {
   EXPECT_EQ(run_cli("compare bullet nowhere", dir).code, 2);
 }
 
+// Issue 24, defect 9: a last row cut short inside y was read as a shorter number (exit 0, a
+// spurious deviation); runs of different lengths were compared over their overlap silently.
+TEST(Cli, CompareRefusesARowCutShortAndSaysWhatItLeftOut) {
+  const auto dir = testing::temp_dir("cli-compare-cut");
+  const std::string printed = (testing::source_dir() / "configs" / "printed_hexagon.json").string();
+  ASSERT_EQ(run_cli("run " + printed + " --no-render --duration 5 --model point-mass --out a --quiet", dir).code, 0);
+  ASSERT_EQ(run_cli("run " + printed + " --no-render --duration 4 --model point-mass --out short --quiet", dir).code,
+            0);
+  std::filesystem::create_directories(dir / "cut");
+  std::string csv = testing::read_file(dir / "a" / "trajectory.csv");
+  csv.pop_back();  // the last newline
+  const auto last = csv.rfind('\n');
+  const auto y = csv.find(',', csv.find(',', csv.find(',', last + 1) + 1) + 1);  // the comma before y
+  csv.resize(y + 3);                                                             // "y" cut after two characters
+  std::ofstream(dir / "cut" / "trajectory.csv") << csv;
+  const Result cut = run_cli("compare a cut", dir);
+  EXPECT_EQ(cut.code, 2) << cut.output;
+  EXPECT_NE(cut.output.find("a row cut short"), std::string::npos) << cut.output;
+  const Result shorter = run_cli("compare a short", dir);
+  ASSERT_EQ(shorter.code, 0) << shorter.output;
+  EXPECT_NE(shorter.output.find("have no counterpart"), std::string::npos) << shorter.output;
+}
+
 }  // namespace
 }  // namespace polyform
 
