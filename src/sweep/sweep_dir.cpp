@@ -97,7 +97,14 @@ void SweepDir::claim(const Sweep& sweep) const {
 RunRecord SweepDir::read(const std::string& id) const {
   RunRecord r;
   const fs::path dir = run_dir(id);
-  if (auto m = read_object(dir / "metrics.json")) {
+  // A run's metrics.json always has its step count and simulated time: without them (`{}`, a
+  // file of someone else's) the run is not complete, and is redone.
+  auto m = read_object(dir / "metrics.json");
+  if (m && !(m->contains("steps") && (*m)["steps"].is_number() && m->contains("sim_time_s") &&
+             (*m)["sim_time_s"].is_number())) {
+    m.reset();
+  }
+  if (m) {
     r.status = RunStatus::Ok;
     r.wall_time_s = number_or_null(*m, "wall_time_s");
     r.metrics = std::move(*m);

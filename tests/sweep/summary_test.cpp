@@ -1,5 +1,6 @@
 // The summary files from run records: columns, quoting, per-combination statistics.
 #include "polyform/sweep/summary.hpp"
+#include "polyform/sweep/sweep_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,23 @@ namespace polyform::sweep {
 namespace {
 
 using nlohmann::json;
+
+// Issue 24, defect 10: a metrics.json of `{}` counted as a complete run (resume never redid it).
+TEST(SweepSummary, ARunIsCompleteOnlyWithTheMetricsARunWrites) {
+  const auto dir = testing::temp_dir("sweep-dir-complete");
+  const SweepDir sweep_dir(dir);
+  auto metrics = [&](const std::string& id, const std::string& text) {
+    std::filesystem::create_directories(sweep_dir.run_dir(id));
+    testing::write_text(sweep_dir.run_dir(id) / "metrics.json", text);
+  };
+  metrics("0000", "{}");
+  metrics("0001", R"({"steps": "6000", "sim_time_s": 100})");
+  metrics("0002", R"({"steps": 6000, "sim_time_s": 100, "shape_final": "6+0"})");
+  EXPECT_EQ(sweep_dir.read("0000").status, RunStatus::Missing);
+  EXPECT_EQ(sweep_dir.read("0001").status, RunStatus::Missing);
+  EXPECT_EQ(sweep_dir.read("0002").status, RunStatus::Ok);
+  std::filesystem::remove_all(dir);
+}
 
 TEST(SweepSummary, PercentileInterpolatesBetweenRanks) {
   EXPECT_FALSE(percentile({}, 0.5).has_value());

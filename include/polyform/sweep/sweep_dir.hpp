@@ -44,8 +44,9 @@ class SweepDir {
   /// Creates the folder and writes sweep.json if it is not there yet (after check()).
   void claim(const Sweep& sweep) const;
 
-  /// The run's state. A run is complete only when runs/<id>/ holds a metrics.json (or a
-  /// failure.json) that parses: both appear only by renaming a finished staging folder.
+  /// The run's state. A run is complete only when runs/<id>/ holds a metrics.json with the
+  /// run's `steps` and `sim_time_s` (or a failure.json with its message) that parses: both
+  /// appear only by renaming a finished staging folder.
   [[nodiscard]] RunRecord read(const std::string& id) const;
   /// Removes what an interrupted attempt at the run left: runs/<id>.partial, and runs/<id>/
   /// unless it is complete. Call only for runs this process owns.
