@@ -6,7 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "bindings.hpp"
@@ -39,10 +41,17 @@ class PySimulation {
       std::atomic<bool>& flag;
       ~Done() { flag.store(false); }
     } clear_on_return{stepping_};
+    if (failed_) throw RunError(*failed_);
     const py::gil_scoped_release release;
     auto next_check = std::chrono::steady_clock::now() + kSignalCheck;
     for (long k = 0; k < n; ++k) {
-      sim_->step();
+      try {
+        sim_->step();
+      } catch (const RunError& e) {
+        // Its state is broken (non-finite): stepping or sampling it again would fail obscurely.
+        failed_ = std::string("this Simulation failed and cannot go on (make a new one): ") + e.what();
+        throw;
+      }
       sim_->plant().drain_contacts(contacts_);
       if (k + 1 < n && std::chrono::steady_clock::now() >= next_check) {
         if (check_signals()) {
@@ -84,6 +93,7 @@ class PySimulation {
   [[nodiscard]] py::array_t<double> goal() const { return point(sim().state().goal); }
 
   [[nodiscard]] py::dict sample() {
+    if (failed_) throw RunError(*failed_);
     const Sample s = sim().sample();
     py::dict d;
     d["t"] = s.t;
@@ -153,6 +163,7 @@ class PySimulation {
     return *sim_;
   }
 
+  std::optional<std::string> failed_;  // set when step() failed with a RunError
   // The simulation keeps a reference to the experiment: declared first, destroyed last.
   std::unique_ptr<const Experiment> experiment_;
   std::unique_ptr<Simulation> sim_;

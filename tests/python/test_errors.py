@@ -24,6 +24,10 @@ def test_a_non_finite_state_is_a_run_error_naming_the_robot_and_the_time():
     with pytest.raises(polyform.RunError, match=r"robot 0 has a non-finite state at t = [0-9.]+ s") as err:
         sim.step(600)
     assert isinstance(err.value, RuntimeError)
+    # Issue 24, defect 8: afterwards it says so (a ValueError about vector sizes before).
+    for again in (lambda: sim.step(), sim.sample):
+        with pytest.raises(polyform.RunError, match="failed and cannot go on.*non-finite state"):
+            again()
 
 
 def test_run_keeps_what_a_failed_run_recorded(tmp_path):
