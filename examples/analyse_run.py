@@ -2,7 +2,7 @@
 """Plot a polyform run's polygon error and minimum distances from its CSV files.
 
     polyform run configs/obstacle.json --model point-mass --no-render --out /tmp/obs
-    python3 examples/analyse_run.py /tmp/obs            # writes /tmp/obs/analysis.png
+    python3 examples/analyse_run.py /tmp/obs            # writes /tmp/obs-analysis.png
 
 Reads timeseries.csv (and contacts.csv, when the run has one) with pandas (columns:
 docs/outputs.md) and draws, against time, the polygon error (log scale, with the 0.05
@@ -72,12 +72,15 @@ def analyse(run: pathlib.Path, out: pathlib.Path) -> dict:
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run", type=pathlib.Path, help="a run's output folder (holds timeseries.csv)")
-    parser.add_argument("--out", type=pathlib.Path, help="the PNG to write (default RUN/analysis.png)")
+    parser.add_argument("--out", type=pathlib.Path,
+                        help="the PNG to write (default RUN-analysis.png beside the run's folder: a run "
+                             "refuses to replace a folder that holds files it did not write)")
     args = parser.parse_args(argv)
     if not (args.run / "timeseries.csv").exists():
         print(f"analyse_run.py: {args.run} holds no timeseries.csv (not a run's output folder)", file=sys.stderr)
         return 2
-    out = args.out or args.run / "analysis.png"
+    run = args.run.resolve()
+    out = args.out or run.with_name(run.name + "-analysis.png")
     summary = analyse(args.run, out)
     formed = f"formed at {summary['formed_at_s']:.1f} s" if summary["formed_at_s"] is not None else "never formed"
     clearance = summary["min_obstacle_clearance_m"]

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,6 +25,15 @@ namespace {
 
 bool is_output_folder(const fs::path& dir) {
   return fs::exists(dir / "config.resolved.json") || fs::exists(dir / "metrics.json");
+}
+
+// What a run writes into its folder: anything else in a previous run's folder is the user's.
+bool written_by_a_run(const std::string& name) {
+  static const std::set<std::string> kNames = {
+      "config.resolved.json", "metrics.json",     "timeseries.csv", "trajectory.csv",
+      "contacts.csv",         "trajectories.png", "plots.png",      "video.mp4",
+      "ffmpeg.log",           "frames",           "failed.json",    "interrupted.json"};
+  return kNames.contains(name) || name.starts_with(".polyform");
 }
 
 // A folder we may replace: absent, empty, or one of our own outputs.
@@ -127,6 +137,21 @@ OutputDir::OutputDir(const fs::path& out, const Notice& notice)
     throw OutputError("output folder " + shown +
                       " exists and is not a polyform output folder (no config.resolved.json); "
                       "choose another with --out");
+  }
+  if (fs::is_directory(fs::symlink_status(target_))) {
+    // A run replaces its folder as a whole: files put there since (an analysis, notes) would go.
+    std::string theirs;
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(target_)) {
+      const std::string name = entry.path().filename().string();
+      if (written_by_a_run(name)) continue;
+      if (++count <= 5) theirs += (theirs.empty() ? "" : ", ") + name;
+    }
+    if (count > 0) {
+      throw OutputError("output folder " + shown + " holds " + std::to_string(count) +
+                        " file(s) a run did not write (" + theirs + (count > 5 ? ", ..." : "") +
+                        "): a run replaces its folder as a whole; move them out or choose another --out");
+    }
   }
   std::error_code ec;
   fs::create_directories(target_.parent_path(), ec);

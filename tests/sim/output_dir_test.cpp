@@ -145,6 +145,22 @@ TEST(OutputDir, NeverReplacesAUsersFolder) {
   EXPECT_FALSE(fs::exists(root / "mine.partial"));
 }
 
+// Issue 24, defect 11: a file put into a run's folder since (examples/analyse_run.py used to
+// write analysis.png there) went without a word when the next run replaced the folder.
+TEST(OutputDir, NeverReplacesAFolderHoldingFilesARunDidNotWrite) {
+  const auto root = testing::temp_dir("outdir-theirs");
+  const fs::path out = root / "run";
+  fs::create_directories(out / "frames");
+  for (const char* name : {"config.resolved.json", "metrics.json", "trajectory.csv", "video.mp4"})
+    write(out / name, "");
+  EXPECT_EQ(refusal(out), "");  // only a run's own files: replaced
+  write(out / "analysis.png", "mine");
+  const std::string why = refusal(out);
+  EXPECT_NE(why.find("holds 1 file(s) a run did not write (analysis.png)"), std::string::npos) << why;
+  EXPECT_EQ(testing::read_file(out / "analysis.png"), "mine");
+  EXPECT_FALSE(fs::exists(root / "run.partial"));
+}
+
 TEST(OutputDir, ASecondRunIsRefusedWhileTheFirstHoldsTheFolder) {
   const auto root = testing::temp_dir("outdir-lock");
   OutputDir first(root / "run", nullptr);
