@@ -1,6 +1,7 @@
 #pragma once
 // What every polyform subcommand's argument parsing shares: the usage error (exit 2) and reading
 // a whole argument as a number.
+#include <charconv>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -13,26 +14,23 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// `text` as a number if all of it is one, else nothing.
+/// `text` as a decimal number if all of it is one, else nothing (std::stod would also read
+/// "0x10" as 16, and " 5" with its space).
 inline std::optional<double> whole_double(const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v, std::chars_format::general);
+  if (text.empty() || ec != std::errc() || ptr != end) return std::nullopt;
+  return v;
 }
 
-/// `text` as an integer if all of it is one, else nothing.
+/// `text` as a decimal integer if all of it is one, else nothing.
 inline std::optional<long long> whole_integer(const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const long long v = std::stoll(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
+  long long v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end) return std::nullopt;
+  return v;
 }
 
 }  // namespace polyform::cli

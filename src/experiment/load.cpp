@@ -107,6 +107,11 @@ void check_fields(const nlohmann::json& doc, Experiment& e, const std::string& f
          "expected a folder name (not empty, \".\" or \"..\", no slashes): it names the output folder, got \"" +
              e.name + "\"");
   }
+  if (std::any_of(e.name.begin(), e.name.end(),
+                  [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+    fail("/name",
+         "expected a folder name without control characters (a NUL, a newline, ...): it names the output folder");
+  }
   RobotsSpec& r = e.robots;
   if (r.model.empty() || r.model.find('/') != std::string::npos) {
     fail("/robots/model", "expected a robot model name (a file assets/robots/<name>.json), got \"" + r.model + "\"");
@@ -144,6 +149,10 @@ void check_fields(const nlohmann::json& doc, Experiment& e, const std::string& f
                          format_number(law.side) +
                          " m): otherwise no robot senses its ring neighbours and nothing spaces them");
     }
+  }
+  if (e.sim.duration < e.sim.dt * (1.0 - 1e-9)) {
+    fail("/sim/duration", "expected at least one control step, sim.dt = " + format_number(e.sim.dt) +
+                              " s (it would run no step), got " + format_number(e.sim.duration) + " s");
   }
   if (e.sim.sample_period < e.sim.dt * (1.0 - 1e-9)) {
     fail("/sim/sample_period", "expected a number >= sim.dt (" + format_number(e.sim.dt) + " s)");
@@ -209,6 +218,14 @@ Experiment load_experiment(const nlohmann::json& doc, const std::string& file) {
                         "robot " + std::to_string(ev.robot) + " does not exist (robots are 0.." +
                             std::to_string(total - 1) + ", joining robots included)",
                         file);
+    }
+    for (std::size_t j = 0; j < i; ++j) {  // events are in time order
+      if (e.events[j].kind == Event::Kind::Fail && e.events[j].robot == ev.robot) {
+        throw ConfigError(path,
+                          "robot " + std::to_string(ev.robot) + " already fails at t = " +
+                              format_number(e.events[j].time) + " s (" + event_paths[j] + ")",
+                          file);
+      }
     }
     for (const Event& join : e.events) {
       // At the same time too: events at one time run in the order listed, and a robot that

@@ -1,6 +1,7 @@
 #include "polyform/json/json_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -339,6 +340,8 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
 }
 
 nlohmann::json read_json_file(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw ConfigError("", "is a folder, not a JSON file", file);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ConfigError("", "cannot open file", file);
   std::ostringstream s;

@@ -180,6 +180,15 @@ TEST(Cli, CompareGivesThePathDeviationBetweenTwoRuns) {
   EXPECT_EQ(run_cli("compare bullet nowhere", dir).code, 2);
 }
 
+// Issue 24, defect 12: numbers on the command line are decimal ("0x10" ran 16 s).
+TEST(Cli, NumbersAreDecimal) {
+  const auto dir = testing::temp_dir("cli-numbers");
+  const Result r = run_cli("run --model point-mass --no-render --duration 0x10 --quiet --out x", dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--duration expects a number, got \"0x10\""), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+}
+
 // Issue 24, defect 9: a last row cut short inside y was read as a shorter number (exit 0, a
 // spurious deviation); runs of different lengths were compared over their overlap silently.
 TEST(Cli, CompareRefusesARowCutShortAndSaysWhatItLeftOut) {

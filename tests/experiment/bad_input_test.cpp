@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 #include <string>
 
 #include "polyform/experiment/load.hpp"
@@ -57,6 +58,23 @@ TEST(BadInput, AFailBeforeItsJoinNamesTheEventAsListed) {
     EXPECT_EQ(e.path(), "/events/0/robot");
     EXPECT_NE(std::string(e.what()).find("fails at t = 10 s, before it joins at t = 20 s"), std::string::npos)
         << e.what();
+  }
+}
+
+// Issue 24, defect 12: each of these ran, or was refused with the wrong reason.
+TEST(BadInput, SmallerCasesAreRefusedAtTheirPath) {
+  std::string e = text_error(R"({"sim": {"model": "point-mass", "duration": 0.001}})");
+  EXPECT_NE(e.find("/sim/duration: expected at least one control step"), std::string::npos) << e;
+  e = text_error(R"({"sim": {"model": "point-mass"}, "events": [{"time": 6, "type": "fail", "robot": 1},
+                                                               {"time": 5, "type": "fail", "robot": 1}]})");
+  EXPECT_NE(e.find("/events/0/robot: robot 1 already fails at t = 5 s (/events/1)"), std::string::npos) << e;
+  e = text_error("{\"name\": \"a\\u0000b\", \"sim\": {\"model\": \"point-mass\"}}");
+  EXPECT_NE(e.find("/name: expected a folder name without control characters"), std::string::npos) << e;
+  try {
+    (void)read_json_file(std::filesystem::temp_directory_path().string());
+    ADD_FAILURE();
+  } catch (const ConfigError& err) {
+    EXPECT_NE(std::string(err.what()).find("is a folder, not a JSON file"), std::string::npos) << err.what();
   }
 }
 
