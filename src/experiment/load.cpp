@@ -83,11 +83,18 @@ void check_placement(const Experiment& e, const std::string& file) {
       e.robots.placement.kind == Placement::Kind::Explicit ? "/robots/placement/poses" : "/robots/placement";
   if (const auto ij = first_close_pair(poses, e.robots.min_spacing)) {
     const auto [i, j] = *ij;
-    throw ConfigError(index_path(where, j),
-                      "robots " + std::to_string(i) + " and " + std::to_string(j) +
-                          " overlap: " + format_number(distance(poses, *ij)) +
-                          " m apart, closer than robots.min_spacing = " + format_number(e.robots.min_spacing) + " m",
-                      file);
+    const double d = distance(poses, *ij);
+    std::string message = "robots " + std::to_string(i) + " and " + std::to_string(j);
+    if (d == 0.0) {  // whatever min_spacing says (0 too): two bodies cannot share a place
+      message += " are at the same point";
+    } else {
+      message += " overlap: ";
+      message += format_number(d);
+      message += " m apart, closer than robots.min_spacing = ";
+      message += format_number(e.robots.min_spacing);
+      message += " m";
+    }
+    throw ConfigError(index_path(where, j), message, file);
   }
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (const auto k = first_obstacle_hit(poses[i].position, 0.0, e.obstacles)) {

@@ -70,6 +70,9 @@ TEST(BadInput, SmallerCasesAreRefusedAtTheirPath) {
   EXPECT_NE(e.find("/events/0/robot: robot 1 already fails at t = 5 s (/events/1)"), std::string::npos) << e;
   e = text_error("{\"name\": \"a\\u0000b\", \"sim\": {\"model\": \"point-mass\"}}");
   EXPECT_NE(e.find("/name: expected a folder name without control characters"), std::string::npos) << e;
+  e = text_error(R"({"sim": {"model": "point-mass"}, "robots": {"min_spacing": 0,
+                   "placement": {"kind": "explicit", "poses": [[0, 0], [5, 5], [0, 0]]}}})");
+  EXPECT_NE(e.find("/robots/placement/poses/2: robots 0 and 2 are at the same point"), std::string::npos) << e;
   try {
     (void)read_json_file(std::filesystem::temp_directory_path().string());
     ADD_FAILURE();
