@@ -1,20 +1,56 @@
 // polyform.load and polyform.Experiment.
 #include <pybind11/stl.h>
 
+#include <cmath>
+
 #include "bindings.hpp"
 #include "polyform/experiment/load.hpp"
+#include "polyform/json/config_error.hpp"
 #include "polyform/json/json_reader.hpp"
 
 namespace py = pybind11;
 
 namespace polyform::python {
 
-nlohmann::json to_json_value(const py::handle& object) {
-  const py::object json = py::module_::import("json");
-  // allow_nan=False: JSON has no NaN, and nlohmann would refuse it with a less clear message.
-  const std::string text = py::str(json.attr("dumps")(object, py::arg("allow_nan") = false));
-  return nlohmann::json::parse(text);
+namespace {
+
+// A Python value as JSON, walked in C++ so that what JSON cannot hold is refused at its path:
+// numpy's scalars (numpy.int64, numpy.float64) are numbers as Python's are; NaN and infinities,
+// sets, objects are not JSON.
+nlohmann::json to_json_at(const py::handle& v, const std::string& path) {
+  const std::string at = path.empty() ? "(document)" : path;
+  if (v.is_none()) return nullptr;
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>();
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  if (py::isinstance<py::dict>(v)) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [key, value] : v.cast<py::dict>()) {
+      if (!py::isinstance<py::str>(key)) throw ConfigError(at, "not JSON: a key that is not a string");
+      const std::string k = key.cast<std::string>();
+      out[k] = to_json_at(value, path + "/" + k);
+    }
+    return out;
+  }
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
+    nlohmann::json out = nlohmann::json::array();
+    std::size_t i = 0;
+    for (const auto& item : v) out.push_back(to_json_at(item, path + "/" + std::to_string(i++)));
+    return out;
+  }
+  const std::string type = py::str(py::type::of(v).attr("__name__"));
+  if (py::hasattr(v, "__index__"))
+    return py::int_(py::reinterpret_borrow<py::object>(v)).cast<long long>();  // int, numpy.int64, ...
+  if (py::isinstance<py::float_>(v) || py::hasattr(v, "__float__")) {
+    const double x = py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
+    if (!std::isfinite(x)) throw ConfigError(at, "not JSON: " + py::str(v).cast<std::string>() + " (" + type + ")");
+    return x;
+  }
+  throw ConfigError(at, "not JSON: a " + type);
 }
+
+}  // namespace
+
+nlohmann::json to_json_value(const py::handle& object) { return to_json_at(object, ""); }
 
 py::object to_python(const nlohmann::json& value) { return py::module_::import("json").attr("loads")(value.dump()); }
 
@@ -46,13 +82,7 @@ PyExperiment load(const py::object& source) {
     throw py::type_error("polyform.load expects a file path or a dict, got " +
                          std::string(py::str(py::type::of(source).attr("__name__"))));
   }
-  nlohmann::json doc;
-  try {
-    doc = to_json_value(source);
-  } catch (const py::error_already_set& e) {
-    // e.g. a value json cannot write (a set, NaN): say so as bad input.
-    throw py::value_error(std::string("(document): not JSON: ") + e.what());
-  }
+  const nlohmann::json doc = to_json_value(source);  // ConfigError (a ValueError) at the path
   return {std::make_shared<const Experiment>(load_experiment(doc))};
 }
 

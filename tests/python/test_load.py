@@ -57,9 +57,21 @@ def test_a_missing_file_and_broken_json_are_value_errors(tmp_path):
         polyform.load(str(broken))
 
 
-def test_a_dict_that_is_not_json_is_a_value_error():
-    with pytest.raises(ValueError, match="not JSON"):
+def test_a_dict_that_is_not_json_is_a_value_error_at_its_path():
+    with pytest.raises(ValueError, match=r"/sim/duration: not JSON: nan"):
         polyform.load({"sim": {"duration": float("nan")}})
+    with pytest.raises(ValueError, match=r"/obstacles/0: not JSON: a set"):
+        polyform.load({"obstacles": [{1, 2}]})
+
+
+def test_numpy_scalars_are_numbers():
+    numpy = pytest.importorskip("numpy")
+    e = polyform.load({"robots": {"count": numpy.int64(4)},
+                       "sim": {"model": "point-mass", "duration": numpy.float64(5.5)}})
+    assert e.to_dict()["robots"]["count"] == 4
+    assert e.to_dict()["sim"]["duration"] == 5.5
+    with pytest.raises(ValueError, match=r"/sim/duration: not JSON: inf"):
+        polyform.load({"sim": {"duration": numpy.float64("inf")}})
 
 
 def test_other_types_are_refused():
