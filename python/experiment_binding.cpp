@@ -27,14 +27,22 @@ nlohmann::json to_json_at(const py::handle& v, const std::string& path) {
     for (const auto& [key, value] : v.cast<py::dict>()) {
       if (!py::isinstance<py::str>(key)) throw ConfigError(at, "not JSON: a key that is not a string");
       const std::string k = key.cast<std::string>();
-      out[k] = to_json_at(value, path + "/" + k);
+      std::string inner = path;
+      inner += '/';
+      inner += k;
+      out[k] = to_json_at(value, inner);
     }
     return out;
   }
   if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
     nlohmann::json out = nlohmann::json::array();
     std::size_t i = 0;
-    for (const auto& item : v) out.push_back(to_json_at(item, path + "/" + std::to_string(i++)));
+    for (const auto& item : v) {
+      std::string inner = path;
+      inner += '/';
+      inner += std::to_string(i++);
+      out.push_back(to_json_at(item, inner));
+    }
     return out;
   }
   const std::string type = py::str(py::type::of(v).attr("__name__"));
