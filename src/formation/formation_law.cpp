@@ -133,10 +133,12 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
   const bool ring = params_.gamma == LawParams::Gamma::Ring;
   const double R_ref = ring ? ring_reference(static_cast<int>(n)).R_ref : 0.0;
   const Barrier barrier(params_.barrier_range, params_.k_barrier);
-  const bool route = params_.gamma_route == LawParams::GammaRoute::AroundObstacles && !obstacles.empty();
+  const bool around = params_.gamma_route == LawParams::GammaRoute::AroundObstacles && !obstacles.empty();
   // The obstacles are regrouped only when they change (a failure adds one), not every step.
-  if (route && !routes_.built_for(obstacles))
+  if (around && !routes_.built_for(obstacles))
     routes_.reset(obstacles, params_.obstacle_margin, params_.route_clearance);
+  // Stopped robots alone leave nothing to go around: the printed term, without a route query per agent.
+  const bool route = around && !routes_.discs().empty();
 
   // Verlet candidates (a superset of the neighbours, refreshed by the grid only when needed);
   // each candidate pair's terms are computed once, at the turn of its lower agent, and used by
