@@ -114,14 +114,16 @@ TEST(Hardening, OutputsThatCannotFitAreRefusedBeforeTheRun) {
   EXPECT_NE(v.output.find("a run writes about"), std::string::npos) << v.output;
 }
 
-// A run that keeps writing until it is stopped (about 2 s of wall time per 10,000 simulated s).
+// A run that keeps writing until it is stopped (about 2 s of wall time per 10,000 simulated s, so
+// 1e5 s outlasts the test). Its outputs are estimated at about 1 GB, which must fit on the disk: at
+// 1e6 s the 10 GB estimate was refused up front on a machine with 9 GB free.
 pid_t start_long_run(const fs::path& dir, const std::string& out) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::chdir(dir.c_str());
     const std::string config = (testing::source_dir() / "configs" / "printed_hexagon.json").string();
     ::execl(POLYFORM_BINARY, POLYFORM_BINARY, "run", config.c_str(), "--model", "point-mass", "--no-render", "--quiet",
-            "--duration", "1e6", "--out", out.c_str(), static_cast<char*>(nullptr));
+            "--duration", "1e5", "--out", out.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   return pid;
