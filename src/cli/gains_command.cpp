@@ -257,13 +257,19 @@ std::optional<PolygonDesign> design_polygon(const PolygonArgs& a, std::ostream& 
   LawParams law = g.law;
   // Rounded down to 0.01 m/s^2: a longer look-ahead, and a number a reader can paste.
   law.barrier_braking = std::floor(100.0 * resolve_plan_limits(with_plan).agent_max_acceleration) / 100.0;
+  // Two agents at the plan's speed head on close at 2 v and, each braking at b, stop in
+  // (2 v)^2 / (2 x 2 b) = v^2 / b: the barrier must see them that far beyond the spacing kept
+  // (more than a small polygon's sensing range r). Rounded up to 0.1 m.
+  law.barrier_reach = std::ceil(10.0 * (a.min_spacing + plan.max_speed * plan.max_speed / law.barrier_braking)) / 10.0;
   report << "  plan: agents at " << fmt("%.2g", plan.robot_fraction) << " of the " << a.model
          << " robot's acceleration cap and "
          << fmt("%.3g m/s, the centre point at %.3g m/s^2 and %.3g m/s", plan.max_speed, plan.centre_max_acceleration,
                 plan.centre_max_speed)
          << fmt(", a %.3g s wait while the robots turn toward their first command\n", plan.align_time);
-  report << fmt("  barrier: its gap less the braking distance v^2 / (2 x %.3g m/s^2) of the speed closing it\n",
-                law.barrier_braking);
+  report << fmt("  barrier: its gap less the braking distance v^2 / (2 x %.3g m/s^2) of the speed closing it,",
+                law.barrier_braking)
+         << fmt(" robots seen up to %.4g m away (two at %.3g m/s head on stop within it)\n", law.barrier_reach,
+                plan.max_speed);
   exit_code = kExitOk;
   return PolygonDesign{law, plan, g.side, g.radius};
 }

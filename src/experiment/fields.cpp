@@ -212,6 +212,11 @@ void visit_law(FieldVisitor& v, LawParams& p) {
             "the barrier's gap less the braking distance `v^2 / (2 barrier_braking)` of the speed closing it, so that "
             "robots that can brake only so hard are pushed apart in time (0: the gap itself)"},
            p.barrier_braking, kNonNegative);
+  v.number({"barrier_reach", "m",
+            "how far the barrier looks for other robots, beyond the sensing range `r` (0, or below `r`: `r`); "
+            "between `r` and it the barrier acts alone, without the paper's pair terms, so that a pair closing "
+            "faster than it can stop within `r` is braked in time"},
+           p.barrier_reach, kNonNegative);
   v.choice({"gamma_route", "",
             "beyond the paper: the way of `u_gamma`'s pull. \"straight\": toward its target, the printed law (a robot "
             "whose target is behind an obstacle can be held there); \"around_obstacles\": the same magnitude along "

@@ -1,5 +1,6 @@
 #include "polyform/formation/formation_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,13 +16,23 @@ constexpr double kRingCentreRadius = 1e-9;  // m
 // the grid is searched about every 100 steps, and there are (1.2)^2 = 1.44 times as many
 // candidates as neighbours at uniform density to filter each step.
 constexpr double kSkinPerRange = 0.2;
-// pair_flags_: within range at this step; and the barrier acts.
+// pair_flags_: within range at this step; within the barrier's reach only; and the barrier acts.
 constexpr char kNeighbour = 1;
+constexpr char kReach = 4;
 constexpr char kBarrierOn = 2;
+
+// Where the candidates are searched: the sensing range, or the barrier's reach beyond it.
+double search_range(const LawParams& p, double r_m) {
+  const bool barrier = p.barrier_range > 0.0 && p.k_barrier > 0.0;
+  return barrier ? std::max(r_m, p.barrier_reach) : r_m;
+}
 }  // namespace
 
 FormationLaw::FormationLaw(const LawParams& params)
-    : params_(params), potentials_(params), verlet_(kSkinPerRange * potentials_.distances().r_m) {
+    : params_(params),
+      potentials_(params),
+      verlet_(kSkinPerRange * potentials_.distances().r_m),
+      search_range_(search_range(params_, potentials_.distances().r_m)) {
   if (params_.gamma == LawParams::Gamma::Ring) {
     if (!(params_.side > 0.0)) throw std::invalid_argument("law: gamma \"ring\" needs side > 0 (m)");
     if (!(params_.k_c1 > 0.0)) throw std::invalid_argument("law: gamma \"ring\" needs k_c1 > 0");
@@ -35,7 +46,7 @@ void FormationLaw::copy_positions(std::span<const Agent> agents) {
 
 void FormationLaw::update_neighbours(std::span<const Agent> agents) {
   copy_positions(agents);
-  verlet_.update(positions_, potentials_.distances().r_m, lists_);
+  verlet_.update(positions_, potentials_.distances().r_m, lists_, search_range_);
 }
 
 void FormationLaw::pair_candidates() {
@@ -145,10 +156,11 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
   // both: phi_alpha, n_ij, the barrier and a_ij are symmetric in (i, j) and their vectors
   // change sign exactly, so agent i's sums below, taken over its neighbours in ascending order,
   // are the same numbers as computing every entry of find_neighbours' lists afresh.
-  verlet_.refresh(positions_, potentials_.distances().r_m);
+  verlet_.refresh(positions_, search_range_);
   if (verlet_.searches() != paired_search_) pair_candidates();
   const NeighbourLists& candidates = verlet_.candidates();
   const double range2 = potentials_.distances().r_m * potentials_.distances().r_m;
+  const double reach2 = search_range_ * search_range_;  // range2 unless the barrier looks further
   pair_q_.resize(pair_count_);
   pair_norm2_.resize(pair_count_);
   pair_norm_.resize(pair_count_);
@@ -170,7 +182,7 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
       const int k = candidate_pair_[e];
       const Eigen::Vector2d q_ij = agents[candidates.index[e]].q - agents[i].q;
       const double norm2 = q_ij.squaredNorm();
-      pair_flags_[k] = norm2 < range2 ? kNeighbour : 0;  // find_neighbours' test
+      pair_flags_[k] = norm2 < range2 ? kNeighbour : (norm2 < reach2 ? kReach : 0);  // find_neighbours' test
       pair_q_[k] = q_ij;
       pair_norm2_[k] = norm2;
       const double norm = std::sqrt(norm2);  // q_ij.norm()
@@ -179,7 +191,7 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
     }
   }
   for (std::size_t k = 0; k < pair_count_; ++k) {
-    if (pair_flags_[k] != 0) pair_bump_[k] = potentials_.bump_alpha(pair_z_[k]);
+    if ((pair_flags_[k] & kNeighbour) != 0) pair_bump_[k] = potentials_.bump_alpha(pair_z_[k]);
   }
 
   for (std::size_t i = 0; i < n; ++i) {
@@ -188,13 +200,14 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
     // The pairs with the agents above i (those below were done at their turn).
     for (int e = first_above_[i]; e < end; ++e) {
       const int k = candidate_pair_[e];
-      if (pair_flags_[k] == 0) continue;  // not a neighbour at this step
+      if (pair_flags_[k] == 0) continue;  // neither a neighbour nor within the barrier's reach
+      const bool neighbour = (pair_flags_[k] & kNeighbour) != 0;
       const Eigen::Vector2d& q_ij = pair_q_[k];
       const double norm2 = pair_norm2_[k];
       const double norm = pair_norm_[k];
       const double z = pair_z_[k];
       // pair_gradient(q_ij, z), with ||q_ij||^2 and the bump known.
-      pair_gradient_[k] = potentials_.phi_alpha(z, pair_bump_[k]) * n_ij(q_ij, norm2, norm);
+      if (neighbour) pair_gradient_[k] = potentials_.phi_alpha(z, pair_bump_[k]) * n_ij(q_ij, norm2, norm);
       if (barrier.on()) {
         // Closing speed -(p_j - p_i) . q_ij / ||q_ij||: the same seen from either agent.
         const double closing = params_.barrier_braking > 0.0 && norm > 0.0
@@ -205,7 +218,7 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
           pair_flags_[k] |= kBarrierOn;
         }
       }
-      pair_a_[k] = complete ? 0.0 : potentials_.a_ij(z, pair_bump_[k]);
+      if (neighbour) pair_a_[k] = complete ? 0.0 : potentials_.a_ij(z, pair_bump_[k]);
     }
 
     // u_alpha = k_f1 sum phi_alpha(||q_j - q_i||_s) n_ij + k_f2 sum a_ij (p_j - p_i)   (12)
@@ -216,11 +229,12 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
       const char flags = pair_flags_[k];
       if (flags == 0) continue;
       const int j = candidates.index[e];
-      lists_.index[listed++] = j;
       // Below i the pair's terms are those seen from j: -phi n_ji = phi n_ij, exactly.
       const bool below = e < first_above_[i];
-      gradient += below ? Eigen::Vector2d(-pair_gradient_[k]) : pair_gradient_[k];
       if ((flags & kBarrierOn) != 0) terms.u_alpha[i] -= below ? Eigen::Vector2d(-pair_barrier_[k]) : pair_barrier_[k];
+      if ((flags & kNeighbour) == 0) continue;  // within the barrier's reach only
+      lists_.index[listed++] = j;
+      gradient += below ? Eigen::Vector2d(-pair_gradient_[k]) : pair_gradient_[k];
       if (!complete) consensus += pair_a_[k] * (agents[j].p - ai.p);
     }
     lists_.offset[i + 1] = listed;

@@ -117,7 +117,9 @@ void ring_rule(const GainRequest& rq, GainResult& out) {
   LawParams ruled = with_gain(hi, true);
   ruled.k_o1 = round_up3(c.obstacle_factor * ruled.k_f1);
   ruled.d_beta = c.d_beta;
-  ruled.barrier_range = std::min(c.barrier_range, 0.3 * out.side);
+  // Below S / 2: a failed robot on the new ring midway between two survivors is S / 2 from
+  // each, and the barrier must be zero there for the (N-1)-gon to be exact (0.9 of it, a margin).
+  ruled.barrier_range = std::min(c.barrier_range, 0.45 * out.side);
   ruled.k_barrier = round_up3(c.barrier_factor * ruled.k_f1);
   ruled.obstacle_margin = c.obstacle_margin;
   // Around the obstacles, grown to where their term reaches (d_beta): a gap narrower than two

@@ -142,8 +142,9 @@ bool VerletNeighbours::refresh(std::span<const Eigen::Vector2d> q, double range)
   return true;
 }
 
-void VerletNeighbours::update(std::span<const Eigen::Vector2d> q, double range, NeighbourLists& out) {
-  refresh(q, range);
+void VerletNeighbours::update(std::span<const Eigen::Vector2d> q, double range, NeighbourLists& out,
+                              double search_range) {
+  refresh(q, search_range);
   const int n = static_cast<int>(q.size());
   const double range2 = range * range;
   out.offset.resize(static_cast<std::size_t>(n) + 1);

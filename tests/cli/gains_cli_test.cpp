@@ -46,6 +46,9 @@ TEST(GainsCli, PrintsTheLawAndThePlanThatLoadAndHoldTheHexagon) {
   EXPECT_EQ(law["gamma_route"], "around_obstacles");
   EXPECT_EQ(law["route_clearance"], 8.5);   // the obstacles grown to d_beta = 10 m
   EXPECT_EQ(law["barrier_braking"], 2.33);  // the plan's agent cap, 0.6 x 3.89 m/s^2
+  EXPECT_EQ(law["barrier_range"], 6.0);     // min(6 m, 0.45 S)
+  // 3 m of spacing and two agents at 6 m/s head on, each braking at 2.33 m/s^2: 3 + 36 / 2.33.
+  EXPECT_EQ(law["barrier_reach"], 18.5);
   EXPECT_EQ(sections.size(), 2U);
   // Pasted whole into an experiment on the robots, it loads with the plan they can follow.
   nlohmann::json doc = sections;

@@ -83,7 +83,7 @@ json every_field_random() {
             "distance_units": "sigma", "n_ij": "unit", "adjacency": "bump", "obstacle_interior": "literal",
             "failed_robots": "ignore", "gamma": "ring", "side": 10, "barrier_range": 5, "k_barrier": 10,
             "obstacle_margin": 1.5, "gamma_route": "around_obstacles", "route_clearance": 4,
-            "barrier_braking": 2},
+            "barrier_braking": 2, "barrier_reach": 20},
     "goal": {"position": [60, 70], "velocity": [0.1, 0]},
     "centre": {"init": "explicit", "position": [1, 2], "velocity": [0.5, 0]},
     "obstacles": [{"centre": [40, 40], "radius": 3, "height": 2}],

@@ -63,6 +63,50 @@ TEST(Barrier, TheBrakingGapPushesClosingRobotsApartBeforeTheRange) {
   EXPECT_EQ(with[0], Eigen::Vector2d::Zero());
 }
 
+// law.barrier_reach: a pair beyond the sensing range r closing faster than it can stop within r
+// is seen by the barrier alone (no pair potential, no consensus, not a neighbour); at rest, or
+// with the reach within r, the law is the one without it, bit for bit.
+TEST(Barrier, BeyondTheSensingRangeTheBarrierAloneSeesAPairThatClosesFast) {
+  LawParams p;  // the paper's terms as well
+  p.r = 8.4;
+  p.d = 8.0;
+  p.distance_units = LawParams::DistanceUnits::Metric;
+  p.barrier_range = 3.6;
+  p.k_barrier = 20.0;
+  p.barrier_braking = 2.33;
+  std::vector<Agent> agents(2);
+  agents[1].q = {12.0, 0.0};
+  agents[0].p = {4.0, 0.0};  // closing at 8 m/s: 13.7 m to stop at 2.33 m/s^2
+  agents[1].p = {-4.0, 0.0};
+  const CentreState centre{{6.0, 30.0}, {0.0, 0.0}};
+  auto u_of = [&](double reach, std::vector<Eigen::Vector2d>& u) {
+    LawParams q = p;
+    q.barrier_reach = reach;
+    FormationLaw law(q);
+    law.compute(agents, centre, {}, u);
+    return law.neighbours().of(0).size();
+  };
+  std::vector<Eigen::Vector2d> without;
+  std::vector<Eigen::Vector2d> with;
+  std::vector<Eigen::Vector2d> within_r;
+  EXPECT_EQ(u_of(0.0, without), 0U);
+  EXPECT_EQ(u_of(18.5, with), 0U);  // not a neighbour
+  EXPECT_EQ(u_of(8.0, within_r), 0U);
+  EXPECT_EQ(within_r, without);
+  // The difference is the barrier alone: along the pair's line, equal and opposite.
+  const Eigen::Vector2d push = with[0] - without[0];
+  const double f = Barrier(3.6, 20.0).force(Barrier::braking_gap(12.0, 8.0, 2.33));
+  EXPECT_GT(f, 20.0);
+  EXPECT_NEAR(push.x(), -f, 1e-9 * f);
+  EXPECT_NEAR(push.y(), 0.0, 1e-12);
+  EXPECT_NEAR((with[1] - without[1]).x(), f, 1e-9 * f);
+  // At rest, beyond the range, the reach changes nothing.
+  agents[0].p = agents[1].p = Eigen::Vector2d::Zero();
+  u_of(0.0, without);
+  u_of(18.5, with);
+  EXPECT_EQ(with, without);
+}
+
 // law.failed_robots "neighbour": a stopped robot is kept off by the barrier alone, exactly as a
 // live neighbour at rest is, and beyond the barrier's range by nothing (as a beta obstacle,
 // the same circle pushes from up to d_beta away).

@@ -78,6 +78,7 @@ class FormationLaw final : public Law {
   LawParams params_;
   Potentials potentials_;
   VerletNeighbours verlet_;
+  double search_range_;  // m: r, or law.barrier_reach beyond it (the barrier alone acts there)
   NeighbourLists lists_;
   std::vector<Eigen::Vector2d> positions_;
   FormationTerms terms_;
@@ -89,7 +90,7 @@ class FormationLaw final : public Law {
   std::vector<double> pair_bump_;               // rho_h(z / r_alpha)
   std::vector<Eigen::Vector2d> pair_gradient_;  // phi_alpha(z) n_ij
   std::vector<Eigen::Vector2d> pair_barrier_;   // the barrier's f q_ij / ||q_ij||, where f > 0
-  std::vector<char> pair_flags_;                // kNeighbour (within range now), kBarrierOn
+  std::vector<char> pair_flags_;                // kNeighbour (within range now) or kReach, kBarrierOn
   std::vector<double> pair_a_;                  // a_ij(z)
   // Per candidate-list entry: its pair's number; per agent i: its first candidate above i.
   std::vector<int> candidate_pair_;

@@ -27,7 +27,7 @@ struct RingRuleConstants {
   // "The collision barrier"): they act only well inside the side, so the N-gon is unchanged.
   double obstacle_factor = 1.5;  ///< k_o1 = obstacle_factor k_f1: the obstacle outweighs a neighbour
   double d_beta = 10.0;          ///< obstacle influence distance (m)
-  double barrier_range = 6.0;    ///< m, taken as min(this, 0.3 S)
+  double barrier_range = 6.0;    ///< m, taken as min(this, 0.45 S)
   double barrier_factor = 0.3;   ///< k_barrier = barrier_factor k_f1
   double obstacle_margin = 1.5;  ///< m: the diff_drive footprint radius (1.39 m) and a little
 };

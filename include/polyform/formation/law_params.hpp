@@ -72,6 +72,10 @@ struct LawParams {
   /// which it closes, so that a robot whose plan can brake only so hard is pushed off in time
   /// (m/s^2; 0 = the gap itself, at rest it is the gap either way).
   double barrier_braking = 0.0;
+  /// How far the barrier looks for other agents (m; 0 or less than r: the sensing range r, as the
+  /// paper's terms). Beyond r it acts alone, without the paper's pair terms: a pair closing at
+  /// speed v needs v^2 / (2 barrier_braking) of look-ahead, more than a small polygon's r.
+  double barrier_reach = 0.0;
 
   /// The way of u_gamma's pull (an option beyond the paper). Straight: toward its target (q_c,
   /// or the closest point of the ring), the printed law; a robot whose target lies behind an

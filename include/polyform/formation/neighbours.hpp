@@ -46,7 +46,10 @@ class VerletNeighbours {
   explicit VerletNeighbours(double skin) : skin_(skin) {}
 
   /// The lists within `range` at q, as find_neighbours(q, range, out) would give them.
-  void update(std::span<const Eigen::Vector2d> q, double range, NeighbourLists& out);
+  void update(std::span<const Eigen::Vector2d> q, double range, NeighbourLists& out) { update(q, range, out, range); }
+  /// The same, with the candidates searched within search_range (>= range) + skin, as
+  /// refresh(q, search_range) keeps them.
+  void update(std::span<const Eigen::Vector2d> q, double range, NeighbourLists& out, double search_range);
   /// update's first half: searches the grid again if the candidates may miss a pair within
   /// `range` at q; true if it did. Every pair within range is then among the candidates.
   bool refresh(std::span<const Eigen::Vector2d> q, double range);
