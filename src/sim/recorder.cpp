@@ -8,6 +8,8 @@
 #include "polyform/sim/csv.hpp"
 
 namespace polyform {
+
+bool is_text_metric(std::string_view key) { return key == "model" || key == "shape_final"; }
 namespace {
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }

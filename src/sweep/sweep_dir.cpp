@@ -13,6 +13,7 @@
 
 #include "polyform/json/config_error.hpp"
 #include "polyform/sim/output_dir.hpp"
+#include "polyform/sim/recorder.hpp"
 
 namespace polyform::sweep {
 namespace fs = std::filesystem;
@@ -97,12 +98,21 @@ void SweepDir::claim(const Sweep& sweep) const {
 RunRecord SweepDir::read(const std::string& id) const {
   RunRecord r;
   const fs::path dir = run_dir(id);
-  // A run's metrics.json always has its step count and simulated time: without them (`{}`, a
-  // file of someone else's) the run is not complete, and is redone.
+  // A run's metrics.json always has its step count and simulated time, and text only where a
+  // run writes text: otherwise (`{}`, a file of someone else's, "formation_time_s": "soon") the
+  // run is not complete, and is redone; nothing of it reaches summary.csv.
   auto m = read_object(dir / "metrics.json");
   if (m && !(m->contains("steps") && (*m)["steps"].is_number() && m->contains("sim_time_s") &&
              (*m)["sim_time_s"].is_number())) {
     m.reset();
+  }
+  if (m) {
+    for (const auto& [key, value] : m->items()) {
+      if ((value.is_string() && !is_text_metric(key)) || value.is_object() || value.is_array()) {
+        m.reset();
+        break;
+      }
+    }
   }
   if (m) {
     r.status = RunStatus::Ok;

@@ -21,10 +21,15 @@ TEST(SweepSummary, ARunIsCompleteOnlyWithTheMetricsARunWrites) {
   };
   metrics("0000", "{}");
   metrics("0001", R"({"steps": "6000", "sim_time_s": 100})");
-  metrics("0002", R"({"steps": 6000, "sim_time_s": 100, "shape_final": "6+0"})");
+  metrics("0002", R"({"steps": 6000, "sim_time_s": 100, "shape_final": "6+0", "model": "bullet"})");
+  // Text where a run writes numbers, or a nested value: not a run's file, so not copied into summary.csv.
+  metrics("0003", R"({"steps": 6000, "sim_time_s": 100, "formation_time_s": "soon"})");
+  metrics("0004", R"({"steps": 6000, "sim_time_s": 100, "min_robot_distance_m": [3]})");
   EXPECT_EQ(sweep_dir.read("0000").status, RunStatus::Missing);
   EXPECT_EQ(sweep_dir.read("0001").status, RunStatus::Missing);
   EXPECT_EQ(sweep_dir.read("0002").status, RunStatus::Ok);
+  EXPECT_EQ(sweep_dir.read("0003").status, RunStatus::Missing);
+  EXPECT_EQ(sweep_dir.read("0004").status, RunStatus::Missing);
   std::filesystem::remove_all(dir);
 }
 

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "polyform/models/plant.hpp"
@@ -13,6 +14,10 @@
 #include "polyform/sim/simulation.hpp"
 
 namespace polyform {
+
+/// The metrics.json fields a run writes as text ("model", "shape_final"); every other field is
+/// a number, a count or null (docs/outputs.md).
+[[nodiscard]] bool is_text_metric(std::string_view key);
 
 /// Threshold of polygon_error under which the formation counts as formed.
 inline constexpr double kFormedPolygonError = 0.05;
