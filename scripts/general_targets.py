@@ -1,4 +1,4 @@
-"""The polygon on the physical robots in general: the targets of issue 20, measured by the grid
+"""The polygon on the physical robots in general: the targets, measured by the grid
 scripts on layouts, starts, goals, sizes and counts generated from seeds (scripts/reproduce.py
 calls this; it writes the section of docs/REPRODUCTION.md).
 
@@ -211,7 +211,7 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
                         "%.1f s (%s feed)" % (t, f) for f, t in ran.items()) if ran else "not run",
                     "met" if ran and all(t <= 30 for t in ran.values()) else "missed"))
 
-    w("## The polygon on the physical robots in general (issue 20)\n")
+    w("## The polygon on the physical robots in general\n")
     w("What a new user gets from `polyform new` (the gain rule's law with the pull around the "
       "obstacles, the braking barrier and failed robots kept off by the barrier alone, the plan the "
       "robots can follow; it writes the measured feed, `--feed virtual` the other) on counts, sizes, "

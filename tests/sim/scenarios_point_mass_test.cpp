@@ -1,5 +1,5 @@
 // The paper's four experiments on the ideal point-mass model, with its printed gains.
-// These assert what the simulation does (measured; see README "Results"), not what the
+// These assert what the simulation does (measured; see docs/paper.md, "Results"), not what the
 // paper reports: the literal law does not give the paper's figures.
 #include <gtest/gtest.h>
 
