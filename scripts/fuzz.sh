@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzz the input parsers with libFuzzer (clang-14, ASan + UBSan): the experiment loader, the
+# Fuzz the input parsers with libFuzzer (clang-14, ASan + UBSan): the experiment loader, the sweep-file reader, the
 # robot-model parser and the trajectory.csv reader of `polyform compare`.
 #
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]     default: 600 s each, all three harnesses
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -eq 0 ] && harnesses=(experiment robot_model trajectory_csv)
+[ ${#harnesses[@]} -eq 0 ] && harnesses=(experiment robot_model trajectory_csv sweep_file)
 
 if ! command -v clang++-14 >/dev/null; then
   echo "fuzz.sh: clang++-14 not found; run scripts/install-deps.sh (it installs clang-14 and libFuzzer)" >&2
@@ -26,7 +26,7 @@ targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
 cmake --build build-fuzz -j2 --target "${targets[@]}"
 
-declare -A seeds=([experiment]="configs" [robot_model]="assets/robots" [trajectory_csv]="")
+declare -A seeds=([experiment]="configs" [robot_model]="assets/robots" [trajectory_csv]="" [sweep_file]="configs/sweeps")
 status=0
 for h in "${harnesses[@]}"; do
   corpus=build-fuzz/corpus/$h

@@ -1,5 +1,6 @@
 #include "polyform/json/json_reader.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -344,9 +345,18 @@ nlohmann::json read_json_file(const std::string& file) {
   if (std::filesystem::is_directory(file, ec)) throw ConfigError("", "is a folder, not a JSON file", file);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ConfigError("", "cannot open file", file);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_json_text(s.str(), file);
+  // Read in pieces up to the limit, so that a device or a pipe that never ends (/dev/zero) is
+  // refused instead of filling the memory; pipes (`<(jq ...)`) are read like files.
+  std::string text;
+  std::array<char, 1 << 16> buf{};
+  while (in.read(buf.data(), buf.size()) || in.gcount() > 0) {
+    text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxJsonFileBytes) {
+      throw ConfigError("", "larger than " + std::to_string(kMaxJsonFileBytes >> 20) + " MB: not an input polyform reads",
+                        file);
+    }
+  }
+  return parse_json_text(text, file);
 }
 
 }  // namespace polyform

@@ -2,9 +2,15 @@
 // its JSON path (or line), or read in the one documented way (issue 11, items 6-10).
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <thread>
 
 #include "polyform/experiment/load.hpp"
 #include "polyform/experiment/placement.hpp"
@@ -79,6 +85,27 @@ TEST(BadInput, SmallerCasesAreRefusedAtTheirPath) {
   } catch (const ConfigError& err) {
     EXPECT_NE(std::string(err.what()).find("is a folder, not a JSON file"), std::string::npos) << err.what();
   }
+}
+
+// A device that never ends is refused at the size limit, not read until the memory is gone;
+// a pipe of a JSON document reads like a file.
+TEST(BadInput, AnEndlessFileIsRefusedAtTheSizeLimitAndAPipeIsRead) {
+  try {
+    (void)read_json_file("/dev/zero");
+    ADD_FAILURE();
+  } catch (const ConfigError& err) {
+    EXPECT_NE(std::string(err.what()).find("larger than 64 MB"), std::string::npos) << err.what();
+  }
+  const auto dir = std::filesystem::temp_directory_path() / ("polyform-test-fifo-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string fifo = (dir / "doc.json").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] { std::ofstream(fifo) << R"({"a": [1, 2]})"; });
+  const nlohmann::json doc = read_json_file(fifo);
+  writer.join();
+  EXPECT_EQ(doc["a"][1], 2);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(BadInput, FailedRobotsAsNeighboursNeedTheBarrier) {

@@ -76,7 +76,11 @@ std::string json_type_name(const nlohmann::json& j);
 std::string format_number(double v);
 /// Parses `text` as JSON; malformed input becomes a ConfigError with line and column.
 nlohmann::json parse_json_text(const std::string& text, const std::string& file);
-/// Reads and parses a JSON file; a missing file is a ConfigError too.
+/// The largest JSON file read (bytes): far above any experiment, robot model or sweep file
+/// (10,000 explicit poses take 0.4 MB), and what keeps a device or an endless pipe out.
+inline constexpr std::size_t kMaxJsonFileBytes = std::size_t{64} << 20;
+/// Reads and parses a JSON file; a missing file, a folder or a file above kMaxJsonFileBytes is
+/// a ConfigError too.
 nlohmann::json read_json_file(const std::string& file);
 
 }  // namespace polyform
