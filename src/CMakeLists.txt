@@ -22,7 +22,7 @@ polyform_module(sim PUBLIC polyform_models polyform_metrics polyform_render)
 polyform_module(sweep PUBLIC polyform_sim)
 
 add_executable(polyform cli/main.cpp cli/sweep_command.cpp)
-target_sources(polyform PRIVATE cli/gains_command.cpp cli/new_command.cpp cli/run_summary.cpp)
+target_sources(polyform PRIVATE cli/gains_command.cpp cli/new_command.cpp cli/run_summary.cpp cli/stop_signals.cpp)
 target_link_libraries(polyform PRIVATE polyform_sim polyform_sweep polyform_warnings)
 target_compile_definitions(polyform PRIVATE POLYFORM_VERSION="${PROJECT_VERSION}" POLYFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(polyform PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

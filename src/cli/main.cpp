@@ -23,6 +23,7 @@
 #include "polyform/sim/run.hpp"
 #include "polyform/sim/simulation.hpp"
 #include "run_summary.hpp"
+#include "stop_signals.hpp"
 #include "sweep_command.hpp"
 
 namespace {
@@ -98,15 +99,6 @@ struct Args {
 };
 
 using polyform::cli::UsageError;
-
-// The first SIGINT/SIGTERM asks the run to stop at the next sample (its outputs so far are kept
-// in DIR.partial); a second one kills at once.
-std::atomic<int> g_stop_signal{0};
-
-extern "C" void on_stop_signal(int signal) {
-  g_stop_signal.store(signal);
-  std::signal(signal, SIG_DFL);
-}
 
 double parse_double(const std::string& flag, const std::string& text) {
   if (const auto v = polyform::cli::whole_double(text)) return *v;
@@ -249,9 +241,10 @@ int run(const Args& a) {
     };
   }
   options.notice = [](const std::string& text) { std::fprintf(stderr, "polyform: %s\n", text.c_str()); };
-  options.stop_signal = &g_stop_signal;
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  // The first SIGINT/SIGTERM stops the run at the next sample (its outputs so far are kept in
+  // DIR.partial); a second one kills at once.
+  options.stop_signal = &polyform::cli::stop_signal();
+  polyform::cli::catch_stop_signals(polyform::cli::Interrupted::Restart);
   const nlohmann::json metrics = polyform::run_experiment(experiment, options);
   if (!a.quiet && tty) std::fprintf(stderr, "\n");
   if (!a.quiet) std::cout << polyform::cli::run_summary(metrics, options.out_dir.string());

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <csignal>
+
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +14,7 @@
 #include "polyform/sweep/slurm.hpp"
 #include "polyform/sweep/summary.hpp"
 #include "polyform/sweep/sweep.hpp"
+#include "stop_signals.hpp"
 
 namespace polyform::cli {
 namespace fs = std::filesystem;
@@ -213,9 +216,17 @@ int execute(const SweepArgs& a) {
     options.jobs = a.jobs ? static_cast<unsigned>(*a.jobs) : 0U;
     if (a.task) options.task = Task{static_cast<std::size_t>(*a.task), static_cast<std::size_t>(*a.of)};
     options.progress = !a.quiet && isatty(STDERR_FILENO) != 0;
+    options.stop = &stop_signal();
+    catch_stop_signals(Interrupted::Return);
     r = run_sweep(sweep, options);
   }
   report(sweep, out, r, a);
+  if (r.stopped_by != 0) {
+    std::cerr << "polyform: sweep stopped by " << (r.stopped_by == SIGINT ? "SIGINT" : "SIGTERM") << ": "
+              << r.ok + r.failed << " of " << r.total << " runs complete; rerun the same command to run the other "
+              << r.missing << "\n";
+    return 128 + r.stopped_by;
+  }
   for (const auto& e : r.errors) {
     std::cerr << "polyform: run " << sweep.runs.id(e.index) << " did not finish: " << e.message << "\n";
   }

@@ -64,6 +64,13 @@ void write_all(int fd, const std::string& message) {
   // (a rerun would otherwise race it for the same folder).
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(1);
+  // The sweep's stop handler is not the worker's: a stop signal ends the attempt at once (a
+  // rerun redoes it), unless the sweep was started with it ignored.
+  for (const int signal : {SIGINT, SIGTERM}) {
+    struct sigaction old {};
+    ::sigaction(signal, nullptr, &old);
+    if (old.sa_handler != SIG_IGN) std::signal(signal, SIG_DFL);
+  }
   int code = 1;
   try {
     code = execute_run(sweep, dir, index);
@@ -104,15 +111,22 @@ unsigned available_cpus() {
 }
 
 std::vector<Outcome> run_pool(const Sweep& sweep, const SweepDir& dir, const std::vector<std::size_t>& todo,
-                              unsigned jobs, const std::function<void(const Outcome&)>& on_done) {
+                              unsigned jobs, const std::function<void(const Outcome&)>& on_done,
+                              const std::atomic<int>* stop) {
   if (jobs == 0) jobs = 1;
+  const auto stopping = [stop] { return stop != nullptr && stop->load() != 0; };
+  bool stopped = false;  // the running workers were told to stop
   std::vector<Outcome> outcomes;
   outcomes.reserve(todo.size());
   std::map<pid_t, Worker> running;
   std::size_t next = 0;
   const pid_t self = ::getpid();
-  while (next < todo.size() || !running.empty()) {
-    while (running.size() < jobs && next < todo.size()) {
+  while ((next < todo.size() && !stopping()) || !running.empty()) {
+    if (stopping() && !stopped) {
+      for (const auto& entry : running) ::kill(entry.first, SIGTERM);
+      stopped = true;
+    }
+    while (running.size() < jobs && next < todo.size() && !stopping()) {
       int fds[2];
       if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
       std::cout.flush();
@@ -133,9 +147,10 @@ std::vector<Outcome> run_pool(const Sweep& sweep, const SweepDir& dir, const std
       ++next;
     }
     int status = 0;
+    if (running.empty()) continue;  // stopped before starting the next run
     const pid_t pid = ::waitpid(-1, &status, 0);
     if (pid < 0) {
-      if (errno == EINTR) continue;
+      if (errno == EINTR) continue;  // a stop signal: seen at the top of the loop
       throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
     }
     const auto it = running.find(pid);
@@ -157,6 +172,8 @@ std::vector<Outcome> run_pool(const Sweep& sweep, const SweepDir& dir, const std
       // Killed or crashed after its folder was renamed into place: the run is complete.
       o.kind = r.status == RunStatus::Ok ? Outcome::Kind::Ok : Outcome::Kind::Failed;
       o.message = r.message;
+    } else if (stopped) {
+      continue;  // stopped on request: not an error, and redone by a rerun
     } else {
       o.kind = Outcome::Kind::Error;
       if (WIFSIGNALED(status)) {

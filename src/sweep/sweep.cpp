@@ -79,16 +79,20 @@ SweepResult run_sweep(const Sweep& sweep, const SweepOptions& options) {
   }
   if (!todo.empty()) progress.update(done, failed, 0);
   const unsigned jobs = options.jobs > 0 ? options.jobs : available_cpus();
-  run_pool(sweep, dir, todo, jobs, [&](const Outcome& o) {
-    if (o.kind == Outcome::Kind::Error) {
-      result.errors.push_back(o);
-    } else {
-      ++done;
-    }
-    if (o.kind == Outcome::Kind::Failed) ++failed;
-    progress.update(done, failed, result.errors.size());
-  });
+  run_pool(
+      sweep, dir, todo, jobs,
+      [&](const Outcome& o) {
+        if (o.kind == Outcome::Kind::Error) {
+          result.errors.push_back(o);
+        } else {
+          ++done;
+        }
+        if (o.kind == Outcome::Kind::Failed) ++failed;
+        progress.update(done, failed, result.errors.size());
+      },
+      options.stop);
   progress.finish();
+  if (options.stop != nullptr) result.stopped_by = options.stop->load();
 
   if (!options.task) {
     result.records = read_records(sweep, dir);

@@ -1,5 +1,6 @@
 // Never lose a result, never report success for something not written, refuse bad input the same
 // way: each case reproduces a report of issue 11 with the command a user typed.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -117,9 +118,13 @@ TEST(Hardening, OutputsThatCannotFitAreRefusedBeforeTheRun) {
 // A run that keeps writing until it is stopped (about 2 s of wall time per 10,000 simulated s, so
 // 1e5 s outlasts the test). Its outputs are estimated at about 1 GB, which must fit on the disk: at
 // 1e6 s the 10 GB estimate was refused up front on a machine with 9 GB free.
-pid_t start_long_run(const fs::path& dir, const std::string& out) {
+// With SIGINT and SIGTERM as a terminal gives them (a test started from a background shell
+// inherits them ignored), or SIGINT ignored as a background job of a script has it.
+pid_t start_long_run(const fs::path& dir, const std::string& out, bool sigint_ignored = false) {
   const pid_t pid = ::fork();
   if (pid == 0) {
+    ::signal(SIGINT, sigint_ignored ? SIG_IGN : SIG_DFL);
+    ::signal(SIGTERM, SIG_DFL);
     ::chdir(dir.c_str());
     const std::string config = (testing::source_dir() / "configs" / "printed_hexagon.json").string();
     ::execl(POLYFORM_BINARY, POLYFORM_BINARY, "run", config.c_str(), "--model", "point-mass", "--no-render", "--quiet",
@@ -173,6 +178,51 @@ TEST(Hardening, ASecondRunIsRefusedAndAnInterruptedRunKeepsWholeSamples) {
       << next.output;
   EXPECT_FALSE(fs::exists(partial));
   EXPECT_TRUE(fs::exists(dir / "run" / "metrics.json"));
+}
+
+// A run started with SIGINT ignored (`polyform run ... &` in a script) keeps ignoring it, as a
+// sweep does; SIGTERM still stops it at a sample boundary.
+TEST(Hardening, ARunStartedWithSigintIgnoredKeepsIgnoringIt) {
+  const auto dir = testing::temp_dir("hard-ign");
+  const pid_t run = start_long_run(dir, "run", true);
+  ASSERT_TRUE(wait_for(dir / "run.partial" / "trajectory.csv"));
+  ::kill(run, SIGINT);
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  int status = 0;
+  EXPECT_EQ(::waitpid(run, &status, WNOHANG), 0);  // still running
+  ::kill(run, SIGTERM);
+  EXPECT_EQ(wait_exit(run), 128 + SIGTERM);
+}
+
+// SIGINT to a sweep: no run starts after it, the running worker is stopped, the summary covers
+// what is complete, and the sweep says how far it got and how to go on (it used to print nothing).
+TEST(Hardening, AnInterruptedSweepSaysHowFarItGot) {
+  const auto dir = testing::temp_dir("hard-sweep-int");
+  // Runs of 1e6 s (minutes each) that write little (a sample every 100 s).
+  write(dir / "long.json", R"({"name": "long", "base": {"sim": {"model": "point-mass", "duration": 1e6,
+      "sample_period": 100}, "robots": {"count": 3}}, "seeds": [1, 2, 3]})");
+  const pid_t sweep = ::fork();
+  if (sweep == 0) {
+    ::signal(SIGINT, SIG_DFL);
+    ::chdir(dir.c_str());
+    const int fd = ::open("out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    ::execl(POLYFORM_BINARY, POLYFORM_BINARY, "sweep", "long.json", "--jobs", "1", "--out", "sw",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ASSERT_TRUE(wait_for(dir / "sw" / "runs" / "0000.partial" / "trajectory.csv"));
+  ::kill(sweep, SIGINT);  // the sweep process alone, not its worker
+  EXPECT_EQ(wait_exit(sweep), 128 + SIGINT);
+  const std::string out = read_file(dir / "out.txt");
+  EXPECT_NE(out.find("polyform: sweep stopped by SIGINT: 0 of 3 runs complete; rerun the same command to run the "
+                     "other 3"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("3 runs: 0 ok, 0 failed, 3 missing"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(dir / "sw" / "summary.csv"));
+  EXPECT_FALSE(fs::exists(dir / "sw" / "runs" / "0001.partial"));  // nothing started after it
 }
 
 TEST(Hardening, AKilledRunsStagingFolderIsRemovedByTheNextRun) {

@@ -2,6 +2,7 @@
 // The process pool: each run executes in its own forked worker process (at most `jobs` at a
 // time), which writes the run's folder and exits. A crash or a kill of one worker loses only
 // that run's attempt; the worker dies with the sweep process (PR_SET_PDEATHSIG).
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -28,9 +29,12 @@ struct Outcome {
 
 /// Runs sweep.runs[i] for every i in `todo` (in that order of starting) in at most `jobs`
 /// worker processes, calling `on_done` in the sweep process as each one ends. The runs' folders
-/// must have been cleared (SweepDir::clear). Returns the outcomes in the order they ended.
+/// must have been cleared (SweepDir::clear). Once `*stop` is non-zero no run starts, the running
+/// workers are sent SIGTERM, and what they leave is not an outcome (a rerun redoes it). Returns
+/// the outcomes in the order they ended.
 std::vector<Outcome> run_pool(const Sweep& sweep, const SweepDir& dir, const std::vector<std::size_t>& todo,
-                              unsigned jobs, const std::function<void(const Outcome&)>& on_done = {});
+                              unsigned jobs, const std::function<void(const Outcome&)>& on_done = {},
+                              const std::atomic<int>* stop = nullptr);
 
 /// What a worker does: runs one run into its folder, recording a RunError as a failed run.
 /// Returns the worker's exit status (0 ok, kWorkerFailed recorded failure); throws on anything

@@ -2,6 +2,7 @@
 // A sweep end to end: check the output folder, run the missing runs of this process's share
 // in the process pool, and build the summary from what the folder holds. The `polyform sweep`
 // command is a thin shell around run_sweep and collect_sweep; docs/sweeps.md is the reference.
+#include <atomic>
 #include <cstddef>
 #include <filesystem>
 #include <functional>
@@ -32,6 +33,9 @@ struct SweepOptions {
   unsigned jobs = 0;          ///< worker processes; 0: available_cpus()
   std::optional<Task> task;   ///< run only this share and write no summary
   bool progress = false;      ///< progress line on stderr
+  /// Non-zero (a signal's number) once the sweep is asked to stop: no run starts after it, the
+  /// running ones are stopped (run_pool), and the summary covers what is complete.
+  const std::atomic<int>* stop = nullptr;
 };
 
 struct SweepResult {
@@ -42,6 +46,7 @@ struct SweepResult {
   std::vector<Outcome> errors;                  ///< workers that did not finish (redone by a rerun)
   std::vector<RunRecord> records;               ///< all runs, when the summary was written
   bool summary_written = false;
+  int stopped_by = 0;  ///< the signal that stopped the sweep (0: it ran to the end)
 };
 
 /// The default folder of a sweep: renders/sweeps/<name>.
