@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "polyform/formation/barrier.hpp"
+#include "polyform/formation/obstacle_term.hpp"
 #include "polyform/formation/polygon.hpp"
 #include "polyform/formation/sigma.hpp"
 
@@ -129,7 +130,6 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
   if (complete) {
     for (const auto& a : agents) p_sum += a.p;
   }
-  const double d_beta_m = potentials_.distances().d_beta_m;
   const bool ring = params_.gamma == LawParams::Gamma::Ring;
   const double R_ref = ring ? ring_reference(static_cast<int>(n)).R_ref : 0.0;
   const Barrier barrier(params_.barrier_range, params_.k_barrier);
@@ -227,37 +227,7 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
     if (complete) consensus = p_sum - static_cast<double>(n) * ai.p;
     terms.u_alpha[i] += params_.k_f1 * gradient + params_.k_f2 * consensus;
 
-    // u_beta = k_o1 sum phi_beta(||q_hat - q_i||_s) n_ik + k_o2 sum b_ik (p_hat - p_i)   (26)
-    for (const Circle& obstacle : obstacles) {
-      if (obstacle.barrier_only) {  // a stopped robot: the pair barrier on the distance to its centre
-        const Eigen::Vector2d from = ai.q - obstacle.centre;
-        const double dist = from.norm();
-        if (dist > 0.0) {
-          const double gap = Barrier::braking_gap(dist, -ai.p.dot(from) / dist, params_.barrier_braking);
-          terms.u_beta[i] += barrier.force(gap) / dist * from;
-        }
-        continue;
-      }
-      if (barrier.on()) {  // the barrier, on the obstacle's circle grown by the margin
-        const Eigen::Vector2d from = ai.q - obstacle.centre;
-        const double dist = from.norm();
-        if (dist > 0.0) {
-          const double gap = Barrier::braking_gap(dist - obstacle.radius - params_.obstacle_margin,
-                                                  -ai.p.dot(from) / dist, params_.barrier_braking);
-          terms.u_beta[i] += barrier.force(gap) / dist * from;
-        }
-      }
-      const BetaAgent beta = beta_agent(obstacle, ai.q, ai.p);
-      const Eigen::Vector2d q_ik = beta.q_hat - ai.q;
-      if (!beta.inside && q_ik.norm() >= d_beta_m) continue;
-      const double z = sigma_norm(q_ik, eps);
-      // Inside the circle the literal law pulls toward the centre; push_out mirrors n_ik so a
-      // robot that has entered is pushed back out (see LawParams::ObstacleInterior).
-      const bool mirror = beta.inside && params_.obstacle_interior == LawParams::ObstacleInterior::PushOut;
-      const Eigen::Vector2d n_ik = sigma_grad(mirror ? Eigen::Vector2d(-q_ik) : q_ik, eps);
-      terms.u_beta[i] +=
-          params_.k_o1 * potentials_.phi_beta(z) * n_ik + params_.k_o2 * potentials_.b_ik(z) * (beta.p_hat - ai.p);
-    }
+    terms.u_beta[i] = obstacle_term(ai, obstacles, params_, potentials_, barrier);  // (26)
 
     const Eigen::Vector2d from_centre = ai.q - centre.q_c;
     const Eigen::Vector2d damping = -params_.k_c2 * (ai.p - centre.p_c);
@@ -289,7 +259,6 @@ Energy FormationLaw::energy(std::span<const Agent> agents, const CentreState& ce
   update_neighbours(agents);
   Energy e;
   const double eps = params_.epsilon;
-  const double d_beta_m = potentials_.distances().d_beta_m;
   const bool ring = params_.gamma == LawParams::Gamma::Ring;
   const double R_ref = ring ? ring_reference(static_cast<int>(agents.size())).R_ref : 0.0;
   const Barrier barrier(params_.barrier_range, params_.k_barrier);
@@ -299,23 +268,7 @@ Energy FormationLaw::energy(std::span<const Agent> agents, const CentreState& ce
       e.V_alpha += potentials_.psi_alpha(sigma_norm(agents[j].q - agents[i].q, eps));
       if (barrier.on()) e.V_barrier += barrier.potential((agents[j].q - agents[i].q).norm());
     }
-    for (const Circle& obstacle : obstacles) {
-      if (obstacle.barrier_only) {
-        if (barrier.on()) e.V_barrier += barrier.potential((agents[i].q - obstacle.centre).norm());
-        continue;
-      }
-      if (barrier.on()) {
-        e.V_barrier +=
-            barrier.potential((agents[i].q - obstacle.centre).norm() - obstacle.radius - params_.obstacle_margin);
-      }
-      const BetaAgent beta = beta_agent(obstacle, agents[i].q, agents[i].p);
-      const double dist = (beta.q_hat - agents[i].q).norm();
-      if (beta.inside) {
-        e.V_beta += potentials_.psi_beta(0.0);  // H is no Lyapunov function inside an obstacle
-      } else if (dist < d_beta_m) {
-        e.V_beta += potentials_.psi_beta(sigma_norm(dist, eps));
-      }
-    }
+    add_obstacle_energy(agents[i], obstacles, params_, potentials_, barrier, e);
     if (!ring) {
       e.V_gamma += 0.5 * (agents[i].q - centre.q_c).squaredNorm();  // (17)
     } else {
