@@ -139,8 +139,11 @@ void visit_law(FieldVisitor& v, LawParams& p) {
     const std::vector<std::string_view> names = law_names();  // the registry (law.hpp)
     std::size_t index = std::find(names.begin(), names.end(), p.name) - names.begin();
     if (index >= names.size()) index = 0;
-    v.choice({"name", "", "which formation law runs: \"paper\", the law of section 3 with the options below"}, index,
-             names);
+    v.choice({"name", "",
+              "which formation law runs: \"paper\", the law of section 3 with the options below; \"slots\", "
+              "displacement-based formation on assigned vertices of the regular N-gon of side `side` (else `d`), with "
+              "the gains of `slots` and the same barrier, obstacle and route options (docs/formation.md)"},
+             index, names);
     p.name = names[index];
   }
   v.number({"epsilon", "", "sigma-norm parameter"}, p.epsilon, kPositive);
@@ -222,6 +225,17 @@ void visit_law(FieldVisitor& v, LawParams& p) {
             "\"around_obstacles\": added to `obstacle_margin` when growing the obstacles for the route; obstacles "
             "that overlap once grown are passed as one"},
            p.route_clearance, kNonNegative);
+  v.section({"slots", "",
+             "the gains of law `name` \"slots\": `u_i = -k_p e_i - k_v (p_i - p_c) + k_e sum_j (e_j - e_i) + k_w "
+             "sum_j (p_j - p_i)`, `e_i = q_i - q_c - c_i` the offset from robot i's slot, the sums over the "
+             "neighbours within `r`"},
+            [&] {
+              LawParams::Slots& k = p.slots;
+              v.number({"k_p", "1/s^2", "pull to the slot"}, k.k_p, kNonNegative);
+              v.number({"k_v", "1/s", "velocity matching with the centre point"}, k.k_v, kNonNegative);
+              v.number({"k_e", "1/s^2", "offset consensus, per neighbour"}, k.k_e, kNonNegative);
+              v.number({"k_w", "1/s", "velocity consensus, per neighbour"}, k.k_w, kNonNegative);
+            });
 }
 
 void visit_event(FieldVisitor& v, Event& ev) {

@@ -146,6 +146,10 @@ void check_fields(const nlohmann::json& doc, Experiment& e, const std::string& f
          "\"neighbour\" keeps the others off a failed robot by the collision barrier alone: it "
          "needs law.barrier_range and law.k_barrier > 0");
   }
+  if (law.name == "slots" && !(law.slots.k_p > 0.0)) {
+    // Nothing else holds a robot on its slot: without the pull the offsets only agree.
+    fail("/law/slots/k_p", "expected a number > 0 with law.name \"slots\", got " + format_number(law.slots.k_p));
+  }
   if (law.gamma == LawParams::Gamma::Ring) {
     // The ring's radius and its balance R_ref = R - F_out/k_c1 need a side and k_c1 > 0, and
     // only in-range ring neighbours space the robots along the ring.

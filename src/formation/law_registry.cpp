@@ -6,6 +6,7 @@
 
 #include "polyform/formation/formation_law.hpp"
 #include "polyform/formation/law.hpp"
+#include "polyform/formation/slots_law.hpp"
 
 namespace polyform {
 namespace {
@@ -16,6 +17,8 @@ const std::vector<std::pair<std::string_view, Factory>>& registry() {
   static const std::vector<std::pair<std::string_view, Factory>> laws{
       // The paper's law u_alpha + u_beta + u_gamma with every reading as an option (formation_law.hpp).
       {"paper", [](const LawParams& p) { return std::make_unique<FormationLaw>(p); }},
+      // Displacement-based formation on assigned slots, the textbook baseline (slots_law.hpp).
+      {"slots", [](const LawParams& p) { return std::make_unique<SlotsLaw>(p); }},
   };
   return laws;
 }

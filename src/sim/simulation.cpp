@@ -14,9 +14,12 @@
 namespace polyform {
 
 Simulation::Simulation(const Experiment& experiment, std::unique_ptr<Plant> plant)
+    : Simulation(experiment, std::move(plant), nullptr) {}
+
+Simulation::Simulation(const Experiment& experiment, std::unique_ptr<Plant> plant, std::unique_ptr<Law> law)
     : experiment_(experiment),
       plant_(std::move(plant)),
-      law_(make_law(experiment.law.name, experiment.law)),
+      law_(law ? std::move(law) : make_law(experiment.law.name, experiment.law)),
       plan_limits_(resolve_plan_limits(experiment)) {
   if (experiment_.physics.feed == PhysicsSpec::Feed::Virtual && !plant_->ideal()) {
     if (experiment_.plan.agents == PlanSpec::Agents::Unicycle) {
@@ -117,6 +120,8 @@ void Simulation::collect_law_inputs() {
           {state_.robots[id].q, plant_->footprint_radius(), failed == LawParams::FailedRobots::Neighbour});
     }
   }
+  law_->context({law_ids_, state_.step, state_.t,
+                 state_.agents.size()});  // a law that keeps per-robot state sees failures and joins
 }
 
 void Simulation::follow_unicycle(int id) {

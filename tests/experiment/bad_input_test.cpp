@@ -90,6 +90,21 @@ TEST(BadInput, FailedRobotsAsNeighboursNeedTheBarrier) {
             "");
 }
 
+TEST(BadInput, TheSlotsLawsGainsAreCheckedAtTheirPaths) {
+  std::string e = text_error(R"({"sim": {"model": "point-mass"}, "law": {"name": "slots", "slots": {"k_p": 0}}})");
+  EXPECT_NE(e.find("/law/slots/k_p: expected a number > 0 with law.name \"slots\", got 0"), std::string::npos) << e;
+  e = text_error(R"({"sim": {"model": "point-mass"}, "law": {"name": "slots", "slots": {"k_e": -1}}})");
+  EXPECT_NE(e.find("/law/slots/k_e"), std::string::npos) << e;
+  e = text_error(R"({"sim": {"model": "point-mass"}, "law": {"name": "slots", "slots": {"k_x": 1}}})");
+  EXPECT_NE(e.find("/law/slots/k_x"), std::string::npos) << e;
+  e = text_error(R"({"sim": {"model": "point-mass"}, "law": {"name": "sloths"}})");
+  EXPECT_NE(e.find("/law/name"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"slots\""), std::string::npos) << e;
+  EXPECT_EQ(text_error(R"({"sim": {"model": "point-mass"}, "law": {"name": "slots", "slots": {"k_p": 0.5}}})"), "");
+  // The paper's law ignores the section: a zero pull there is no error.
+  EXPECT_EQ(text_error(R"({"sim": {"model": "point-mass"}, "law": {"slots": {"k_p": 0}}})"), "");
+}
+
 TEST(BadInput, OneToleranceForTheWholeNumberOfPhysicsSteps) {
   PhysicsSpec p;
   p.rate_hz = 240.0;

@@ -26,6 +26,14 @@ struct Energy {
   double H = 0.0;          ///< the total: k_f1 V_alpha + k_o1 V_beta + k_c1 V_gamma + V_barrier + kinetic
 };
 
+/// What the loop tells a law about the next compute/energy call besides the agents' states.
+struct LawContext {
+  std::span<const int> ids;  ///< the robot id of each agent, in the agents' order
+  long step = 0;             ///< the step about to be taken (steps taken so far)
+  double t = 0.0;            ///< its time (s)
+  std::size_t robots = 0;    ///< robots that have joined so far, failed or not (ids 0 .. robots - 1)
+};
+
 class Law {
  public:
   Law() = default;
@@ -38,6 +46,10 @@ class Law {
   /// u_i for every agent, in the agents' order (`u` is resized).
   virtual void compute(std::span<const Agent> agents, const CentreState& centre, std::span<const Circle> obstacles,
                        std::vector<Eigen::Vector2d>& u) = 0;
+  /// Which robots the agents of the next compute/energy call are and when, given by the loop
+  /// before each call: a law that keeps per-robot state (the slots law's assignment) sees a
+  /// failure or a join by it. The paper's law keeps none.
+  virtual void context(const LawContext& c) { (void)c; }
   /// The energy of the same inputs.
   [[nodiscard]] virtual Energy energy(std::span<const Agent> agents, const CentreState& centre,
                                       std::span<const Circle> obstacles) = 0;

@@ -8,7 +8,8 @@
 namespace polyform {
 
 struct LawParams {
-  /// Which law these parameters drive (law.hpp, make_law): "paper", the law of section 3.
+  /// Which law these parameters drive (law.hpp, make_law): "paper", the law of section 3;
+  /// "slots", displacement-based formation on assigned vertices (slots_law.hpp).
   std::string name = "paper";
   double epsilon = 2.0;  ///< sigma-norm parameter (dimensionless, > 0)
   double d = 20.0;       ///< desired inter-robot distance (m, or sigma-norm value; see distance_units)
@@ -92,6 +93,20 @@ struct LawParams {
   /// turns until no vertex is within that range and is then exact.
   enum class FailedRobots { Obstacle, Ignore, Neighbour };
   FailedRobots failed_robots = FailedRobots::Obstacle;
+
+  /// The gains of the "slots" law (an option beyond the paper, slots_law.hpp; docs/formation.md,
+  /// "The slots law"). With e_i = q_i - q_c - c_i the offset from robot i's slot c_i:
+  /// u_i = -k_p e_i - k_v (p_i - p_c) + k_e sum_j (e_j - e_i) + k_w sum_j (p_j - p_i), the sums
+  /// over the neighbours within r. The defaults are damped (k_v^2 > 4 k_p) and slow enough for
+  /// the plan limits of configs/hexagon.json.
+  struct Slots {
+    double k_p = 0.2;   ///< pull to the slot (1/s^2)
+    double k_v = 1.0;   ///< velocity matching with the centre point (1/s)
+    double k_e = 0.05;  ///< offset consensus with each neighbour (1/s^2)
+    double k_w = 0.2;   ///< velocity consensus with each neighbour (1/s)
+    bool operator==(const Slots&) const = default;
+  };
+  Slots slots;
 
   bool operator==(const LawParams&) const = default;
 };

@@ -22,13 +22,24 @@ class RunError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A law that failed to give its accelerations for a step (a Python law that raised, or gave a
+/// wrong shape or a non-finite number). The step did not happen: the state is as before it.
+class LawError : public RunError {
+ public:
+  using RunError::RunError;
+};
+
 class Simulation {
  public:
   /// `plant` moves the robots. With the virtual feed, an ideal point-mass swarm runs beside it
   /// and the robots track it.
   Simulation(const Experiment& experiment, std::unique_ptr<Plant> plant);
+  /// The same with `law` instead of the one law.name names (a law defined outside, e.g. in
+  /// Python); law.name's own law if it is null.
+  Simulation(const Experiment& experiment, std::unique_ptr<Plant> plant, std::unique_ptr<Law> law);
 
-  /// One control step of sim.dt seconds. Throws RunError on a non-finite state.
+  /// One control step of sim.dt seconds. Throws RunError on a non-finite state, LawError (and
+  /// then nothing has changed) if the law fails.
   void step();
   [[nodiscard]] bool done() const;
   [[nodiscard]] long total_steps() const { return total_steps_; }
@@ -50,6 +61,7 @@ class Simulation {
   [[nodiscard]] const Plant& plant() const { return *plant_; }
   [[nodiscard]] bool virtual_feed() const { return reference_ != nullptr; }
   [[nodiscard]] const PlanLimits& plan_limits() const { return plan_limits_; }
+  [[nodiscard]] Law& law() { return *law_; }
 
  private:
   void apply_events();
