@@ -9,6 +9,7 @@
 #include <string>
 
 #include "polyform/experiment/experiment.hpp"
+#include "polyform/formation/law.hpp"
 
 namespace polyform::python {
 
@@ -32,7 +33,12 @@ Experiment with_model(const Experiment& experiment, const std::optional<std::str
 /// when one raised (e.g. KeyboardInterrupt for Ctrl-C), which is then the pending Python error.
 bool check_signals();
 
+/// The law that calls `callable` (law_binding.cpp) for `experiment`; null if it is None.
+/// TypeError if it is not callable. The law borrows `callable`: keep it alive as long as the law.
+std::unique_ptr<Law> make_python_law(const Experiment& experiment, const pybind11::handle& callable);
+
 void bind_errors(pybind11::module_& m);
+void bind_law(pybind11::module_& m);
 void bind_experiment(pybind11::module_& m);
 void bind_simulation(pybind11::module_& m);
 void bind_run(pybind11::module_& m);

@@ -13,6 +13,7 @@ PYBIND11_MODULE(polyform, m) {
   m.attr("__version__") = POLYFORM_VERSION;
   polyform::python::bind_errors(m);
   polyform::python::bind_experiment(m);
+  polyform::python::bind_law(m);
   polyform::python::bind_simulation(m);
   polyform::python::bind_run(m);
 }

@@ -15,10 +15,17 @@ namespace polyform::python {
 namespace {
 
 py::object run(const PyExperiment& experiment, const std::optional<std::filesystem::path>& out, bool render,
-               const std::optional<std::string>& model) {
+               const std::optional<std::string>& model, const py::object& law) {
   Experiment e = with_model(*experiment.experiment, model);
   e.render.enabled = render;
   RunOptions options;
+  if (!law.is_none()) {
+    (void)make_python_law(e, law);  // TypeError now, not inside the run
+    options.law = [&e, &law] {
+      const py::gil_scoped_acquire acquire;
+      return make_python_law(e, law);
+    };
+  }
   options.out_dir = out ? *out : std::filesystem::path("renders") / e.name;
   // Ctrl-C stops the run as SIGINT stops `polyform run`: at the next sample, keeping what was
   // recorded in OUT.partial (Interrupted, raised as KeyboardInterrupt). Python only sees the
@@ -49,12 +56,15 @@ py::object run(const PyExperiment& experiment, const std::optional<std::filesyst
 
 void bind_run(py::module_& m) {
   m.def("run", &run, py::arg("experiment"), py::arg("out") = py::none(), py::arg("render") = false,
-        py::arg("model") = py::none(), R"(Runs the experiment to its end and writes the usual output folder.
+        py::arg("model") = py::none(), py::arg("law") = py::none(),
+        R"(Runs the experiment to its end and writes the usual output folder.
 
 out: the folder (default renders/<name>), replaced only when the run succeeds, as with
 `polyform run`: trajectory.csv, timeseries.csv, contacts.csv, metrics.json,
 config.resolved.json (docs/outputs.md), and with render=True the frames, video and
-figures of the experiment's render section. model: as for polyform.Simulation.
+figures of the experiment's render section. model, law: as for polyform.Simulation
+(with a Python law config.resolved.json still names law.name, and timeseries.csv's energy
+is the kinetic energy alone).
 Returns metrics.json as a dict. Runs without the GIL.
 
 Raises ValueError on bad input (polyform.OutputError for an output folder that cannot be

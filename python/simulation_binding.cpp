@@ -27,9 +27,11 @@ constexpr const char* kBusy = "this Simulation is stepping in another thread; wa
 
 class PySimulation {
  public:
-  PySimulation(const PyExperiment& experiment, const std::optional<std::string>& model)
+  PySimulation(const PyExperiment& experiment, const std::optional<std::string>& model, const py::object& law)
       : experiment_(std::make_unique<const Experiment>(with_model(*experiment.experiment, model))),
-        sim_(std::make_unique<Simulation>(*experiment_, make_plant(*experiment_))) {}
+        law_(law),
+        sim_(std::make_unique<Simulation>(*experiment_, make_plant(*experiment_),
+                                          make_python_law(*experiment_, law_))) {}
 
   // Runs without the GIL: other Python threads go on while the simulation steps. Every 0.1 s of
   // wall time it lets Python run its signal handlers, so that Ctrl-C stops a long step(n) between
@@ -47,6 +49,8 @@ class PySimulation {
     for (long k = 0; k < n; ++k) {
       try {
         sim_->step();
+      } catch (const LawError&) {
+        throw;  // the law failed before the step changed anything: the simulation can go on
       } catch (const RunError& e) {
         // Its state is broken (non-finite): stepping or sampling it again would fail obscurely.
         failed_ = std::string("this Simulation failed and cannot go on (make a new one): ") + e.what();
@@ -166,6 +170,7 @@ class PySimulation {
   std::optional<std::string> failed_;  // set when step() failed with a RunError
   // The simulation keeps a reference to the experiment: declared first, destroyed last.
   std::unique_ptr<const Experiment> experiment_;
+  py::object law_;  // a Python law's callable, which the simulation's law borrows: declared before it
   std::unique_ptr<Simulation> sim_;
   std::vector<Contact> contacts_;
   std::atomic<bool> stepping_{false};
@@ -186,15 +191,21 @@ the values trajectory.csv holds for t = k dt. Arrays are copies (changing them c
 nothing). Robots are indexed by id: the initial robots, then one per join event once it
 has joined; failed robots stay, with active False. Between steps, set_goal() and fail()
 change the run (interactive experiments). step() releases the GIL.)")
-      .def(py::init<const PyExperiment&, const std::optional<std::string>&>(), py::arg("experiment"),
-           py::arg("model") = py::none(),
+      .def(py::init<const PyExperiment&, const std::optional<std::string>&, const py::object&>(), py::arg("experiment"),
+           py::arg("model") = py::none(), py::arg("law") = py::none(),
            R"(experiment: a polyform.Experiment. model: "bullet" (physical robots in Bullet) or
 "point-mass" (the paper's double integrators); None keeps the experiment's sim.model.
-Raises ValueError on bad input (e.g. robots overlapping given the model's footprint).)")
+law: None runs the law law.name names; a callable f(state) -> (N, 2) accelerations (m/s^2)
+runs instead of it, called once per step with a polyform.LawState (the active robots, the
+centre point, the obstacles, the neighbours within law.r), through the same plan limits,
+controller and physics (docs/python.md). Raises ValueError on bad input (e.g. robots
+overlapping given the model's footprint), TypeError if law is not callable.)")
       .def("step", &PySimulation::step, py::arg("n") = 1,
            R"(Advances n control steps of dt seconds each (without the GIL). It may step past
 sim.duration (done is then True). Raises polyform.RunError (a RuntimeError) on a
-non-finite state, naming the robot and the time; KeyboardInterrupt on Ctrl-C, after a
+non-finite state, naming the robot and the time; also when a Python law raises or returns
+a wrong shape or a non-finite number, naming the step and the time: that step is not taken
+and the simulation can step on (sim.steps says how many were); KeyboardInterrupt on Ctrl-C, after a
 whole step (sim.steps says how many were taken).)")
       .def_property_readonly("t", &PySimulation::t, "simulated time (s)")
       .def_property_readonly("steps", &PySimulation::steps, "control steps taken")

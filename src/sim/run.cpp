@@ -5,8 +5,8 @@
 #include <csignal>
 #include <cstdio>
 
-#include "polyform/json/config_error.hpp"
 #include "polyform/experiment/load.hpp"
+#include "polyform/json/config_error.hpp"
 #include "polyform/models/bullet_plant.hpp"
 #include "polyform/models/point_mass_plant.hpp"
 #include "polyform/physics/robot_model.hpp"
@@ -98,7 +98,7 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
 
-  Simulation sim(experiment, std::move(plant));
+  Simulation sim(experiment, std::move(plant), options.law ? options.law() : nullptr);
   Recorder recorder(staging, sim.plant());
   double last_progress = -1.0;
   auto report = [&](const char* stage, bool force) {

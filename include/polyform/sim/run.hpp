@@ -11,6 +11,7 @@
 #include <string>
 
 #include "polyform/experiment/experiment.hpp"
+#include "polyform/formation/law.hpp"
 #include "polyform/models/plant.hpp"
 
 namespace polyform {
@@ -46,6 +47,8 @@ struct RunOptions {
   std::function<void(const Progress&)> progress;   ///< called a few times a second; may be empty
   std::function<void(const std::string&)> notice;  ///< e.g. "removed a stale DIR.partial"; may be empty
   const std::atomic<int>* stop_signal = nullptr;   ///< nonzero: stop at the next sample (a signal number)
+  /// Makes the law to run instead of the one law.name names (a Python law); may be empty.
+  std::function<std::unique_ptr<Law>()> law;
 };
 
 /// Runs the experiment and writes the outputs into options.out_dir (via the locked staging
