@@ -26,6 +26,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import general_targets  # noqa: E402  (beside this script)
+import law_comparison  # noqa: E402
 
 try:
     import matplotlib
@@ -105,8 +106,9 @@ class Runner:
             self._gains[n] = json.loads(res.stdout)["law"]
         return self._gains[n]
 
-    def sweep(self, name, base, seeds, overrides=None, axes=None, render=False):
-        """Write configs/sweeps/reproduction/<name>.json, run it, return its summary rows."""
+    def sweep(self, name, base, seeds, overrides=None, axes=None, render=False, group=None):
+        """Write configs/sweeps/reproduction/<name>.json, run it, return its summary rows. A sweep of
+        a group (e.g. "compare") also runs with --only GROUP."""
         doc = {"name": name, "base": "../../" + base, "seeds": {"from": 1, "to": seeds}}
         if overrides:
             doc["overrides"] = overrides
@@ -119,7 +121,7 @@ class Runner:
         text = json.dumps(doc, indent=2) + "\n"
         outdir = os.path.join(self.out, "%s-s%d" % (name, seeds))
         part = "bullet" if overrides and overrides.get("/sim/model") == "bullet" else "pm"
-        if not self.args.report_only and self.args.only in ("all", part):
+        if not self.args.report_only and self.args.only in ("all", part, group):
             with open(path, "w") as f:
                 f.write(text)
             t0 = time.time()
@@ -345,9 +347,14 @@ def main():
     ap.add_argument("--obstacle-seeds", default="5000-5099", help="seeds of the clutter and gate layouts")
     ap.add_argument("--event-seeds", default="6000-6049", help="seeds of the failure and join runs")
     ap.add_argument("--polygon-seeds", default="401-405", help="starts per cell of the free-space N x S grid")
-    ap.add_argument("--only", choices=["all", "pm", "bullet"], default="all",
+    ap.add_argument("--only", choices=["all", "pm", "bullet", "compare"], default="all",
                     help="run only the point-mass or only the Bullet sweeps (two invocations can "
-                         "run at the same time; the doc reads every sweep's results from --out)")
+                         "run at the same time; the doc reads every sweep's results from --out); "
+                         "compare: only the laws' comparison, and rewrite only its section of the doc")
+    ap.add_argument("--compare-seeds", type=int, default=None,
+                    help="starts per point-mass sweep of the laws' comparison (default --seeds)")
+    ap.add_argument("--compare-bullet-seeds", type=int, default=None,
+                    help="starts per Bullet sweep of the laws' comparison (default --bullet-seeds)")
     args = ap.parse_args()
     if args.quick:
         args.seeds = 10
@@ -357,6 +364,12 @@ def main():
     S6, S15 = math.ceil(S / 6), math.ceil(S / 15)
     SB6 = math.ceil(SB / 6)
     run = Runner(args)
+    SC = args.compare_seeds or S
+    SCB = args.compare_bullet_seeds or SB
+    if args.only == "compare":  # this section alone, in the document as it is
+        law_comparison.replace_section(DOC, law_comparison.section(run, SC, SCB, regular, side_ok, num))
+        print("reproduce: wrote the laws' comparison into %s" % DOC)
+        return
     t_start = time.time()
     PM = {"/sim/model": "point-mass"}
     BU = {"/sim/model": "bullet"}
@@ -746,6 +759,8 @@ def main():
         os.path.join(run.out), run.polyform, args.jobs,
         {"obstacle": args.obstacle_seeds, "event": args.event_seeds, "polygon": args.polygon_seeds},
         IMG_DIR, IMG_REL, hex_formation))
+
+    L.extend(law_comparison.section(run, SC, SCB, regular, side_ok, num))
 
     w("## Run times of the sweeps\n")
     if run.timings:
