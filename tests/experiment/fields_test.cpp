@@ -109,6 +109,7 @@ json every_field_explicit() {
     "robots": {"count": 3, "placement": {"kind": "explicit", "poses": [[0, 0, 0.5], [10, 0], [0, 10, -1]],
                                          "heading": 0.3}},
     "centre": {"init": "goal"},
+    "law": {"name": "slots", "slots": {"k_p": 0.3, "k_v": 1.2, "k_e": 0.1, "k_w": 0.25}},
     "plan": {"max_acceleration": "robot"}
   })");
 }
@@ -202,7 +203,8 @@ TEST(FieldWalk, TheLawIsChosenByARegisteredName) {
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.path(), "/law/name");
-    EXPECT_NE(std::string(e.what()).find("expected one of \"paper\", got \"gossip\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected one of \"paper\", \"slots\", got \"gossip\""), std::string::npos)
+        << e.what();
   }
 }
 
