@@ -35,6 +35,22 @@ def test_the_paper_law_in_numpy_gives_the_cpp_trajectory():
     assert np.abs(cpp.positions - start).max() > 10.0  # the robots went somewhere, not standing robots compared
 
 
+def test_on_bullet_the_numpy_law_drives_the_robots_as_the_cpp_law_does():
+    # The commands agree to ~1e-15 m/s^2, which the contact solver amplifies: measured 2.6 mm
+    # over 20 s, so Bullet is compared with a margin, not to 1e-9 m.
+    e = polyform.load(config_doc("printed_hexagon", sim={"duration": 20.0, "model": "bullet"},
+                                 render={"enabled": False}))
+    cpp = polyform.Simulation(e)
+    py = polyform.Simulation(e, law=paper_law(e.to_dict()["law"]))
+    assert py.model == "bullet"
+    worst = 0.0
+    while not cpp.done:
+        cpp.step(60)
+        py.step(60)
+        worst = max(worst, float(np.abs(cpp.positions - py.positions).max()))
+    assert worst <= 0.02, worst
+
+
 def test_the_state_holds_what_the_law_sees():
     doc = config_doc("printed_failure", sim={"duration": 5.0, "model": "point-mass"}, render={"enabled": False})
     doc["events"] = [{"type": "fail", "time": 0.5, "robot": 1}]
