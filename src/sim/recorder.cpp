@@ -14,11 +14,15 @@ nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::js
 
 }  // namespace
 
-Recorder::Recorder(const std::filesystem::path& dir, const Plant& plant)
+Recorder::Recorder(const std::filesystem::path& dir, const Simulation& sim)
     : trajectory_(dir / "trajectory.csv"),
       timeseries_(dir / "timeseries.csv"),
       contacts_(dir / "contacts.csv"),
-      extra_columns_(plant.extra_columns()) {
+      extra_columns_(sim.plant().extra_columns()) {
+  if (sim.virtual_feed()) {
+    agents_.emplace(dir / "agents.csv");
+    agents_->write("t,robot,x,y\n");
+  }
   std::string header = "t,robot,x,y,theta,vx,vy,active,ux,uy";
   for (const auto& c : extra_columns_) header += ',' + c;
   trajectory_.write(header + '\n');
@@ -59,6 +63,16 @@ void Recorder::record(const Simulation& sim, const Sample& s) {
     }
     line_ += '\n';
     trajectory_.write(line_);
+    if (agents_ && id < st.agents.size()) {
+      line_.clear();
+      append_number(line_, s.t);
+      line_ += ',' + std::to_string(id) + ',';
+      append_number(line_, st.agents[id].q.x());
+      line_ += ',';
+      append_number(line_, st.agents[id].q.y());
+      line_ += '\n';
+      agents_->write(line_);
+    }
   }
   line_.clear();
   for (double v : {s.t, s.polygon_error, s.min_robot_distance, s.min_obstacle_clearance, s.energy, s.centre.x(),
@@ -163,6 +177,7 @@ void Recorder::close() {
   trajectory_.close();
   timeseries_.close();
   contacts_.close();
+  if (agents_) agents_->close();
 }
 
 }  // namespace polyform

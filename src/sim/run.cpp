@@ -99,7 +99,7 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
 
   Simulation sim(experiment, std::move(plant));
-  Recorder recorder(staging, sim.plant());
+  Recorder recorder(staging, sim);
   double last_progress = -1.0;
   auto report = [&](const char* stage, bool force) {
     // The first report waits 0.2 s, so the real-time factor is not dominated by start-up.
@@ -179,6 +179,10 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   metrics["frames"] = visuals.frames();
   metrics["png_frames"] = visuals.png_frames();
   write_json(staging / "metrics.json", metrics);
+  if (options.before_commit) {
+    report("view", true);
+    options.before_commit(staging);
+  }
 
   out.commit();  // the earlier run is replaced only now that every new file is written and closed
   return metrics;

@@ -1,9 +1,11 @@
 #pragma once
-// Writes the run's outputs (trajectory.csv, timeseries.csv, contacts.csv, metrics.json) and
+// Writes the run's outputs (trajectory.csv, timeseries.csv, contacts.csv, agents.csv on the
+// virtual feed, metrics.json) and
 // keeps the summary figures. The file formats are a contract: docs/outputs.md.
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,9 +21,11 @@ inline constexpr double kFormedPolygonError = 0.05;
 
 class Recorder {
  public:
-  Recorder(const std::filesystem::path& dir, const Plant& plant);
+  /// The CSV files of `sim`'s run in `dir`; agents.csv only when it has a virtual feed.
+  Recorder(const std::filesystem::path& dir, const Simulation& sim);
 
-  /// One output sample: a row per present robot in trajectory.csv, one row in timeseries.csv.
+  /// One output sample: a row per present robot in trajectory.csv (and, on the virtual feed, its
+  /// ideal agent's position in agents.csv), one row in timeseries.csv.
   void record(const Simulation& sim, const Sample& sample);
   /// Contacts reported by the plant since the last call.
   void record_contacts(const std::vector<Contact>& contacts);
@@ -36,6 +40,7 @@ class Recorder {
   OutputFile trajectory_;
   OutputFile timeseries_;
   OutputFile contacts_;
+  std::optional<OutputFile> agents_;
   std::vector<std::string> extra_columns_;
   std::vector<Sample> samples_;
   std::vector<Contact> contacts_seen_;

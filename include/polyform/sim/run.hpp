@@ -46,6 +46,9 @@ struct RunOptions {
   std::function<void(const Progress&)> progress;   ///< called a few times a second; may be empty
   std::function<void(const std::string&)> notice;  ///< e.g. "removed a stale DIR.partial"; may be empty
   const std::atomic<int>* stop_signal = nullptr;   ///< nonzero: stop at the next sample (a signal number)
+  /// Called with the staging folder once every output is written, before it replaces out_dir
+  /// (the CLI writes view.html there); may be empty. What it throws fails the run like a write.
+  std::function<void(const std::filesystem::path&)> before_commit;
 };
 
 /// Runs the experiment and writes the outputs into options.out_dir (via the locked staging
