@@ -1,6 +1,6 @@
 # One library per concept folder; the dependency arrows point one way:
 #   formation, control (pure math), json (reading files) <- experiment, physics, render <- models <- sim
-#   <- sweep <- cli. The physics layer knows nothing of experiments: models builds its specs.
+#   <- sweep <- view <- cli. The physics layer knows nothing of experiments: models builds its specs.
 function(polyform_module name)
   cmake_parse_arguments(ARG "" "" "PUBLIC;PRIVATE" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
@@ -21,8 +21,42 @@ polyform_module(models PUBLIC polyform_experiment polyform_physics)
 polyform_module(sim PUBLIC polyform_models polyform_metrics polyform_render)
 polyform_module(sweep PUBLIC polyform_sim)
 
-add_executable(polyform cli/main.cpp cli/sweep_command.cpp)
+# The pages of `polyform view`: esbuild bundles web/src/ with its npm libraries (web/package.json,
+# pinned by web/package-lock.json) and web/embed.mjs compiles the bundles into polyform_view.
+set(web_dir "${PROJECT_SOURCE_DIR}/web")
+find_program(POLYFORM_NODE node)
+if(NOT POLYFORM_NODE)
+  message(FATAL_ERROR "node (Node.js) not found: it builds the pages of polyform view. Run scripts/install-deps.sh")
+endif()
+if(NOT EXISTS "${web_dir}/node_modules/esbuild/package.json" OR NOT EXISTS "${web_dir}/node_modules/uplot/package.json")
+  message(FATAL_ERROR "web/node_modules is missing: the pages of polyform view are built from its npm packages. "
+    "Run scripts/install-deps.sh (or: npm ci --prefix web)")
+endif()
+file(GLOB web_sources CONFIGURE_DEPENDS "${web_dir}/src/*")
+set(bundle_dir "${CMAKE_CURRENT_BINARY_DIR}/web")
+set(esbuild "${web_dir}/node_modules/esbuild/bin/esbuild")
+set(esbuild_flags --bundle --minify --format=iife --target=chrome100 --log-level=warning)
+add_custom_command(
+  OUTPUT "${bundle_dir}/run.js" "${bundle_dir}/run.css" "${bundle_dir}/sweep.js" "${bundle_dir}/sweep.css"
+  COMMAND "${esbuild}" src/run.js ${esbuild_flags} "--outfile=${bundle_dir}/run.js"
+  COMMAND "${esbuild}" src/sweep.js ${esbuild_flags} "--outfile=${bundle_dir}/sweep.js"
+  DEPENDS ${web_sources} "${web_dir}/package-lock.json"
+  WORKING_DIRECTORY "${web_dir}"
+  COMMENT "Bundling the pages of polyform view (esbuild)"
+  VERBATIM)
+add_custom_command(
+  OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/view_bundle.cpp"
+  COMMAND "${POLYFORM_NODE}" "${web_dir}/embed.mjs" "${CMAKE_CURRENT_BINARY_DIR}/view_bundle.cpp"
+    "${bundle_dir}/run.js" "${bundle_dir}/run.css" "${bundle_dir}/sweep.js" "${bundle_dir}/sweep.css"
+  DEPENDS "${web_dir}/embed.mjs" "${bundle_dir}/run.js" "${bundle_dir}/run.css" "${bundle_dir}/sweep.js"
+    "${bundle_dir}/sweep.css"
+  COMMENT "Embedding the pages of polyform view"
+  VERBATIM)
+polyform_module(view PUBLIC polyform_sweep)
+target_sources(polyform_view PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/view_bundle.cpp")
+
+add_executable(polyform cli/main.cpp cli/sweep_command.cpp cli/view_command.cpp)
 target_sources(polyform PRIVATE cli/gains_command.cpp cli/new_command.cpp cli/run_summary.cpp)
-target_link_libraries(polyform PRIVATE polyform_sim polyform_sweep polyform_warnings)
+target_link_libraries(polyform PRIVATE polyform_sim polyform_sweep polyform_view polyform_warnings)
 target_compile_definitions(polyform PRIVATE POLYFORM_VERSION="${PROJECT_VERSION}" POLYFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(polyform PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

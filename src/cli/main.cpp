@@ -24,6 +24,8 @@
 #include "polyform/sim/simulation.hpp"
 #include "run_summary.hpp"
 #include "sweep_command.hpp"
+#include "view_command.hpp"
+#include "polyform/view/run_view.hpp"
 
 namespace {
 
@@ -43,6 +45,9 @@ Usage:
                                     the same experiment with --model bullet and point-mass
   polyform sweep SWEEP [options]    many runs of one experiment (seeds, axes) in parallel
                                     worker processes, resumable, with a summary
+  polyform view DIR [--serve [PORT]]
+                                    DIR/view.html: a run's interactive replay, or a
+                                    sweep's table of runs; opens from the file system
   polyform new --robots N --side S [--obstacle X,Y,R ...] [--out FILE]
                                     a whole experiment in which N robots form the
                                     regular N-gon of side S: the safe way to start
@@ -62,7 +67,9 @@ Options for run:
   --model NAME      bullet (physical robots, the default) | point-mass (ideal)
   --duration S      simulated seconds (overrides sim.duration)
   --seed N          random-placement seed (overrides robots.placement.seed)
-  --no-render       no frames, video or figures (render.enabled = false)
+  --no-render       no frames, video or figures (render.enabled = false); the
+                    replay page view.html is still written (it needs no OpenGL)
+  --no-view         no view.html (polyform view DIR writes it later)
   --width PX, --height PX, --fps F
                     frame size and frames per simulated second (render section)
   --png-every S     a PNG frame every S simulated seconds (render.png_every,
@@ -70,9 +77,10 @@ Options for run:
   --quiet           no progress and no summary on the terminal
 
 Outputs in DIR: trajectory.csv, timeseries.csv, contacts.csv, metrics.json,
-config.resolved.json (docs/outputs.md describes every column and field), and
-unless --no-render: frames/frame_NNNNNN.png (one per simulated second by
-default, named by video frame), video.mp4, trajectories.png, plots.png
+config.resolved.json, agents.csv on the virtual feed (docs/outputs.md describes
+every column and field), view.html unless --no-view (the replay: open it in a
+browser), and unless --no-render: frames/frame_NNNNNN.png (one per simulated
+second by default, named by video frame), video.mp4, trajectories.png, plots.png
 (docs/rendering.md). DIR is replaced only when the run succeeds.
 
 Exit codes: 0 ok; 2 bad input (experiment, model file, options, an output folder
@@ -94,6 +102,7 @@ struct Args {
   std::optional<double> fps;
   std::optional<double> png_every;
   bool no_render = false;
+  bool no_view = false;
   bool quiet = false;
 };
 
@@ -157,6 +166,8 @@ Args parse_args(const std::vector<std::string>& argv) {
       a.png_every = parse_double(s, value());
     } else if (run && s == "--no-render") {
       a.no_render = true;
+    } else if (run && s == "--no-view") {
+      a.no_view = true;
     } else if (run && s == "--quiet") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {
@@ -250,6 +261,11 @@ int run(const Args& a) {
   }
   options.notice = [](const std::string& text) { std::fprintf(stderr, "polyform: %s\n", text.c_str()); };
   options.stop_signal = &g_stop_signal;
+  if (!a.no_view) {
+    // The replay page is one of the run's outputs: written into the staging folder, it is swapped
+    // in with the rest or not at all.
+    options.before_commit = [](const fs::path& staging) { (void)polyform::view::write_run_view(staging); };
+  }
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   const nlohmann::json metrics = polyform::run_experiment(experiment, options);
@@ -266,12 +282,14 @@ int main(int argc, char** argv) {
     std::cout << kHelp << '\n'
               << polyform::cli::kSweepHelp << '\n'
               << polyform::cli::kGainsHelp << '\n'
-              << polyform::cli::kNewHelp;
+              << polyform::cli::kNewHelp << '\n'
+              << polyform::cli::kViewHelp;
     return kExitOk;
   }
   if (!args.empty() && args[0] == "new") return polyform::cli::new_command({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "gains") return polyform::cli::gains_command({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "sweep") return polyform::cli::sweep_command({args.begin() + 1, args.end()});
+  if (!args.empty() && args[0] == "view") return polyform::cli::view_command({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "--version") {
     std::cout << "polyform " << POLYFORM_VERSION << '\n';
     return kExitOk;

@@ -1,0 +1,60 @@
+#include "polyform/view/page.hpp"
+
+#include "polyform/sweep/sweep_dir.hpp"
+
+namespace polyform::view {
+namespace {
+
+// Text placed inside a <script> or <style> element must not close it early.
+std::string inside_element(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') {
+      out += "<\\/";
+      ++i;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+std::string escape_html(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string page_html(const std::string& title, const std::string& script, const std::string& style,
+                      const nlohmann::json& data) {
+  std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  html += "<meta name=\"generator\" content=\"polyform view\">\n<title>";
+  html += escape_html(title);
+  html += "</title>\n<style>\n";
+  html += inside_element(style);
+  html += "\n</style>\n</head>\n<body>\n<div id=\"app\"></div>\n";
+  html += "<script id=\"polyform-data\" type=\"application/json\">";
+  // JSON escapes '/' nowhere, so "</" inside a string would end the element: write it "<\/".
+  html += inside_element(data.dump(-1, ' ', true, nlohmann::json::error_handler_t::replace));
+  html += "</script>\n<script>\n";
+  // The bundle may contain "</script>" inside its own strings (a library's template, say).
+  html += inside_element(script);
+  html += "\n</script>\n</body>\n</html>\n";
+  return html;
+}
+
+void write_page(const std::filesystem::path& path, const std::string& html) { sweep::write_file_atomic(path, html); }
+
+}  // namespace polyform::view
