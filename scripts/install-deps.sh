@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs polyform's build and run dependencies from Debian 12's archive. Idempotent.
+# Installs polyform's build and run dependencies from Debian 12's archive, and the Node packages
+# of polyform view's pages (web/package-lock.json, npm ci). Idempotent.
 # Run as root, or as a user with sudo.
 set -euo pipefail
 packages=(
@@ -18,7 +19,12 @@ packages=(
   python3-numpy python3-pandas       # its arrays; examples/analyse_run.py
   python3-pytest                     # its tests (tests/python/)
   clang-14 libfuzzer-14-dev libclang-rt-14-dev  # fuzzing (scripts/fuzz.sh); ASan/TSan come with g++
+  chromium                           # the browser tests of polyform view's pages (web/test/)
 )
+# Node.js and npm build the pages (esbuild) and drive the browser tests: Debian's, unless a node
+# is installed already.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 as_root=()
 if [ "$(id -u)" -ne 0 ]; then as_root=(sudo); fi
 missing=()
@@ -29,4 +35,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   echo "installing: ${missing[*]}"
   "${as_root[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The pages' libraries and tools, exactly as pinned by web/package-lock.json (skipped when
+# node_modules was installed from this lock file already).
+web="$(cd "$(dirname "$0")/.." && pwd)/web"
+if [ ! -f "$web/node_modules/.package-lock.json" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
+  echo "installing web/node_modules (npm ci)"
+  npm ci --prefix "$web" --no-audit --no-fund --loglevel=error
 fi

@@ -26,6 +26,19 @@ polyform_test_module(cli polyform_sim)
 target_sources(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/src/cli/run_summary.cpp")
 target_include_directories(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")
 polyform_test_module(sweep polyform_sweep)
+polyform_test_module(view polyform_view)
+
+# The pages of polyform view in headless Chromium (web/test/*.test.mjs, playwright-core and
+# Debian's chromium from scripts/install-deps.sh; exit 77, reported as skipped, without chromium).
+# Each makes its small runs with this build's polyform.
+foreach(page run sweep)
+  string(SUBSTRING ${page} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${page} 1 -1 rest)
+  add_test(NAME ViewBrowser.${first}${rest} COMMAND "${POLYFORM_NODE}" "${PROJECT_SOURCE_DIR}/web/test/${page}_view.test.mjs")
+  set_tests_properties(ViewBrowser.${first}${rest} PROPERTIES LABELS "view;browser" SKIP_RETURN_CODE 77 TIMEOUT 300
+    ENVIRONMENT "POLYFORM_BINARY=$<TARGET_FILE:polyform>;POLYFORM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endforeach()
 
 # The Python module's tests (pytest, tests/python/), against build/python and the polyform binary.
 if(TARGET polyform_python)

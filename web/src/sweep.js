@@ -11,7 +11,7 @@ import './view.css';
 import { readData, el } from './common.js';
 
 const data = readData();
-const parsed = Papa.parse(data.summary_csv.trim(), { header: true, dynamicTyping: true, skipEmptyLines: true });
+const parsed = Papa.parse(data.summary_csv.trim(), { header: true, dynamicTyping: (field) => field !== 'run_id', skipEmptyLines: true });
 const columns = parsed.meta.fields;
 const rows = parsed.data;
 const numeric = columns.filter((c) => c !== 'run_id' && rows.some((r) => typeof r[c] === 'number'));
@@ -40,7 +40,9 @@ const ySelect = el('select', { id: 'chart-y' });
 const kindSelect = el('select', { id: 'chart-kind' }, el('option', { value: 'histogram' }, 'histogram of X'),
   el('option', { value: 'scatter' }, 'scatter of Y against X'));
 for (const c of numeric) { xSelect.append(el('option', { value: c }, c)); ySelect.append(el('option', { value: c }, c)); }
-if (numeric.length > 1) ySelect.value = numeric[1];
+if (numeric.includes('polygon_error_final')) xSelect.value = 'polygon_error_final';
+if (numeric.includes('min_robot_distance_m')) ySelect.value = 'min_robot_distance_m';
+else if (numeric.length > 1) ySelect.value = numeric[1];
 const chartBox = el('div', { id: 'chart' });
 const tableBox = el('div', { id: 'table' });
 const missing = Object.values(data.links).filter((l) => l === null).length;
