@@ -22,10 +22,10 @@
 #include "polyform/sim/output_size.hpp"
 #include "polyform/sim/run.hpp"
 #include "polyform/sim/simulation.hpp"
+#include "polyform/view/run_view.hpp"
 #include "run_summary.hpp"
 #include "sweep_command.hpp"
 #include "view_command.hpp"
-#include "polyform/view/run_view.hpp"
 
 namespace {
 

@@ -65,13 +65,14 @@ std::vector<long> frame_of_sample(std::size_t samples, std::size_t stride, std::
 
 // Reads a per-robot CSV (t, robot, then `columns`) into frames x robots x columns floats; NaN
 // where a robot is absent. Rows follow the samples in order: a new t is the next sample.
-std::vector<float> per_robot(const fs::path& path, const std::vector<const char*>& columns, const std::vector<double>& t,
-                             const std::vector<long>& frame, std::size_t frames, std::size_t robots,
-                             std::vector<std::uint8_t>* active) {
+std::vector<float> per_robot(const fs::path& path, const std::vector<const char*>& columns,
+                             const std::vector<double>& t, const std::vector<long>& frame, std::size_t frames,
+                             std::size_t robots, std::vector<std::uint8_t>* active) {
   CsvRows csv(path);
   const int ct = csv.require("t");
   const int cr = csv.require("robot");
   std::vector<int> cols;
+  cols.reserve(columns.size());
   for (const char* c : columns) cols.push_back(csv.require(c));
   const int ca = active != nullptr ? csv.require("active") : -1;
   const std::size_t width = cols.size();
@@ -84,7 +85,8 @@ std::vector<float> per_robot(const fs::path& path, const std::vector<const char*
     if (!(row_t == last_t)) {
       ++sample;
       last_t = row_t;
-      if (static_cast<std::size_t>(sample) >= t.size() || std::abs(t[static_cast<std::size_t>(sample)] - row_t) > 1e-6) {
+      if (static_cast<std::size_t>(sample) >= t.size() ||
+          std::abs(t[static_cast<std::size_t>(sample)] - row_t) > 1e-6) {
         throw ViewError(path.string() + ": the sample at t = " + std::string(f[static_cast<std::size_t>(ct)]) +
                         " is not the next one of timeseries.csv (files of different runs?)");
       }
@@ -124,10 +126,18 @@ nlohmann::json run_data(const fs::path& dir, const RunDataLimits& limits) {
 
   // The time series: one row per sample.
   CsvRows series(dir / "timeseries.csv");
-  const std::vector<std::string> names = {"polygon_error", "min_robot_distance", "min_obstacle_clearance", "energy",
-                                          "centre_x",      "centre_y",           "goal_x",
-                                          "goal_y",        "tracking_error_max", "active"};
+  const std::vector<std::string> names = {"polygon_error",
+                                          "min_robot_distance",
+                                          "min_obstacle_clearance",
+                                          "energy",
+                                          "centre_x",
+                                          "centre_y",
+                                          "goal_x",
+                                          "goal_y",
+                                          "tracking_error_max",
+                                          "active"};
   std::vector<int> cols;
+  cols.reserve(names.size());
   for (const auto& n : names) cols.push_back(series.column(n));
   const int ct = series.require("t");
   std::vector<double> t;
@@ -150,13 +160,14 @@ nlohmann::json run_data(const fs::path& dir, const RunDataLimits& limits) {
   d["trail_seconds"] = e.render.trail_seconds;
   d["polygon_max_robots"] = render::kMaxPolygonRobots;
   const RobotGeometry g = geometry(e);
-  d["body"] = {{"length", g.chassis_length}, {"width", g.chassis_width},       {"offset", g.chassis_offset},
+  d["body"] = {{"length", g.chassis_length},     {"width", g.chassis_width},     {"offset", g.chassis_offset},
                {"wheel_radius", g.wheel_radius}, {"wheel_width", g.wheel_width}, {"track_width", g.track_width}};
   d["obstacles"] = nlohmann::json::array();
   for (const auto& o : e.obstacles) d["obstacles"].push_back({o.centre.x(), o.centre.y(), o.radius});
   d["events"] = nlohmann::json::array();
   for (const auto& ev : e.events) {
-    d["events"].push_back({{"t", ev.time}, {"robot", ev.robot}, {"kind", ev.kind == Event::Kind::Join ? "join" : "failure"}});
+    d["events"].push_back(
+        {{"t", ev.time}, {"robot", ev.robot}, {"kind", ev.kind == Event::Kind::Join ? "join" : "failure"}});
   }
 
   const std::size_t series_stride = std::max<std::size_t>(1, (t.size() + limits.series - 1) / limits.series);
@@ -184,7 +195,8 @@ nlohmann::json run_data(const fs::path& dir, const RunDataLimits& limits) {
       per_robot(dir / "trajectory.csv", {"x", "y", "theta"}, t, frame, frame_t.size(), robots, &active);
   d["frames"] = {{"stride", stride}, {"t", frame_t}, {"pose", float_bytes(poses)}, {"active", byte_string(active)}};
   if (fs::is_regular_file(dir / "agents.csv")) {
-    d["frames"]["agents"] = float_bytes(per_robot(dir / "agents.csv", {"x", "y"}, t, frame, frame_t.size(), robots, nullptr));
+    d["frames"]["agents"] =
+        float_bytes(per_robot(dir / "agents.csv", {"x", "y"}, t, frame, frame_t.size(), robots, nullptr));
   } else {
     d["frames"]["agents"] = nullptr;
   }

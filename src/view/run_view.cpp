@@ -8,7 +8,8 @@ namespace polyform::view {
 
 std::uintmax_t write_run_view(const std::filesystem::path& dir) {
   const nlohmann::json data = run_data(dir);
-  const std::string html = page_html(data["name"].get<std::string>() + " - polyform view", run_script(), run_style(), data);
+  const std::string html =
+      page_html(data["name"].get<std::string>() + " - polyform view", run_script(), run_style(), data);
   write_page(dir / kViewFile, html);
   return html.size();
 }

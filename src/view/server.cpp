@@ -79,7 +79,7 @@ std::string decode_path(const std::string& target) {
 
 }  // namespace
 
-Server::Server(fs::path root, std::uint16_t port) : root_(fs::canonical(root)) {
+Server::Server(const fs::path& root, std::uint16_t port) : root_(fs::canonical(root)) {
   fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw ViewError(std::string("cannot open a socket: ") + std::strerror(errno));
   const int yes = 1;

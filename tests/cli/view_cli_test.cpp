@@ -29,7 +29,7 @@ TEST(ViewCli, RunWritesTheReplayPageUnlessNoView) {
   const std::string html = read_text(dir / "a" / "view.html");
   EXPECT_NE(html.find("<script id=\"polyform-data\" type=\"application/json\">"), std::string::npos);
   EXPECT_NE(html.find("polyformView"), std::string::npos);  // the bundle is inline
-  EXPECT_EQ(html.find("src=\"http"), std::string::npos);     // nothing fetched
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);    // nothing fetched
   r = testing::run_polyform("run --model point-mass --duration 2 --no-render --quiet --no-view --out b", dir);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_FALSE(fs::exists(dir / "b" / "view.html"));
@@ -44,7 +44,9 @@ TEST(ViewCli, FoldersItCannotShowAreBadInputAndNothingIsWritten) {
   const auto dir = testing::temp_dir("view-bad");
   fs::create_directories(dir / "empty");
   // a run whose timeseries.csv was emptied, and one whose experiment is not one
-  ASSERT_EQ(testing::run_polyform("run --model point-mass --duration 1 --no-render --no-view --quiet --out half", dir).code, 0);
+  ASSERT_EQ(
+      testing::run_polyform("run --model point-mass --duration 1 --no-render --no-view --quiet --out half", dir).code,
+      0);
   std::ofstream(dir / "half" / "timeseries.csv") << "";
   fs::create_directories(dir / "bad");
   for (const char* f : {"trajectory.csv", "timeseries.csv"}) fs::copy_file(dir / "half" / f, dir / "bad" / f);
@@ -53,14 +55,12 @@ TEST(ViewCli, FoldersItCannotShowAreBadInputAndNothingIsWritten) {
     std::string args;
     std::string message;
   };
-  for (const Case& c : {Case{"view missing", "missing: no such folder"},
-                        Case{"view empty", "is neither a run's output folder"},
-                        Case{"view half", "timeseries.csv is empty"},
-                        Case{"view bad", "bad input: bad/config.resolved.json: /robots"},
-                        Case{"view", "view expects a run's or a sweep's folder"},
-                        Case{"view empty --bogus", "unknown option --bogus"},
-                        Case{"view empty --serve 70000", "--serve expects a port from 0 to 65535"},
-                        Case{"view empty --serve x", "--serve expects a port from 0 to 65535"}}) {
+  for (const Case& c :
+       {Case{"view missing", "missing: no such folder"}, Case{"view empty", "is neither a run's output folder"},
+        Case{"view half", "timeseries.csv is empty"}, Case{"view bad", "bad input: bad/config.resolved.json: /robots"},
+        Case{"view", "view expects a run's or a sweep's folder"}, Case{"view empty --bogus", "unknown option --bogus"},
+        Case{"view empty --serve 70000", "--serve expects a port from 0 to 65535"},
+        Case{"view empty --serve x", "--serve expects a port from 0 to 65535"}}) {
     const auto r = testing::run_polyform(c.args, dir);
     EXPECT_EQ(r.code, 2) << c.args << ": " << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << ": " << r.output;

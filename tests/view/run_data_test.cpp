@@ -100,7 +100,7 @@ TEST_F(RunDataTest, PosesAreTrajectoryCsvsAtEachKeptSample) {
 
 TEST_F(RunDataTest, ASmallBudgetKeepsEveryStrideThSampleAndTheLast) {
   RunDataLimits limits;
-  limits.poses = 6 * 10;  // 10 frames of 6 robots
+  limits.poses = 60;  // 10 frames of 6 robots
   limits.series = 8;
   const nlohmann::json d = run_data(dir_ / "run", limits);
   EXPECT_EQ(d["frames"]["stride"], 4);  // ceil(31 / 10)

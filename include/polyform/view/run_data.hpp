@@ -11,9 +11,9 @@
 namespace polyform::view {
 
 struct RunDataLimits {
-  std::size_t poses = 1'500'000;   ///< robots x pose frames at most (12 bytes each, 16 in base64)
-  std::size_t series = 20'000;     ///< time-series points at most
-  std::size_t contacts = 20'000;   ///< contacts listed at most (the count is always whole)
+  std::size_t poses = 1'500'000;  ///< robots x pose frames at most (12 bytes each, 16 in base64)
+  std::size_t series = 20'000;    ///< time-series points at most
+  std::size_t contacts = 20'000;  ///< contacts listed at most (the count is always whole)
 };
 
 /// Whether `dir` holds a run's outputs (config.resolved.json, trajectory.csv, timeseries.csv).

@@ -14,7 +14,7 @@ inline constexpr std::uint16_t kDefaultPort = 8765;
 class Server {
  public:
   /// Listens on 127.0.0.1:`port` (0: a free port). Throws ViewError if it cannot (in use, say).
-  Server(std::filesystem::path root, std::uint16_t port);
+  Server(const std::filesystem::path& root, std::uint16_t port);
   Server(const Server&) = delete;
   Server& operator=(const Server&) = delete;
   ~Server();

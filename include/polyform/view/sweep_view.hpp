@@ -7,9 +7,9 @@
 namespace polyform::view {
 
 struct SweepViewResult {
-  std::size_t runs = 0;           ///< rows of summary.csv
-  std::size_t pages_written = 0;  ///< runs whose view.html was missing and is now written
-  std::size_t pages_present = 0;  ///< runs that already had one
+  std::size_t runs = 0;             ///< rows of summary.csv
+  std::size_t pages_written = 0;    ///< runs whose view.html was missing and is now written
+  std::size_t pages_present = 0;    ///< runs that already had one
   std::size_t without_outputs = 0;  ///< rows with no run folder (failed, missing or removed)
 };
 
