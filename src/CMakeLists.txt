@@ -1,6 +1,6 @@
 # One library per concept folder; the dependency arrows point one way:
 #   formation, control (pure math), json (reading files) <- experiment, physics, render <- models <- sim
-#   <- sweep <- view <- cli. The physics layer knows nothing of experiments: models builds its specs.
+#   <- sweep, view <- cli. The physics layer knows nothing of experiments: models builds its specs.
 function(polyform_module name)
   cmake_parse_arguments(ARG "" "" "PUBLIC;PRIVATE" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
@@ -52,7 +52,7 @@ add_custom_command(
     "${bundle_dir}/sweep.css"
   COMMENT "Embedding the pages of polyform view"
   VERBATIM)
-polyform_module(view PUBLIC polyform_sweep)
+polyform_module(view PUBLIC polyform_sim)
 target_sources(polyform_view PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/view_bundle.cpp")
 
 add_executable(polyform cli/main.cpp cli/sweep_command.cpp cli/view_command.cpp)

@@ -246,7 +246,7 @@ int run(const Args& a) {
     std::cerr << "polyform: valid; a run writes about " << polyform::format_bytes(size.total()) << " (CSV "
               << polyform::format_bytes(size.csv_bytes) << ", " << size.png_frames << " PNG frames "
               << polyform::format_bytes(size.frame_bytes) << ", video " << polyform::format_bytes(size.video_bytes)
-              << ")\n";
+              << ", view.html " << polyform::format_bytes(size.view_bytes) << ")\n";
     return kExitOk;
   }
   polyform::RunOptions options;

@@ -32,7 +32,7 @@ bool written_by_a_run(const std::string& name) {
   static const std::set<std::string> kNames = {
       "config.resolved.json", "metrics.json",     "timeseries.csv", "trajectory.csv", "contacts.csv",
       "trajectories.png",     "plots.png",        "video.mp4",      "ffmpeg.log",     "frames",
-      "failed.json",          "interrupted.json", "failure.json"};
+      "failed.json",          "interrupted.json", "failure.json",   "agents.csv",     "view.html"};
   return kNames.contains(name) || name.starts_with(".polyform");
 }
 

@@ -12,6 +12,14 @@ namespace {
 constexpr double kTrajectoryRowBullet = 200.0;  // bytes
 constexpr double kTrajectoryRowPointMass = 141.0;
 constexpr double kTimeseriesRow = 175.0;
+constexpr double kAgentsRow = 45.0;  // agents.csv, the default hexagon on the virtual feed
+// view.html (src/view/run_data.cpp): the bundle, then per robot-sample its pose, activity and
+// agent in base64, per time-series point its ten numbers as JSON; both capped by RunDataLimits.
+constexpr double kViewBundle = 140e3;
+constexpr double kViewPerPose = 28.0;
+constexpr double kViewMaxPoses = 1.5e6;
+constexpr double kViewPerSeriesPoint = 250.0;
+constexpr double kViewMaxSeries = 2e4;
 // PNG frames at zlib level 1, the default hexagon's frames of every simulated second measured
 // (kB a frame): 121 at 640 x 360, 203 at 854 x 480, 271 at 1280 x 720, 449 at 1920 x 1080. The
 // grid, labels and text keep their size in pixels, so a frame costs a fixed part plus a part per
@@ -29,6 +37,11 @@ OutputSize estimate_output_size(const Experiment& e) {
   const double samples = std::floor(e.sim.duration / e.sim.sample_period) + 1.0;
   const double row = e.sim.model == ModelKind::Bullet ? kTrajectoryRowBullet : kTrajectoryRowPointMass;
   out.csv_bytes = samples * (row * e.total_robots() + kTimeseriesRow);
+  if (e.sim.model == ModelKind::Bullet && e.physics.feed == PhysicsSpec::Feed::Virtual) {
+    out.csv_bytes += samples * kAgentsRow * e.total_robots();
+  }
+  out.view_bytes = kViewBundle + std::min(samples * e.total_robots(), kViewMaxPoses) * kViewPerPose +
+                   std::min(samples, kViewMaxSeries) * kViewPerSeriesPoint;
   const RenderSpec& r = e.render;
   if (r.enabled && (r.png_frames || r.video)) {  // else no frames are made (VisualOutput)
     // Frame k shows k / fps (VisualOutput); a PNG is the first frame at or after each multiple of

@@ -1,6 +1,12 @@
 #include "polyform/view/page.hpp"
 
-#include "polyform/sweep/sweep_dir.hpp"
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include "polyform/sim/output_file.hpp"
 
 namespace polyform::view {
 namespace {
@@ -55,6 +61,24 @@ std::string page_html(const std::string& title, const std::string& script, const
   return html;
 }
 
-void write_page(const std::filesystem::path& path, const std::string& html) { sweep::write_file_atomic(path, html); }
+void write_page(const std::filesystem::path& path, const std::string& html) {
+  // A hidden name that polyform's output folders count as their own (.polyform*), so a page left
+  // half-written by a killed process never blocks the folder's next run.
+  std::filesystem::path tmp = path.parent_path();
+  tmp /= ".polyform-" + path.filename().string() + ".tmp-" + std::to_string(::getpid());
+  try {
+    write_file(tmp, html);  // every write, the fsync and the close checked
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(error));
+  }
+}
 
 }  // namespace polyform::view

@@ -71,7 +71,7 @@ TEST(OutputSize, ThePngBytesFollowThePngCount) {
   doc["render"]["enabled"] = false;
   const OutputSize none = estimate_output_size(load_experiment(doc));
   EXPECT_EQ(none.frames, 0);
-  EXPECT_EQ(none.total(), none.csv_bytes);
+  EXPECT_EQ(none.total(), none.csv_bytes + none.view_bytes);  // view.html needs no rendering
 }
 
 }  // namespace

@@ -11,10 +11,11 @@ namespace polyform {
 struct OutputSize {
   long frames = 0;           ///< frames rendered (the video's), 0 without rendering
   long png_frames = 0;       ///< of them, written as PNG files (render.png_every)
-  double csv_bytes = 0.0;    ///< trajectory.csv + timeseries.csv
+  double csv_bytes = 0.0;    ///< trajectory.csv + timeseries.csv (+ agents.csv on the virtual feed)
   double frame_bytes = 0.0;  ///< frames/*.png
   double video_bytes = 0.0;  ///< video.mp4
-  [[nodiscard]] double total() const { return csv_bytes + frame_bytes + video_bytes; }
+  double view_bytes = 0.0;   ///< view.html (counted even if --no-view leaves it out)
+  [[nodiscard]] double total() const { return csv_bytes + frame_bytes + video_bytes + view_bytes; }
 };
 
 /// Measured bytes per row and per pixel on the repository's configs (docs/outputs.md); an
