@@ -137,17 +137,19 @@ void BulletPlant::advance(const std::vector<Command>& commands, double dt) {
   }
 }
 
-RobotGeometry BulletPlant::geometry() const {
+RobotGeometry robot_geometry(const RobotModel& model) {
   RobotGeometry g;
-  g.chassis_length = model_.chassis.length;
-  g.chassis_width = model_.chassis.width;
-  g.chassis_height = model_.chassis.height;
-  g.chassis_offset = model_.chassis.offset;
-  g.wheel_radius = model_.wheels.radius;
-  g.wheel_width = model_.wheels.width;
-  g.track_width = model_.wheels.track_width;
+  g.chassis_length = model.chassis.length;
+  g.chassis_width = model.chassis.width;
+  g.chassis_height = model.chassis.height;
+  g.chassis_offset = model.chassis.offset;
+  g.wheel_radius = model.wheels.radius;
+  g.wheel_width = model.wheels.width;
+  g.track_width = model.wheels.track_width;
   return g;
 }
+
+RobotGeometry BulletPlant::geometry() const { return robot_geometry(model_); }
 
 std::vector<std::string> BulletPlant::extra_columns() const { return {"tau_left", "tau_right", "xi"}; }
 

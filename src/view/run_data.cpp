@@ -10,7 +10,7 @@
 
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/json_reader.hpp"
-#include "polyform/models/plant.hpp"
+#include "polyform/models/bullet_plant.hpp"
 #include "polyform/physics/robot_model.hpp"
 #include "polyform/render/trail_recorder.hpp"
 #include "polyform/view/base64.hpp"
@@ -38,16 +38,9 @@ std::string byte_string(const std::vector<std::uint8_t>& v) {
 }
 
 RobotGeometry geometry(const Experiment& e) {
-  RobotGeometry g;  // the point masses are drawn with the default body, as in the frames
-  if (e.sim.model != ModelKind::Bullet) return g;
-  const RobotModel m = load_robot_model(robot_model_path(e.robots.model));
-  g.chassis_length = m.chassis.length;
-  g.chassis_width = m.chassis.width;
-  g.chassis_offset = m.chassis.offset;
-  g.wheel_radius = m.wheels.radius;
-  g.wheel_width = m.wheels.width;
-  g.track_width = m.wheels.track_width;
-  return g;
+  // The point masses are drawn with the default body, as in the frames.
+  if (e.sim.model != ModelKind::Bullet) return {};
+  return robot_geometry(load_robot_model(robot_model_path(e.robots.model)));
 }
 
 // The samples kept as pose frames: every stride-th, and the last.

@@ -144,12 +144,18 @@ const bounds = (() => {
   return { x0: x0 - pad, y0: y0 - pad, x1: x1 + pad, y1: y1 + pad };
 })();
 
-function resize() {
-  const r = canvas.getBoundingClientRect();
+// Sizes a canvas' pixels to its box on screen (device pixels); returns the box.
+function fitCanvas(c, context) {
+  const r = c.getBoundingClientRect();
   const dpr = window.devicePixelRatio || 1;
-  canvas.width = Math.max(1, Math.round(r.width * dpr));
-  canvas.height = Math.max(1, Math.round(r.height * dpr));
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  c.width = Math.max(1, Math.round(r.width * dpr));
+  c.height = Math.max(1, Math.round(r.height * dpr));
+  context.setTransform(dpr, 0, 0, dpr, 0, 0);
+  return r;
+}
+
+function resize() {
+  const r = fitCanvas(canvas, ctx);
   base = {
     w: r.width, h: r.height,
     cx: (bounds.x0 + bounds.x1) / 2, cy: (bounds.y0 + bounds.y1) / 2,
@@ -408,11 +414,7 @@ function draw() {
 // ---- timeline ----------------------------------------------------------------------------
 const mctx = markers.getContext('2d');
 function markersResize() {
-  const r = markers.getBoundingClientRect();
-  const dpr = window.devicePixelRatio || 1;
-  markers.width = Math.max(1, Math.round(r.width * dpr));
-  markers.height = Math.max(1, Math.round(r.height * dpr));
-  mctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  fitCanvas(markers, mctx);
   drawMarkers();
 }
 function markerX(t) { return ((t - t0) / Math.max(t1 - t0, 1e-9)) * markers.getBoundingClientRect().width; }

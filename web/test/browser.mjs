@@ -63,3 +63,23 @@ export function check(ok, message) {
 export async function settled(page) {
   await page.waitForFunction(() => window.polyformView && !window.polyformView.state().dirty);
 }
+
+/** Named checks run one after another; finish() prints the tally and exits 1 if any failed. */
+export function suite() {
+  let failures = 0;
+  return {
+    async test(name, body) {
+      try {
+        await body();
+        console.log(`ok - ${name}`);
+      } catch (e) {
+        failures++;
+        console.log(`not ok - ${name}\n  ${e.stack}`);
+      }
+    },
+    finish() {
+      console.log(failures === 0 ? 'all passed' : `${failures} failed`);
+      process.exit(failures === 0 ? 0 : 1);
+    },
+  };
+}

@@ -3,7 +3,7 @@
 // at 1.5 s: an event, and ideal agents on the virtual feed). Each page is opened from file://.
 import { writeFileSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { launch, newPage, tempDir, runPolyform, readCsv, check, settled, sourceDir } from './browser.mjs';
+import { suite, launch, newPage, tempDir, runPolyform, readCsv, check, settled, sourceDir } from './browser.mjs';
 
 const dir = tempDir('view-run');
 const config = JSON.parse(readFileSync(join(sourceDir, 'configs/failure.json'), 'utf8'));
@@ -15,16 +15,7 @@ runPolyform(['run', 'failure.json', '--no-render', '--quiet', '--out', 'bullet']
 
 const browser = await launch();
 const errors = [];
-let failures = 0;
-async function test(name, body) {
-  try {
-    await body();
-    console.log(`ok - ${name}`);
-  } catch (e) {
-    failures++;
-    console.log(`not ok - ${name}\n  ${e.stack}`);
-  }
-}
+const { test, finish } = suite();
 
 function angleGap(a, b) { return Math.abs(Math.atan2(Math.sin(a - b), Math.cos(a - b))); }
 const robotRgb = (id) => [[31, 119, 180], [255, 127, 14], [44, 160, 44], [214, 39, 40], [148, 103, 189], [23, 190, 207]][id];
@@ -174,5 +165,4 @@ await test('no console errors', async () => {
 });
 
 await browser.close();
-console.log(failures === 0 ? 'all passed' : `${failures} failed`);
-process.exit(failures === 0 ? 0 : 1);
+finish();

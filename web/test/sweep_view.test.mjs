@@ -3,7 +3,7 @@
 // the runs' replay pages; the table sorts and filters, the chart follows, the run ids link.
 import { writeFileSync, readFileSync, existsSync } from 'node:fs';
 import { join } from 'node:path';
-import { launch, newPage, tempDir, runPolyform, check, sourceDir } from './browser.mjs';
+import { suite, launch, newPage, tempDir, runPolyform, check, sourceDir } from './browser.mjs';
 
 const dir = tempDir('view-sweep');
 writeFileSync(join(dir, 'sweep.json'), JSON.stringify({
@@ -22,16 +22,7 @@ const byEnergy = summary.slice(1).sort((a, b) => Number(a[col]) - Number(b[col])
 
 const browser = await launch();
 const errors = [];
-let failures = 0;
-async function test(name, body) {
-  try {
-    await body();
-    console.log(`ok - ${name}`);
-  } catch (e) {
-    failures++;
-    console.log(`not ok - ${name}\n  ${e.stack}`);
-  }
-}
+const { test, finish } = suite();
 const page = await newPage(browser, errors);
 await page.goto(`file://${join(dir, 'sweep', 'view.html')}`);
 await page.waitForFunction(() => window.polyformSweep && window.polyformSweep.chart());
@@ -85,5 +76,4 @@ await test('no console errors', async () => {
 });
 
 await browser.close();
-console.log(failures === 0 ? 'all passed' : `${failures} failed`);
-process.exit(failures === 0 ? 0 : 1);
+finish();

@@ -21,6 +21,8 @@ namespace polyform {
 /// The physics layer's specs of an experiment's physics options and obstacles.
 WorldSpec world_spec(const PhysicsSpec& physics);
 CylinderSpec cylinder_spec(const Obstacle& obstacle);
+/// The body dimensions of a robot model, as the frames and the replay page draw it.
+RobotGeometry robot_geometry(const RobotModel& model);
 
 class BulletPlant final : public Plant {
  public:
