@@ -27,6 +27,12 @@ const t1 = frameT[F - 1];
 const body = data.body;
 const extent = Math.max(body.length, body.track_width + body.wheel_width, 2 * body.wheel_radius);
 
+// Each robot's colour as CSS, made once (setting a style parses it).
+const robotCss = Array.from({ length: N }, (_, i) => css(robotRgb(i)));
+const trailCss = Array.from({ length: N }, (_, i) => css(robotRgb(i), 0.55));
+const trailDimCss = Array.from({ length: N }, (_, i) => css(robotRgb(i), 0.15));
+const failedCss = css(FAILED_RGB);
+
 // ---- state -------------------------------------------------------------------------------
 const state = { t: t0, playing: false, speed: 1, selected: -1, drawn: 0, drawMs: 0 };
 let transform = zoomIdentity;
@@ -217,7 +223,7 @@ function drawTrails(k, a) {
     if (!started) continue;
     const p = poseAt(i, state.t, k, a);
     if (p) ctx.lineTo(sx(p.x), sy(p.y));
-    ctx.strokeStyle = css(robotRgb(i), state.selected >= 0 ? 0.15 : 0.55);
+    ctx.strokeStyle = state.selected >= 0 ? trailDimCss[i] : trailCss[i];
     ctx.stroke();
   }
 }
@@ -283,7 +289,6 @@ function drawRobots(k, a) {
       for (let j = 1; j < 4; j++) ctx.lineTo(q[j][0], q[j][1]);
       ctx.closePath();
     };
-    const rgb = p.active ? robotRgb(i) : FAILED_RGB;
     if (detailed) {
       ctx.beginPath();
       const tw = body.track_width / 2, wr = body.wheel_radius, ww = body.wheel_width / 2;
@@ -294,7 +299,7 @@ function drawRobots(k, a) {
     }
     ctx.beginPath();
     rect(off - hl, -hw, off + hl, hw);
-    ctx.fillStyle = css(rgb);
+    ctx.fillStyle = p.active ? robotCss[i] : failedCss;
     ctx.fill();
     if (detailed || i === state.selected) {
       ctx.lineWidth = i === state.selected ? 3 : 1;
@@ -368,7 +373,9 @@ function draw() {
   drawTrails(k, a);
   // the polygon of the active robots, while there are few enough for one to be meant
   const ring = [];
-  for (let i = 0; i < N; i++) {
+  let activeNow = 0;
+  for (let i = 0; i < N && activeNow <= data.polygon_max_robots; i++) activeNow += activeAt[k * N + i];
+  for (let i = 0; i < N && activeNow <= data.polygon_max_robots; i++) {
     const p = poseAt(i, state.t, k, a);
     if (p && p.active) ring.push(p);
   }
