@@ -65,7 +65,9 @@ SweepViewResult write_sweep_view(const fs::path& dir) {
   }
   nlohmann::json data;
   data["kind"] = "sweep";
-  data["name"] = fs::absolute(dir).lexically_normal().filename().string();
+  fs::path named = fs::absolute(dir).lexically_normal();
+  if (named.filename().empty()) named = named.parent_path();  // "sweep/" is the folder sweep
+  data["name"] = named.filename().string();
   data["summary_csv"] = csv;
   data["links"] = std::move(links);
   write_page(dir / kViewFile, page_html(data["name"].get<std::string>() + " - polyform sweep view", sweep_script(),
