@@ -22,9 +22,11 @@
 #include "polyform/sim/output_size.hpp"
 #include "polyform/sim/run.hpp"
 #include "polyform/sim/simulation.hpp"
+#include "polyform/view/run_view.hpp"
 #include "run_summary.hpp"
 #include "stop_signals.hpp"
 #include "sweep_command.hpp"
+#include "view_command.hpp"
 
 namespace {
 
@@ -44,6 +46,9 @@ Usage:
                                     the same experiment with --model bullet and point-mass
   polyform sweep SWEEP [options]    many runs of one experiment (seeds, axes) in parallel
                                     worker processes, resumable, with a summary
+  polyform view DIR [--serve [PORT]]
+                                    DIR/view.html: a run's interactive replay, or a
+                                    sweep's table of runs; opens from the file system
   polyform new --robots N --side S [--obstacle X,Y,R ...] [--out FILE]
                                     a whole experiment in which N robots form the
                                     regular N-gon of side S: the safe way to start
@@ -63,7 +68,9 @@ Options for run:
   --model NAME      bullet (physical robots, the default) | point-mass (ideal)
   --duration S      simulated seconds (overrides sim.duration)
   --seed N          random-placement seed (overrides robots.placement.seed)
-  --no-render       no frames, video or figures (render.enabled = false)
+  --no-render       no frames, video or figures (render.enabled = false); the
+                    replay page view.html is still written (it needs no OpenGL)
+  --no-view         no view.html (polyform view DIR writes it later)
   --width PX, --height PX, --fps F
                     frame size and frames per simulated second (render section)
   --png-every S     a PNG frame every S simulated seconds (render.png_every,
@@ -71,9 +78,10 @@ Options for run:
   --quiet           no progress and no summary on the terminal
 
 Outputs in DIR: trajectory.csv, timeseries.csv, contacts.csv, metrics.json,
-config.resolved.json (docs/outputs.md describes every column and field), and
-unless --no-render: frames/frame_NNNNNN.png (one per simulated second by
-default, named by video frame), video.mp4, trajectories.png, plots.png
+config.resolved.json, agents.csv on the virtual feed (docs/outputs.md describes
+every column and field), view.html unless --no-view (the replay: open it in a
+browser), and unless --no-render: frames/frame_NNNNNN.png (one per simulated
+second by default, named by video frame), video.mp4, trajectories.png, plots.png
 (docs/rendering.md). DIR is replaced only when the run succeeds.
 
 Exit codes: 0 ok; 2 bad input (experiment, model file, options, an output folder
@@ -95,6 +103,7 @@ struct Args {
   std::optional<double> fps;
   std::optional<double> png_every;
   bool no_render = false;
+  bool no_view = false;
   bool quiet = false;
 };
 
@@ -149,6 +158,8 @@ Args parse_args(const std::vector<std::string>& argv) {
       a.png_every = parse_double(s, value());
     } else if (run && s == "--no-render") {
       a.no_render = true;
+    } else if (run && s == "--no-view") {
+      a.no_view = true;
     } else if (run && s == "--quiet") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {
@@ -227,7 +238,7 @@ int run(const Args& a) {
     std::cerr << "polyform: valid; a run writes about " << polyform::format_bytes(size.total()) << " (CSV "
               << polyform::format_bytes(size.csv_bytes) << ", " << size.png_frames << " PNG frames "
               << polyform::format_bytes(size.frame_bytes) << ", video " << polyform::format_bytes(size.video_bytes)
-              << ")\n";
+              << ", view.html " << polyform::format_bytes(size.view_bytes) << ")\n";
     return kExitOk;
   }
   polyform::RunOptions options;
@@ -245,6 +256,11 @@ int run(const Args& a) {
   // DIR.partial); a second one kills at once.
   options.stop_signal = &polyform::cli::stop_signal();
   polyform::cli::catch_stop_signals(polyform::cli::Interrupted::Restart);
+  if (!a.no_view) {
+    // The replay page is one of the run's outputs: written into the staging folder, it is swapped
+    // in with the rest or not at all.
+    options.before_commit = [](const fs::path& staging) { (void)polyform::view::write_run_view(staging); };
+  }
   const nlohmann::json metrics = polyform::run_experiment(experiment, options);
   if (!a.quiet && tty) std::fprintf(stderr, "\n");
   if (!a.quiet) std::cout << polyform::cli::run_summary(metrics, options.out_dir.string());
@@ -259,12 +275,14 @@ int main(int argc, char** argv) {
     std::cout << kHelp << '\n'
               << polyform::cli::kSweepHelp << '\n'
               << polyform::cli::kGainsHelp << '\n'
-              << polyform::cli::kNewHelp;
+              << polyform::cli::kNewHelp << '\n'
+              << polyform::cli::kViewHelp;
     return kExitOk;
   }
   if (!args.empty() && args[0] == "new") return polyform::cli::new_command({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "gains") return polyform::cli::gains_command({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "sweep") return polyform::cli::sweep_command({args.begin() + 1, args.end()});
+  if (!args.empty() && args[0] == "view") return polyform::cli::view_command({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "--version") {
     std::cout << "polyform " << POLYFORM_VERSION << '\n';
     return kExitOk;

@@ -49,6 +49,9 @@ struct RunOptions {
   const std::atomic<int>* stop_signal = nullptr;   ///< nonzero: stop at the next sample (a signal number)
   /// Makes the law to run instead of the one law.name names (a Python law); may be empty.
   std::function<std::unique_ptr<Law>()> law;
+  /// Called with the staging folder once every output is written, before it replaces out_dir
+  /// (the CLI writes view.html there); may be empty. What it throws fails the run like a write.
+  std::function<void(const std::filesystem::path&)> before_commit;
 };
 
 /// Runs the experiment and writes the outputs into options.out_dir (via the locked staging
