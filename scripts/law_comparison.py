@@ -1,4 +1,4 @@
-"""The paper's law (the ring option) against the slots law on the same starts (issue 23): the
+"""The paper's law (the ring option) against the slots law on the same starts: the
 section "The paper's law against the slots law" of docs/REPRODUCTION.md. scripts/reproduce.py
 calls it, with the whole document or (`--only compare`) for this section alone.
 
@@ -22,7 +22,7 @@ CASES = [  # (label, config, robots at the end)
     ("robot 0 fails at 40 s", "failure.json", 5),
 ]
 LAWS = [("paper, ring", "ring", {}), ("slots", "slots", {"/law/name": "slots"})]
-SECTION = "## The paper's law against the slots law (issue 23)"
+SECTION = "## The paper's law against the slots law"
 
 KNOWS = [
     ("paper, ring",

@@ -487,6 +487,10 @@ def main():
     w = L.append
     cmd = "scripts/reproduce.py --jobs %d --seeds %d --bullet-seeds %d --obstacle-seeds %s --event-seeds %s --polygon-seeds %s" % (
         args.jobs, S, SB, args.obstacle_seeds, args.event_seeds, args.polygon_seeds)
+    if args.compare_seeds:
+        cmd += " --compare-seeds %d" % args.compare_seeds
+    if args.compare_bullet_seeds:
+        cmd += " --compare-bullet-seeds %d" % args.compare_bullet_seeds
     if args.quick:
         cmd = "scripts/reproduce.py --quick --jobs %d" % args.jobs
     w("# Reproduction of the paper's four claims\n")
