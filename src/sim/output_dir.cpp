@@ -277,12 +277,27 @@ void OutputDir::finish_broken_swap(const Notice& notice) {
   sync_folder(target_.parent_path());
 }
 
+SwapCalls& swap_calls() {
+  static SwapCalls calls{
+      [](const char* from, const char* to) { return ::renameat2(AT_FDCWD, from, AT_FDCWD, to, RENAME_EXCHANGE); },
+      [](const char* from, const char* to) { return ::rename(from, to); }};
+  return calls;
+}
+
+namespace {
+// swap_calls().rename, with std::filesystem's error reporting.
+void swap_rename(const fs::path& from, const fs::path& to, std::error_code& ec) {
+  ec.clear();
+  if (swap_calls().rename(from.c_str(), to.c_str()) != 0) ec.assign(errno, std::generic_category());
+}
+}  // namespace
+
 void OutputDir::commit() {
   sync_folder(staging_);
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(target_))) {
     fs::rename(staging_, target_);
-  } else if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+  } else if (swap_calls().exchange(staging_.c_str(), target_.c_str()) == 0) {
     fs::remove_all(staging_, ec);  // now the earlier run; a crash here leaves it, and the next run removes it
   } else {
     // No atomic exchange on this file system (NFS and others): mark the new run complete, move
@@ -292,15 +307,15 @@ void OutputDir::commit() {
     write_file(staging_ / kCompleteFile, "");
     const fs::path old = with_suffix(target_, ".replaced-" + std::to_string(::getpid()));
     keep_ = true;  // from here on the new run is never deleted
-    fs::rename(target_, old, ec);
+    swap_rename(target_, old, ec);
     if (ec) {
       throw std::runtime_error("cannot move the earlier run " + target_.string() + " aside (" + ec.message() +
                                "); the new run is complete in " + staging_.string());
     }
-    fs::rename(staging_, target_, ec);
+    swap_rename(staging_, target_, ec);
     if (ec) {
       std::error_code back;
-      fs::rename(old, target_, back);
+      swap_rename(old, target_, back);
       throw std::runtime_error("cannot move the new run into " + target_.string() + " (" + ec.message() + "); " +
                                (back ? "the earlier run is in " + old.string() : "the earlier run is back in place") +
                                ", the new run complete in " + staging_.string());

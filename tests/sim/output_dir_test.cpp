@@ -111,6 +111,80 @@ TEST(OutputDir, TheNextRunFinishesASwapThatWasKilledHalfWay) {
   fs::remove_all(root);
 }
 
+// Fault injection at each step of the swap where the file system has no atomic exchange (NFS):
+// whichever rename fails, a complete run stays at DIR (or the next run of DIR puts one there),
+// the new run is never deleted, and the error says where each run is.
+TEST(OutputDir, EachStepOfTheTwoRenameSwapCanFailAndNoRunIsLost) {
+  const SwapCalls system = swap_calls();
+  struct Restore {
+    SwapCalls calls;
+    ~Restore() { swap_calls() = calls; }
+  } restore{system};
+  const auto root = testing::temp_dir("outdir-inject");
+  const fs::path out = root / "run";
+  // The exchange is unsupported; rename number `fail` (1: the earlier run aside, 2: the new run
+  // in, 3: the earlier run back) fails with EIO; returns commit's error ("" if none).
+  auto attempt = [&](int fail, int also_fail = 0) {
+    fs::remove_all(root);
+    fs::create_directories(out);
+    write(out / "config.resolved.json", "old");
+    int calls = 0;
+    swap_calls().exchange = [](const char*, const char*) {
+      errno = EINVAL;
+      return -1;
+    };
+    swap_calls().rename = [&, fail, also_fail](const char* from, const char* to) {
+      ++calls;
+      if (calls == fail || calls == also_fail) {
+        errno = EIO;
+        return -1;
+      }
+      return system.rename(from, to);
+    };
+    std::string error;
+    {
+      OutputDir d(out, nullptr);
+      write(d.staging() / "config.resolved.json", "new");
+      try {
+        d.commit();
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    swap_calls() = system;
+    return error;
+  };
+  const fs::path staging = out.string() + ".partial";
+
+  EXPECT_EQ(attempt(0), "");  // no failure: the two renames replace the run
+  EXPECT_EQ(testing::read_file(out / "config.resolved.json"), "new");
+  EXPECT_FALSE(fs::exists(out / kCompleteFile));
+
+  std::string e = attempt(1);  // the earlier run cannot be moved aside: it stays, the new one is kept
+  EXPECT_NE(e.find("cannot move the earlier run"), std::string::npos) << e;
+  EXPECT_EQ(testing::read_file(out / "config.resolved.json"), "old");
+  EXPECT_EQ(testing::read_file(staging / "config.resolved.json"), "new");
+
+  e = attempt(2);  // the new run cannot be moved in: the earlier one goes back
+  EXPECT_NE(e.find("the earlier run is back in place"), std::string::npos) << e;
+  EXPECT_EQ(testing::read_file(out / "config.resolved.json"), "old");
+  EXPECT_EQ(testing::read_file(staging / "config.resolved.json"), "new");
+  { OutputDir next(out, nullptr); }  // the next run of the folder: the earlier run stays at DIR
+  EXPECT_EQ(testing::read_file(out / "config.resolved.json"), "old");
+
+  e = attempt(2, 3);  // and cannot go back either: DIR is missing until the next run of it
+  EXPECT_NE(e.find("the earlier run is in"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(testing::read_file(staging / "config.resolved.json"), "new");
+  std::vector<std::string> notices;
+  {
+    OutputDir next(out, [&](const std::string& n) { notices.push_back(n); });
+  }
+  EXPECT_EQ(testing::read_file(out / "config.resolved.json"), "new");  // the complete new run put in place
+  ASSERT_FALSE(notices.empty());
+  fs::remove_all(root);
+}
+
 TEST(OutputDir, RefusesTheCurrentFolderAndItsParents) {
   const auto root = testing::temp_dir("outdir-cwd");
   fs::create_directories(root / "a" / "b");

@@ -24,6 +24,15 @@ inline constexpr const char* kFailedFile = "failed.json";
 /// `<out>.replaced-PID`): a run killed between them is put in place by the next run of `out`.
 inline constexpr const char* kCompleteFile = ".polyform-complete";
 
+/// The renames of OutputDir::commit, replaceable so that tests can make each step fail (fault
+/// injection). Each returns 0 or -1 with errno set, as the system calls do.
+struct SwapCalls {
+  std::function<int(const char* from, const char* to)> exchange;  ///< renameat2(RENAME_EXCHANGE)
+  std::function<int(const char* from, const char* to)> rename;    ///< rename(2)
+};
+/// The calls in use: the system's unless a test replaced them.
+SwapCalls& swap_calls();
+
 class OutputDir {
  public:
   using Notice = std::function<void(const std::string&)>;
