@@ -494,7 +494,7 @@ if (agents) {
     [['max over robots (m)', trackingMax, '#d62728'], ['selected robot (m)', new Array(F).fill(null), '#000']], 'm');
 } else {
   plotsBox.append(el('p', { class: 'note', id: 'no-tracking' },
-    'No tracking error: this run has no ideal agents (point-mass model, or physics.feed "real").'));
+    'No tracking error: this run has no agents.csv (the point-mass model, physics.feed "measured", or a run from before agents.csv was written).'));
 }
 function selectedTracking(i) {
   if (!trackingPlot) return;
