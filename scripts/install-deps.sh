@@ -37,6 +37,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+# playwright-core needs Node.js 20 or newer (Debian 12's own is 18).
+if [ "$(node -p 'process.versions.node.split(".")[0]')" -lt 20 ]; then
+  echo "install-deps.sh: Node.js $(node --version) is too old for the browser tests (playwright-core needs 20 or newer)" >&2
+  exit 1
+fi
 # The pages' libraries and tools, exactly as pinned by web/package-lock.json (skipped when
 # node_modules was installed from this lock file already).
 web="$(cd "$(dirname "$0")/.." && pwd)/web"

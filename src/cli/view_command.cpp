@@ -1,7 +1,5 @@
 #include "view_command.hpp"
 
-#include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -14,6 +12,7 @@
 #include "polyform/view/server.hpp"
 #include "polyform/view/sweep_view.hpp"
 #include "polyform/view/view_error.hpp"
+#include "stop_signals.hpp"
 
 namespace polyform::cli {
 namespace fs = std::filesystem;
@@ -42,10 +41,6 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
-
-std::atomic<int> g_view_stop{0};
-
-extern "C" void on_view_signal(int signal) { g_view_stop.store(signal); }
 
 struct ViewArgs {
   std::string dir;
@@ -109,11 +104,10 @@ int execute(const ViewArgs& a) {
     return kExitOk;
   }
   view::Server server(dir, *a.port);
-  std::signal(SIGINT, on_view_signal);
-  std::signal(SIGTERM, on_view_signal);
+  catch_stop_signals(Interrupted::Return);  // the first Ctrl-C stops serving, a second kills
   std::cout << "serving " << dir.string() << " on http://127.0.0.1:" << server.port() << "/" << view::kViewFile
             << " (Ctrl-C stops)" << std::endl;
-  server.serve([] { return g_view_stop.load() != 0; });
+  server.serve([] { return stop_signal().load() != 0; });
   std::cout << "stopped\n";
   return kExitOk;
 }

@@ -105,7 +105,9 @@ TEST(ViewCli, ServeAnswersOnLoopbackAndABusyPortIsBadInput) {
   const auto busy = testing::run_polyform("view a --serve " + port, dir);
   EXPECT_EQ(busy.code, 2) << busy.output;
   EXPECT_NE(busy.output.find("cannot listen on 127.0.0.1:" + port), std::string::npos) << busy.output;
-  ASSERT_EQ(std::system(("kill -INT " + pid).c_str()), 0);
+  // SIGTERM: started with `&` from sh, the server has SIGINT ignored, and keeps it so (as `run`
+  // and `sweep` do); either signal stops it the same way.
+  ASSERT_EQ(std::system(("kill -TERM " + pid).c_str()), 0);
   for (int i = 0; i < 60 && read_text(log).find("stopped") == std::string::npos; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
