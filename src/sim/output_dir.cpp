@@ -293,10 +293,31 @@ void swap_rename(const fs::path& from, const fs::path& to, std::error_code& ec) 
 }  // namespace
 
 void OutputDir::commit() {
-  sync_folder(staging_);
+  // Until the new run is in place, a failure keeps it in staging and leaves the earlier run at
+  // DIR: the error says where each is.
+  auto kept_in_staging = [&](const std::string& what, const std::string& reason) {
+    keep_ = true;
+    release_lock();
+    std::string message = what;
+    message += " (";
+    message += reason;
+    message += "); the new run is complete in ";
+    message += staging_.string();
+    if (fs::exists(fs::symlink_status(target_))) {
+      message += ", the earlier run unchanged in ";
+      message += target_.string();
+    }
+    return std::runtime_error(message);
+  };
+  try {
+    sync_folder(staging_);
+  } catch (const std::exception& e) {
+    throw kept_in_staging("cannot sync the new run", e.what());
+  }
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(target_))) {
-    fs::rename(staging_, target_);
+    swap_rename(staging_, target_, ec);
+    if (ec) throw kept_in_staging("cannot move the new run into " + target_.string(), ec.message());
   } else if (swap_calls().exchange(staging_.c_str(), target_.c_str()) == 0) {
     fs::remove_all(staging_, ec);  // now the earlier run; a crash here leaves it, and the next run removes it
   } else {
@@ -304,7 +325,11 @@ void OutputDir::commit() {
     // the earlier one aside, then the new one in. Killed between the two, the next run of this
     // folder finishes the swap (finish_broken_swap); failing between them, the earlier run goes
     // back and the new one stays in staging.
-    write_file(staging_ / kCompleteFile, "");
+    try {
+      write_file(staging_ / kCompleteFile, "");
+    } catch (const std::exception& e) {
+      throw kept_in_staging("cannot mark the new run complete", e.what());
+    }
     const fs::path old = with_suffix(target_, ".replaced-" + std::to_string(::getpid()));
     keep_ = true;  // from here on the new run is never deleted
     swap_rename(target_, old, ec);
@@ -326,7 +351,12 @@ void OutputDir::commit() {
   keep_ = true;
   fs::remove(target_ / kStagingLockFile, ec);
   release_lock();
-  sync_folder(target_.parent_path());
+  try {
+    sync_folder(target_.parent_path());
+  } catch (const std::exception& e) {
+    throw std::runtime_error("the new run is in " + target_.string() + ", but its folder could not be synced (" +
+                             e.what() + "): it may not survive a power cut");
+  }
 }
 
 void OutputDir::keep(const char* marker, const std::string& json_text) {

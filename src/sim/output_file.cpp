@@ -60,10 +60,15 @@ void OutputFile::flush_buffer() {
 void OutputFile::close() {
   if (fd_ < 0) return;
   flush_buffer();
-  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) fail("cannot write", errno);  // EINVAL: e.g. a pipe
+  if (fsync_call()(fd_) != 0 && errno != EINVAL && errno != EROFS) fail("cannot write", errno);  // EINVAL: e.g. a pipe
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) fail("cannot write", errno);
+}
+
+std::function<int(int fd)>& fsync_call() {
+  static std::function<int(int)> call = [](int fd) { return ::fsync(fd); };
+  return call;
 }
 
 void write_file(const std::filesystem::path& path, std::string_view text) {
@@ -75,7 +80,7 @@ void write_file(const std::filesystem::path& path, std::string_view text) {
 void sync_folder(const std::filesystem::path& dir) {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;
-  const int rc = ::fsync(fd);
+  const int rc = fsync_call()(fd);
   const int error = errno;
   ::close(fd);
   // Some file systems cannot sync a folder (EINVAL, ENOTSUP); any other error is a real one.

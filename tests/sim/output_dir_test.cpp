@@ -5,10 +5,13 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "polyform/sim/output_error.hpp"
+#include "polyform/sim/output_file.hpp"
 #include "support/scenario.hpp"
 
 namespace polyform {
@@ -182,6 +185,104 @@ TEST(OutputDir, EachStepOfTheTwoRenameSwapCanFailAndNoRunIsLost) {
   }
   EXPECT_EQ(testing::read_file(out / "config.resolved.json"), "new");  // the complete new run put in place
   ASSERT_FALSE(notices.empty());
+  fs::remove_all(root);
+}
+
+// Fault injection for the syncs of the swap, with and without an atomic exchange: an fsync that
+// fails before the new run is in place keeps it in staging and the earlier run at DIR; one that
+// fails after (the parent folder's) leaves the new run at DIR and says it may not be durable.
+TEST(OutputDir, EachSyncOfTheSwapCanFailAndNoRunIsLost) {
+  const SwapCalls system = swap_calls();
+  const std::function<int(int)> system_fsync = fsync_call();
+  struct Restore {
+    SwapCalls calls;
+    std::function<int(int)> fsync;
+    ~Restore() {
+      swap_calls() = calls;
+      fsync_call() = fsync;
+    }
+  } restore{system, system_fsync};
+  const auto root = testing::temp_dir("outdir-inject-sync");
+  const fs::path out = root / "run";
+  const fs::path staging = out.string() + ".partial";
+  // fsync number `fail` within commit fails with EIO; `atomic` chooses the exchange or the two
+  // renames; returns (commit's error, the number of fsyncs commit made).
+  auto attempt = [&](int fail, bool atomic) {
+    fs::remove_all(root);
+    fs::create_directories(out);
+    write(out / "config.resolved.json", "old");
+    std::string error;
+    int calls = 0;
+    {
+      OutputDir d(out, nullptr);
+      write(d.staging() / "config.resolved.json", "new");
+      if (!atomic) {
+        swap_calls().exchange = [](const char*, const char*) {
+          errno = EINVAL;
+          return -1;
+        };
+      }
+      fsync_call() = [&, fail](int fd) {
+        if (++calls == fail) {
+          errno = EIO;
+          return -1;
+        }
+        return system_fsync(fd);
+      };
+      try {
+        d.commit();
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+      swap_calls() = system;
+      fsync_call() = system_fsync;
+    }
+    return std::make_pair(error, calls);
+  };
+
+  for (const bool atomic : {true, false}) {
+    SCOPED_TRACE(atomic ? "atomic exchange" : "two renames");
+    const auto [none, syncs] = attempt(0, atomic);  // the staging folder, (the marker,) the parent
+    EXPECT_EQ(none, "");
+    EXPECT_EQ(syncs, atomic ? 2 : 3);
+    EXPECT_EQ(testing::read_file(out / "config.resolved.json"), "new");
+    for (int fail = 1; fail < syncs; ++fail) {  // before the new run is in place
+      SCOPED_TRACE("fsync " + std::to_string(fail));
+      const std::string e = attempt(fail, atomic).first;
+      EXPECT_NE(e.find("Input/output error"), std::string::npos) << e;
+      EXPECT_NE(e.find("the new run is complete in " + staging.string()), std::string::npos) << e;
+      EXPECT_NE(e.find("the earlier run unchanged in"), std::string::npos) << e;
+      EXPECT_EQ(testing::read_file(out / "config.resolved.json"), "old");
+      EXPECT_EQ(testing::read_file(staging / "config.resolved.json"), "new");
+    }
+    const std::string e = attempt(syncs, atomic).first;  // the parent folder, after the swap
+    EXPECT_NE(e.find("the new run is in " + out.string()), std::string::npos) << e;
+    EXPECT_NE(e.find("may not survive a power cut"), std::string::npos) << e;
+    EXPECT_EQ(testing::read_file(out / "config.resolved.json"), "new");
+    EXPECT_FALSE(fs::exists(staging));
+    EXPECT_FALSE(fs::exists(out / kCompleteFile));
+  }
+  // With no earlier run (a plain rename), a failed sync of the staging folder keeps the new run.
+  fs::remove_all(root);
+  fs::create_directories(root);
+  std::string error;
+  {
+    OutputDir d(out, nullptr);
+    write(d.staging() / "config.resolved.json", "new");
+    fsync_call() = [](int) {
+      errno = EIO;
+      return -1;
+    };
+    try {
+      d.commit();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    fsync_call() = system_fsync;
+  }
+  EXPECT_NE(error.find("the new run is complete in"), std::string::npos) << error;
+  EXPECT_EQ(testing::read_file(staging / "config.resolved.json"), "new");
+  EXPECT_FALSE(fs::exists(out));
   fs::remove_all(root);
 }
 

@@ -3,6 +3,7 @@
 // fsync and the close are checked, and the error names the file and the system's reason
 // ("No space left on device"), so a full disk never passes for a complete run.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -41,5 +42,9 @@ void write_file(const std::filesystem::path& path, std::string_view text);
 /// fsync of a folder, so that renames and new entries in it survive a power cut. A file system
 /// that cannot sync a folder (EINVAL, ENOTSUP) is let be; other errors throw std::runtime_error.
 void sync_folder(const std::filesystem::path& dir);
+
+/// The fsync(2) that OutputFile::close and sync_folder call: the system's unless a test replaced
+/// it to make a sync fail (fault injection). Returns 0, or -1 with errno set.
+std::function<int(int fd)>& fsync_call();
 
 }  // namespace polyform
