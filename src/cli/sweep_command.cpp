@@ -118,7 +118,7 @@ SweepArgs parse(const std::vector<std::string>& argv) {
   return a;
 }
 
-void print_ids(std::ostream& out, const Sweep& sweep, const std::vector<RunRecord>& records, RunStatus status) {
+void print_ids(std::ostream& out, const Sweep& sweep, const std::vector<RunDigest>& records, RunStatus status) {
   std::size_t shown = 0;
   for (std::size_t i = 0; i < records.size(); ++i) {
     if (records[i].status != status) continue;

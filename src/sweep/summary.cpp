@@ -24,6 +24,11 @@ std::optional<double> number(const json& m, const char* key) {
   return std::nullopt;
 }
 
+std::optional<long long> whole(const json& m, const char* key) {
+  if (m.contains(key) && m[key].is_number()) return m[key].get<long long>();
+  return std::nullopt;
+}
+
 json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 json opt(const std::optional<long long>& v) { return v ? json(*v) : json(nullptr); }
 
@@ -47,8 +52,8 @@ void min_into(std::optional<double>& acc, const std::optional<double>& v) {
   if (v && (!acc || *v < *acc)) acc = v;
 }
 
-void add_into(std::optional<long long>& acc, const json& m, const char* key) {
-  if (m.contains(key) && m[key].is_number()) acc = acc.value_or(0) + m[key].get<long long>();
+void add_into(std::optional<long long>& acc, const std::optional<long long>& v) {
+  if (v) acc = acc.value_or(0) + *v;
 }
 
 // The run that stands for group g (its first run): where the group's axis values are read.
@@ -56,11 +61,31 @@ Run group_run(const Sweep& sweep, std::size_t g) { return sweep.runs[g * sweep.r
 
 }  // namespace
 
-std::vector<RunRecord> read_records(const Sweep& sweep, const SweepDir& dir) {
-  std::vector<RunRecord> records;
-  records.reserve(sweep.runs.size());
-  for (std::size_t i = 0; i < sweep.runs.size(); ++i) records.push_back(dir.read(sweep.runs.id(i)));
-  return records;
+void SweepDigest::add(const RunRecord& record) {
+  RunDigest d;
+  d.status = record.status;
+  d.message = record.message;
+  d.wall_time_s = record.wall_time_s;
+  if (record.status == RunStatus::Ok) {
+    const json& m = record.metrics;
+    d.formation_time_s = number(m, "formation_time_s");
+    d.min_robot_distance_m = number(m, "min_robot_distance_m");
+    d.min_obstacle_clearance_m = number(m, "min_obstacle_clearance_m");
+    d.goal_error_m = number(m, "goal_error_m");
+    d.robot_contacts = whole(m, "robot_contacts");
+    d.obstacle_contacts = whole(m, "obstacle_contacts");
+    for (const auto& [k, v] : m.items()) {
+      if (!v.is_structured() && !kTimingKeys.contains(k)) columns.insert(k);
+    }
+  }
+  runs.push_back(std::move(d));
+}
+
+SweepDigest read_digest(const Sweep& sweep, const SweepDir& dir) {
+  SweepDigest digest;
+  digest.runs.reserve(sweep.runs.size());
+  for (std::size_t i = 0; i < sweep.runs.size(); ++i) digest.add(dir.read(sweep.runs.id(i)));
+  return digest;
 }
 
 std::optional<double> percentile(std::vector<double> values, double p) {
@@ -72,14 +97,14 @@ std::optional<double> percentile(std::vector<double> values, double p) {
   return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
-std::vector<GroupStats> group_stats(const Sweep& sweep, const std::vector<RunRecord>& records) {
+std::vector<GroupStats> group_stats(const Sweep& sweep, const std::vector<RunDigest>& runs) {
   std::vector<GroupStats> groups(sweep.groups);
   std::vector<std::vector<double>> times(sweep.groups);
   std::vector<std::vector<double>> goal_errors(sweep.groups);
   for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
     const std::size_t group = i / sweep.runs.per_group();
     GroupStats& g = groups[group];
-    const RunRecord& r = records[i];
+    const RunDigest& r = runs[i];
     ++g.runs;
     if (r.status == RunStatus::Missing) {
       ++g.missing;
@@ -90,17 +115,16 @@ std::vector<GroupStats> group_stats(const Sweep& sweep, const std::vector<RunRec
       continue;
     }
     ++g.ok;
-    const json& m = r.metrics;
     // Formed: the polygon error fell to the threshold and stayed there to the end (recorder).
-    if (const auto t = number(m, "formation_time_s")) {
+    if (r.formation_time_s) {
       ++g.formed;
-      times[group].push_back(*t);
+      times[group].push_back(*r.formation_time_s);
     }
-    min_into(g.min_robot_distance, number(m, "min_robot_distance_m"));
-    min_into(g.min_obstacle_clearance, number(m, "min_obstacle_clearance_m"));
-    add_into(g.robot_contacts, m, "robot_contacts");
-    add_into(g.obstacle_contacts, m, "obstacle_contacts");
-    if (const auto e = number(m, "goal_error_m")) goal_errors[group].push_back(*e);
+    min_into(g.min_robot_distance, r.min_robot_distance_m);
+    min_into(g.min_obstacle_clearance, r.min_obstacle_clearance_m);
+    add_into(g.robot_contacts, r.robot_contacts);
+    add_into(g.obstacle_contacts, r.obstacle_contacts);
+    if (r.goal_error_m) goal_errors[group].push_back(*r.goal_error_m);
   }
   for (std::size_t k = 0; k < groups.size(); ++k) {
     GroupStats& g = groups[k];
@@ -126,48 +150,39 @@ std::string csv_field(const std::string& text) {
   return out + "\"";
 }
 
-std::string summary_csv(const Sweep& sweep, const std::vector<RunRecord>& records) {
-  // Every scalar any ok run's metrics.json has, in name order: the same set of runs gives the
-  // same columns.
-  std::set<std::string> keys;
-  for (const auto& r : records) {
-    if (r.status != RunStatus::Ok) continue;
-    for (const auto& [k, v] : r.metrics.items()) {
-      if (!v.is_structured() && !kTimingKeys.contains(k)) keys.insert(k);
-    }
-  }
-  std::string out = "run_id";
-  for (const auto& a : sweep.axes) add(out, ",", csv_field(a.column));
-  out += ",status,message";
-  for (const auto& k : keys) add(out, ",", csv_field(k));
-  out += "\n";
+void summary_csv(const Sweep& sweep, const std::set<std::string>& columns,
+                 const std::function<RunRecord(std::size_t)>& record, std::ostream& out) {
+  std::string line = "run_id";
+  for (const auto& a : sweep.axes) add(line, ",", csv_field(a.column));
+  line += ",status,message";
+  for (const auto& k : columns) add(line, ",", csv_field(k));
+  out << line << "\n";
   for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
     const Run run = sweep.runs[i];
-    const RunRecord& r = records[i];
-    out += run.id;
+    const RunRecord r = record(i);
+    line = run.id;
     for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
-      add(out, ",", csv_field(value_text(sweep.axes[k].values[run.values[k]])));
+      add(line, ",", csv_field(value_text(sweep.axes[k].values[run.values[k]])));
     }
-    add(out, ",", to_string(r.status), ",", csv_field(r.message));
-    for (const auto& k : keys) {
-      out += ',';
-      if (r.metrics.is_object() && r.metrics.contains(k)) out += cell(r.metrics[k]);
+    add(line, ",", to_string(r.status), ",", csv_field(r.message));
+    for (const auto& k : columns) {
+      line += ',';
+      if (r.status == RunStatus::Ok && r.metrics.is_object() && r.metrics.contains(k)) line += cell(r.metrics[k]);
     }
-    out += "\n";
+    out << line << "\n";
   }
-  return out;
 }
 
-std::string timings_csv(const Sweep& sweep, const std::vector<RunRecord>& records) {
+std::string timings_csv(const Sweep& sweep, const std::vector<RunDigest>& runs) {
   std::string out = "run_id,status,wall_time_s\n";
   for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
-    const RunRecord& r = records[i];
+    const RunDigest& r = runs[i];
     add(out, sweep.runs.id(i), ",", to_string(r.status), ",", r.wall_time_s ? json(*r.wall_time_s).dump() : "", "\n");
   }
   return out;
 }
 
-json summary_json(const Sweep& sweep, const std::vector<RunRecord>& records) {
+json summary_json(const Sweep& sweep, const std::vector<RunDigest>& runs) {
   json j;
   j["name"] = sweep.name;
   j["hash"] = sweep.hash;
@@ -175,10 +190,10 @@ json summary_json(const Sweep& sweep, const std::vector<RunRecord>& records) {
   std::size_t ok = 0;
   json failed = json::array();
   json missing = json::array();
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    switch (records[i].status) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    switch (runs[i].status) {
       case RunStatus::Ok: ++ok; break;
-      case RunStatus::Failed: failed.push_back({{"id", sweep.runs.id(i)}, {"message", records[i].message}}); break;
+      case RunStatus::Failed: failed.push_back({{"id", sweep.runs.id(i)}, {"message", runs[i].message}}); break;
       case RunStatus::Missing: missing.push_back(sweep.runs.id(i)); break;
     }
   }
@@ -189,7 +204,7 @@ json summary_json(const Sweep& sweep, const std::vector<RunRecord>& records) {
   for (const auto& a : sweep.axes) axes.push_back({{"column", a.column}, {"pointer", a.pointer}, {"values", a.values}});
   j["axes"] = axes;
   json groups = json::array();
-  const auto stats = group_stats(sweep, records);
+  const auto stats = group_stats(sweep, runs);
   for (std::size_t g = 0; g < stats.size(); ++g) {
     const GroupStats& s = stats[g];
     json values = json::object();
@@ -215,8 +230,8 @@ json summary_json(const Sweep& sweep, const std::vector<RunRecord>& records) {
   return j;
 }
 
-std::string summary_table(const Sweep& sweep, const std::vector<RunRecord>& records) {
-  const auto stats = group_stats(sweep, records);
+std::string summary_table(const Sweep& sweep, const std::vector<RunDigest>& runs) {
+  const auto stats = group_stats(sweep, runs);
   std::string out = "|";
   std::string rule = "|";
   for (std::size_t k = 0; k < sweep.group_axes(); ++k) {
@@ -249,11 +264,11 @@ std::string summary_table(const Sweep& sweep, const std::vector<RunRecord>& reco
   return out;
 }
 
-std::string summary_md(const Sweep& sweep, const std::vector<RunRecord>& records) {
+std::string summary_md(const Sweep& sweep, const std::vector<RunDigest>& runs) {
   std::size_t ok = 0;
   std::size_t failed = 0;
   std::size_t missing = 0;
-  for (const auto& r : records) {
+  for (const auto& r : runs) {
     ok += r.status == RunStatus::Ok ? 1 : 0;
     failed += r.status == RunStatus::Failed ? 1 : 0;
     missing += r.status == RunStatus::Missing ? 1 : 0;
@@ -265,31 +280,36 @@ std::string summary_md(const Sweep& sweep, const std::vector<RunRecord>& records
       "Formed: the polygon error fell to the formation threshold and stayed there to the end (`formation_time_s` "
       "not null); the fraction counts failed runs as not formed. Distances and clearances are the smallest over the "
       "group's runs; contacts are totals; `-`: no value (e.g. no obstacles, or a model that counts no contacts).\n\n";
-  out += summary_table(sweep, records);
+  out += summary_table(sweep, runs);
   if (failed > 0) {
     out += "\nFailed runs:\n\n";
-    for (std::size_t i = 0; i < records.size(); ++i) {
-      if (records[i].status == RunStatus::Failed) {
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      if (runs[i].status == RunStatus::Failed) {
         const std::string values = sweep.axes.empty() ? "" : " (" + sweep.describe(sweep.runs[i]) + ")";
-        add(out, "- ", sweep.runs.id(i), values, ": ", records[i].message, "\n");
+        add(out, "- ", sweep.runs.id(i), values, ": ", runs[i].message, "\n");
       }
     }
   }
   if (missing > 0) {
     out += "\nMissing runs:";
-    for (std::size_t i = 0; i < records.size(); ++i) {
-      if (records[i].status == RunStatus::Missing) add(out, " ", sweep.runs.id(i));
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      if (runs[i].status == RunStatus::Missing) add(out, " ", sweep.runs.id(i));
     }
     out += "\n";
   }
   return out;
 }
 
-void write_summary(const Sweep& sweep, const SweepDir& dir, const std::vector<RunRecord>& records) {
-  write_file_atomic(dir.root() / "summary.csv", summary_csv(sweep, records));
-  write_file_atomic(dir.root() / "timings.csv", timings_csv(sweep, records));
-  write_file_atomic(dir.root() / "summary.json", summary_json(sweep, records).dump(2) + "\n");
-  write_file_atomic(dir.root() / "summary.md", summary_md(sweep, records));
+SweepDigest write_summary(const Sweep& sweep, const SweepDir& dir) {
+  SweepDigest digest = read_digest(sweep, dir);
+  write_file_atomic(dir.root() / "summary.csv", [&](std::ostream& out) {
+    summary_csv(
+        sweep, digest.columns, [&](std::size_t i) { return dir.read(sweep.runs.id(i)); }, out);
+  });
+  write_file_atomic(dir.root() / "timings.csv", timings_csv(sweep, digest.runs));
+  write_file_atomic(dir.root() / "summary.json", summary_json(sweep, digest.runs).dump(2) + "\n");
+  write_file_atomic(dir.root() / "summary.md", summary_md(sweep, digest.runs));
+  return digest;
 }
 
 }  // namespace polyform::sweep

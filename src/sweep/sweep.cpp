@@ -95,8 +95,7 @@ SweepResult run_sweep(const Sweep& sweep, const SweepOptions& options) {
   if (options.stop != nullptr) result.stopped_by = options.stop->load();
 
   if (!options.task) {
-    result.records = read_records(sweep, dir);
-    write_summary(sweep, dir, result.records);
+    result.records = write_summary(sweep, dir).runs;
     result.summary_written = true;
   }
   count_share(sweep, dir, indices, result);
@@ -111,8 +110,7 @@ SweepResult collect_sweep(const Sweep& sweep, const fs::path& out) {
   dir.check(sweep);
   SweepResult result;
   result.total = sweep.runs.size();
-  result.records = read_records(sweep, dir);
-  write_summary(sweep, dir, result.records);
+  result.records = write_summary(sweep, dir).runs;
   result.summary_written = true;
   count_share(sweep, dir, share_of(sweep, std::nullopt), result);
   return result;

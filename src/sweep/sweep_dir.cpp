@@ -168,12 +168,16 @@ FileLock::~FileLock() {
 }
 
 void write_file_atomic(const fs::path& path, const std::string& content) {
+  write_file_atomic(path, [&](std::ostream& out) { out << content; });
+}
+
+void write_file_atomic(const fs::path& path, const std::function<void(std::ostream&)>& write) {
   char host[256] = {};
   ::gethostname(host, sizeof host - 1);
   const fs::path tmp = path.string() + ".tmp-" + host + "-" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary);
-    out << content;
+    write(out);
     out.close();
     if (!out) {
       std::error_code ec;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "sweep/sweep_support.hpp"
 
 namespace polyform::sweep {
@@ -53,12 +55,13 @@ TEST(SweepSummary, CsvFieldsAreQuotedOnlyWhenNeeded) {
 struct Fixture {
   Sweep sweep;
   std::vector<RunRecord> records;
+  SweepDigest digest;
 };
 
 Fixture fixture() {
   const json doc = {
       {"base", testing::scenario_doc("printed_hexagon")}, {"seeds", {1, 2, 3}}, {"axes", {{"/law/k_c1", {0.2, 1.0}}}}};
-  Fixture f{load_sweep(doc, ""), {}};
+  Fixture f{load_sweep(doc, ""), {}, {}};
   auto ok = [](json formation, double dist, json clearance, json contacts, double goal) {
     RunRecord r;
     r.status = RunStatus::Ok;
@@ -84,12 +87,13 @@ Fixture fixture() {
                ok(20.0, 4.0, -0.5, 2, 0.2),
                ok(30.0, 1.5, 0.7, 1, 0.4),
                RunRecord{}};
+  for (const RunRecord& r : f.records) f.digest.add(r);
   return f;
 }
 
 TEST(SweepSummary, GroupStatistics) {
   const Fixture f = fixture();
-  const auto g = group_stats(f.sweep, f.records);
+  const auto g = group_stats(f.sweep, f.digest.runs);
   ASSERT_EQ(g.size(), 2U);
   EXPECT_EQ(g[0].runs, 3U);
   EXPECT_EQ(g[0].ok, 2U);
@@ -113,7 +117,10 @@ TEST(SweepSummary, GroupStatistics) {
 
 TEST(SweepSummary, CsvHasFixedColumnsAndNoWallTime) {
   const Fixture f = fixture();
-  const std::string csv = summary_csv(f.sweep, f.records);
+  std::ostringstream stream;
+  summary_csv(
+      f.sweep, f.digest.columns, [&](std::size_t i) { return f.records[i]; }, stream);
+  const std::string csv = stream.str();
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_EQ(header,
             "run_id,/law/k_c1,seed,status,message,formation_time_s,goal_error_m,min_obstacle_clearance_m,"
@@ -123,17 +130,17 @@ TEST(SweepSummary, CsvHasFixedColumnsAndNoWallTime) {
       << csv;
   EXPECT_NE(csv.find("\n0005,1.0,3,missing,,,,,,,,\n"), std::string::npos) << csv;
   EXPECT_EQ(csv.find("wall_time"), std::string::npos);
-  EXPECT_EQ(timings_csv(f.sweep, f.records),
+  EXPECT_EQ(timings_csv(f.sweep, f.digest.runs),
             "run_id,status,wall_time_s\n0000,ok,0.5\n0001,ok,0.5\n0002,failed,0.1\n0003,ok,0.5\n0004,ok,0.5\n"
             "0005,missing,\n");
 
-  const json j = summary_json(f.sweep, f.records);
+  const json j = summary_json(f.sweep, f.digest.runs);
   EXPECT_EQ(j["ok"], 4);
   EXPECT_EQ(j["missing"], json({"0005"}));
   EXPECT_EQ(j["failed"][0]["id"], "0002");
   EXPECT_EQ(j["groups"][1]["values"]["/law/k_c1"], 1.0);
   EXPECT_EQ(j["groups"][1]["formation_time_p90_s"], 29.0);
-  const std::string table = summary_table(f.sweep, f.records);
+  const std::string table = summary_table(f.sweep, f.digest.runs);
   EXPECT_NE(table.find("| 0.2 | 3 | 1 | 0.33 (1/3) | 10.0 / 10.0 | 2.00 | - | - / - | 0.200 |"), std::string::npos)
       << table;
   EXPECT_NE(table.find("| 1.0 | 2 of 3 | 0 | 1.00 (2/2) | 25.0 / 29.0 | 1.50 | -0.50 | 3 / 3 | 0.300 |"),

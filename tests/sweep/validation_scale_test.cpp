@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "polyform/sweep/sweep_spec.hpp"
 #include "sweep/sweep_support.hpp"
 
 extern char** environ;  // NOLINT(readability-redundant-declaration): POSIX declares it nowhere
@@ -69,6 +70,48 @@ TEST(SweepScale, AHundredThousandSeedsAreValidatedInLittleMemory) {
 #else
   EXPECT_LT(m.peak_kb, 200 * 1024) << "peak RSS " << m.peak_kb / 1024 << " MB";
   EXPECT_LT(m.seconds, 8.0);
+#endif
+  std::filesystem::remove_all(dir);
+}
+
+// The summary keeps a digest of each run, not its metrics.json: issue 24 (--collect of 100,000
+// runs peaked at 382 MB, 3.8 kB a run, since every run's metrics.json was held until the end).
+// The growth of the peak from 2,000 to 12,000 runs is what the runs cost.
+TEST(SweepScale, TheSummaryCostsBytesPerRun) {
+  const auto dir = testing::temp_dir("sweep-summary-scale");
+  auto collect = [&](int runs) {
+    nlohmann::json doc = testing::small_sweep("printed_hexagon", runs / 2, 0.2);
+    testing::write_text(dir / "big.json", doc.dump());
+    const std::filesystem::path out = dir / ("out" + std::to_string(runs));
+    // One run for real (it claims the folder and writes a run's metrics.json), then its copies.
+    const Measured one = measure_polyform({"sweep", (dir / "big.json").string(), "--out", out.string(), "--task", "0",
+                                           "--of", std::to_string(runs), "--quiet"},
+                                          dir / "output.txt");
+    EXPECT_EQ(one.code, 0) << testing::read_file(dir / "output.txt");
+    const Sweep sweep = load_sweep(doc, "");
+    const std::filesystem::path first = out / "runs" / sweep.runs.id(0) / "metrics.json";
+    for (std::size_t i = 1; i < sweep.runs.size(); ++i) {
+      const std::filesystem::path run = out / "runs" / sweep.runs.id(i);
+      std::filesystem::create_directories(run);
+      std::filesystem::copy_file(first, run / "metrics.json");
+    }
+    const Measured m = measure_polyform({"sweep", (dir / "big.json").string(), "--out", out.string(), "--collect"},
+                                        dir / "output.txt");
+    const std::string output = testing::read_file(dir / "output.txt");
+    EXPECT_EQ(m.code, 0) << output;
+    EXPECT_NE(output.find(std::to_string(runs) + " runs: " + std::to_string(runs) + " ok"), std::string::npos)
+        << output;
+    return m.peak_kb;
+  };
+  const long small = collect(2000);
+  const long large = collect(12000);
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  (void)small;
+  (void)large;  // the sanitizer's shadow memory is not the product's (see above)
+#else
+  const double bytes_per_run = static_cast<double>(large - small) * 1024.0 / 10000.0;
+  EXPECT_LT(bytes_per_run, 1000.0) << "peak RSS " << small / 1024 << " MB at 2,000 runs, " << large / 1024
+                                   << " MB at 12,000";
 #endif
   std::filesystem::remove_all(dir);
 }

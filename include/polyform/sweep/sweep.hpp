@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "polyform/sweep/runner.hpp"
+#include "polyform/sweep/summary.hpp"
 #include "polyform/sweep/sweep_dir.hpp"
 #include "polyform/sweep/sweep_spec.hpp"
 
@@ -44,7 +45,7 @@ struct SweepResult {
   std::size_t ran = 0;                          ///< attempted now
   std::size_t ok = 0, failed = 0, missing = 0;  ///< state of the share's runs at the end
   std::vector<Outcome> errors;                  ///< workers that did not finish (redone by a rerun)
-  std::vector<RunRecord> records;               ///< all runs, when the summary was written
+  std::vector<RunDigest> records;               ///< all runs, when the summary was written
   bool summary_written = false;
   int stopped_by = 0;  ///< the signal that stopped the sweep (0: it ran to the end)
 };

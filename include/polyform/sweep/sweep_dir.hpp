@@ -10,7 +10,9 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 
 #include "polyform/sweep/sweep_spec.hpp"
@@ -79,5 +81,7 @@ class FileLock {
 /// Writes `content` to `path` through a temporary file in the same folder and a rename, so that
 /// readers see the old file or the new one, never a part.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+/// The same for a file written a piece at a time by `write`.
+void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
 }  // namespace polyform::sweep
