@@ -1,6 +1,7 @@
 #include "polyform/sweep/runner.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sched.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -58,8 +59,61 @@ void write_all(int fd, const std::string& message) {
   }
 }
 
+extern "C" void on_child(int /*signal*/) {}  // only so that sigsuspend returns when a worker ends
+
+// Waits for a worker to end or for a stop request, with no window between the check of the
+// request and the wait: SIGINT, SIGTERM and SIGCHLD stay blocked except inside ppoll, which
+// unblocks them and waits in one step (a stop signal arriving just before a blocking waitpid
+// would otherwise wait for the running worker to end).
+class ChildOrStop {
+ public:
+  ChildOrStop() {
+    struct sigaction action {};
+    action.sa_handler = on_child;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_NOCLDSTOP;
+    ::sigaction(SIGCHLD, &action, &old_child_);
+    sigset_t blocked;
+    sigemptyset(&blocked);
+    for (const int signal : {SIGINT, SIGTERM, SIGCHLD}) sigaddset(&blocked, signal);
+    ::sigprocmask(SIG_BLOCK, &blocked, &original_);
+  }
+  ChildOrStop(const ChildOrStop&) = delete;
+  ChildOrStop& operator=(const ChildOrStop&) = delete;
+  ChildOrStop(ChildOrStop&&) = delete;
+  ChildOrStop& operator=(ChildOrStop&&) = delete;
+  ~ChildOrStop() {
+    ::sigprocmask(SIG_SETMASK, &original_, nullptr);
+    ::sigaction(SIGCHLD, &old_child_, nullptr);
+  }
+
+  /// A worker's pid and status, or 0 once `stopping()` holds.
+  template <typename Stopping>
+  pid_t wait(int& status, const Stopping& stopping) const {
+    for (;;) {
+      const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+      if (pid != 0) return pid;
+      if (stopping()) return 0;
+      // sigsuspend with a bound: returns after any handler ran (a worker ended, a stop signal), or
+      // after a second should another thread of the process have taken the SIGCHLD.
+      const timespec bound{1, 0};
+      ::ppoll(nullptr, 0, &bound, &original_);
+    }
+  }
+  /// What a forked worker restores: the signal mask and SIGCHLD's action of before.
+  void restore_in_child() const {
+    ::sigaction(SIGCHLD, &old_child_, nullptr);
+    ::sigprocmask(SIG_SETMASK, &original_, nullptr);
+  }
+
+ private:
+  struct sigaction old_child_ {};
+  sigset_t original_{};
+};
+
 // The child side: never returns.
-[[noreturn]] void worker_main(const Sweep& sweep, const SweepDir& dir, std::size_t index, pid_t parent, int fd) {
+[[noreturn]] void worker_main(const Sweep& sweep, const SweepDir& dir, std::size_t index, pid_t parent, int fd,
+                              const ChildOrStop& waiter) {
   // Die with the sweep process, so that a killed sweep leaves no run being written behind it
   // (a rerun would otherwise race it for the same folder).
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -71,6 +125,7 @@ void write_all(int fd, const std::string& message) {
     ::sigaction(signal, nullptr, &old);
     if (old.sa_handler != SIG_IGN) std::signal(signal, SIG_DFL);
   }
+  waiter.restore_in_child();  // only now: a stop signal before this would have met the sweep's handler
   int code = 1;
   try {
     code = execute_run(sweep, dir, index);
@@ -121,6 +176,7 @@ std::vector<Outcome> run_pool(const Sweep& sweep, const SweepDir& dir, const std
   std::map<pid_t, Worker> running;
   std::size_t next = 0;
   const pid_t self = ::getpid();
+  const ChildOrStop waiter;
   while ((next < todo.size() && !stopping()) || !running.empty()) {
     if (stopping() && !stopped) {
       for (const auto& entry : running) ::kill(entry.first, SIGTERM);
@@ -140,7 +196,7 @@ std::vector<Outcome> run_pool(const Sweep& sweep, const SweepDir& dir, const std
       }
       if (pid == 0) {
         ::close(fds[0]);
-        worker_main(sweep, dir, todo[next], self, fds[1]);
+        worker_main(sweep, dir, todo[next], self, fds[1], waiter);
       }
       ::close(fds[1]);
       running[pid] = Worker{todo[next], fds[0], Clock::now()};
@@ -148,11 +204,10 @@ std::vector<Outcome> run_pool(const Sweep& sweep, const SweepDir& dir, const std
     }
     int status = 0;
     if (running.empty()) continue;  // stopped before starting the next run
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;  // a stop signal: seen at the top of the loop
-      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-    }
+    // Once the workers were told to stop, only their ends are waited for.
+    const pid_t pid = waiter.wait(status, [&] { return stopping() && !stopped; });
+    if (pid == 0) continue;  // a stop request: seen at the top of the loop
+    if (pid < 0) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
     const auto it = running.find(pid);
     if (it == running.end()) continue;  // not one of our workers
     const Worker w = it->second;
