@@ -64,6 +64,13 @@ class Reader final : public FieldVisitor {
       objects_.pop_back();
     }
   }
+  void removed(const Field& f, const nlohmann::json& still) override {
+    const auto* j = top().raw(f.key);
+    if (j == nullptr || *j == still) return;
+    std::string message = "removed from the experiment format: ";
+    message += f.meaning;
+    throw top().error(f.key, message);
+  }
   [[nodiscard]] bool given(std::string_view key) const override { return objects_.back().has(key); }
 
  private:

@@ -34,11 +34,6 @@ const Choices<LawParams::FailedRobots> kFailed{{{LawParams::FailedRobots::Obstac
 const Choices<ModelKind> kModel{{{ModelKind::PointMass, "point-mass"}, {ModelKind::Bullet, "bullet"}}};
 const Choices<PhysicsSpec::Feed> kFeed{
     {{PhysicsSpec::Feed::Virtual, "virtual"}, {PhysicsSpec::Feed::Measured, "measured"}}};
-const Choices<PhysicsSpec::Islands> kIslands{{{PhysicsSpec::Islands::Indexed, "indexed"},
-                                              {PhysicsSpec::Islands::Bullet, "bullet"},
-                                              {PhysicsSpec::Islands::Merged, "merged"}}};
-const Choices<PhysicsSpec::SolverRows> kSolverRows{
-    {{PhysicsSpec::SolverRows::Interleaved, "interleaved"}, {PhysicsSpec::SolverRows::Bullet, "bullet"}}};
 const Choices<PhysicsSpec::Caster> kCaster{
     {{PhysicsSpec::Caster::Contact, "contact"}, {PhysicsSpec::Caster::Support, "support"}}};
 const Choices<PhysicsSpec::GroundContact> kGroundContact{
@@ -408,18 +403,17 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
               "\"virtual\": the law runs on ideal agents that the robots track (DFL tracking); \"measured\": on the "
               "robots' measured states"},
              p.feed, kFeed);
-    v.choice({"islands", "",
-              "how the solve finds each island's joints: \"indexed\" (an index per step, O(N)); \"bullet\" "
-              "(Bullet's own scan, O(N^2), the same results); \"merged\" (one solver group: other trajectories)"},
-             p.islands, kIslands);
-    v.choice({"solver_rows", "",
-              "how the solver visits its constraint rows: \"interleaved\" (rows of bodies that share nothing taken "
-              "in turn, with AVX arithmetic where the processor has it) or \"bullet\" (Bullet's order and scalar "
-              "code, slower); the same results bit for bit"},
-             p.solver_rows, kSolverRows);
-    v.integer({"threads", "",
-               "threads stepping the world from 256 bodies on (not with islands \"bullet\"); any count gives the "
-               "same results"},
+    // Speed-only switches (Bullet's island scan and solver rows, the same results more slowly)
+    // and the unused merged islands are the benchmarks' and tests', set on the WorldSpec.
+    v.removed({"islands", "",
+               "every run finds the islands' joints through the index (\"indexed\"); Bullet's own scan "
+               "(\"bullet\") gave the same results more slowly. Delete the key"},
+              "indexed");
+    v.removed({"solver_rows", "",
+               "every run visits the solver rows interleaved (\"interleaved\"); Bullet's order (\"bullet\") gave "
+               "the same results bit for bit, more slowly. Delete the key"},
+              "interleaved");
+    v.integer({"threads", "", "threads stepping the world from 256 bodies on; any count gives the same results"},
               p.threads, 1, 64);
     v.number({"k_p", "1/s^2", "DFL tracking position gain (virtual feed)"}, p.k_p, kNonNegative);
     v.number({"k_d", "1/s", "DFL tracking velocity gain (virtual feed)"}, p.k_d, kNonNegative);

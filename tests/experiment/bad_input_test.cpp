@@ -87,6 +87,21 @@ TEST(BadInput, SmallerCasesAreRefusedAtTheirPath) {
   }
 }
 
+// Speed-only switches left the format (issue 22): a config asking for one is told so at its path;
+// the value every run has (earlier runs' config.resolved.json hold it) is still read.
+TEST(BadInput, RemovedPhysicsSwitchesAreRefusedAtTheirPathWithTheReason) {
+  std::string e = text_error(R"({"sim": {"model": "point-mass"}, "physics": {"solver_rows": "bullet"}})");
+  EXPECT_NE(e.find("in.json: /physics/solver_rows: removed from the experiment format: every run visits"),
+            std::string::npos)
+      << e;
+  e = text_error(R"({"sim": {"model": "point-mass"}, "physics": {"islands": "merged"}})");
+  EXPECT_NE(e.find("/physics/islands: removed from the experiment format: every run finds"), std::string::npos) << e;
+  EXPECT_NE(e.find("Delete the key"), std::string::npos) << e;
+  EXPECT_EQ(text_error(R"({"sim": {"model": "point-mass"},
+                           "physics": {"islands": "indexed", "solver_rows": "interleaved"}})"),
+            "");
+}
+
 // A device that never ends is refused at the size limit, not read until the memory is gone;
 // a pipe of a JSON document reads like a file.
 TEST(BadInput, AnEndlessFileIsRefusedAtTheSizeLimitAndAPipeIsRead) {

@@ -82,6 +82,13 @@ class FieldVisitor {
   virtual void section(const Field& f, const std::function<void()>& body) = 0;
   /// An array of objects: `size` elements (the reader sets it), each visited by `element(i)`.
   virtual void list(const Field& f, std::size_t& size, const std::function<void(std::size_t)>& element) = 0;
+  /// A key the format no longer has, `f.meaning` saying why: the reader refuses it with that
+  /// reason, except with the value `still` (what every run does now, which the resolved configs
+  /// of earlier runs hold); the writer and the docs leave it out.
+  virtual void removed(const Field& f, const nlohmann::json& still) {
+    (void)f;
+    (void)still;
+  }
 
   /// True for the docs, which describe the fields of every branch (e.g. both placement kinds);
   /// the reader and the writer visit the fields the values select.
