@@ -6,15 +6,15 @@
 // next ones (120, or 30 from 5000 robots). The baseline replays, in a fresh identical world, the
 // torques a closed-loop run produced for exactly those steps: Bullet does bit-identical work in
 // both (checked: the final poses must match exactly), so the difference is what the project adds.
-// Every size runs with the default physics options ("default") and the swarm settings
-// ("swarm"); up to 1000 robots also with Bullet's own island callback on one thread ("bullet
-// islands", the settings before), in the same run, as the baseline of the speed-up, with the
-// index on one thread, and at the swarm settings with the caster as a contact, without the
-// broadphase boxes' reach ahead, with Bullet's own solver rows and with Bullet's ground contacts.
+// Every size runs with the default physics options (variant "default") and the swarm settings
+// ("swarm"); up to 1000 robots also with the other variants of kVariants, in the same run (Bullet
+// as it comes, "bullet", is the baseline of the speed-up). A benchmark is named
+// BM_<what>/<variant>/<robots>, so --benchmark_filter='(ControlStep|PhysicsOnly)/swarm/1000/'
+// picks one variant at one size.
 // Run: build-*/bench/step_bench [--benchmark_filter=...]; the tables at the end give medians
 // over repetitions, the spread (min..max), the ratio and the real-time factor.
-// build-*/bench/step_bench --scaling_rounds=K: only the growth from 1000 to 10,000 robots, in K
-// alternating rounds per setting (defaults, swarm).
+// build-*/bench/step_bench --scaling_rounds=K [--scaling_variants=default,swarm]: only the growth
+// from 1000 to 10,000 robots, in K alternating rounds per variant.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -48,38 +49,51 @@ constexpr int kWarmup = 60;        // control steps before timing (1 s: past the
 int timed_steps(int n) { return n >= 5000 ? 30 : 120; }
 int repetitions(int n) { return n >= 10000 ? 2 : n >= 5000 ? 3 : 5; }
 
-// The physics options compared: 0 the defaults (island index, 2 threads, 240 Hz), 1 Bullet's
-// own island callback and solver rows on one thread (the settings before), 2 the island index on one thread,
-// 3 the swarm settings (configs/swarm_1000.json: 120 Hz, 16 solver iterations, joint ERP 0.3,
-// the caster as a one-row support, one ground contact point per wheel, no gyroscopic term on the wheels, the broadphase
-// boxes reaching 3 half-extents ahead; fidelity in docs/physics.md), 4 the same with the caster as a collision contact
-// (what the support saves), 5 without the boxes' reach (what it saves), 6 with Bullet's order and scalar code for the
-// solver rows (what the interleaved AVX rows save), 7 with Bullet's ground contact manifolds (what one point per wheel
-// saves).
-constexpr int kSettings = 8;
-const char* const kSettingName[kSettings] = {"default",
-                                             "bullet islands",
-                                             "indexed, 1 thread",
-                                             "swarm",
-                                             "swarm, caster contact",
-                                             "swarm, no box reach",
-                                             "swarm, Bullet's rows",
-                                             "swarm, Bullet's ground contact"};
+// The physics options compared, by the name the command line and the output use.
+struct Variant {
+  const char* name;
+  const char* meaning;
+};
+constexpr Variant kVariants[] = {
+    {"default", "the defaults (island index, 2 threads, 240 Hz)"},
+    {"bullet", "Bullet as it comes: its own island scan and solver rows, one thread"},
+    {"indexed_1thread", "the defaults on one thread"},
+    {"swarm", "the swarm settings of configs/swarm_1000.json (fidelity in docs/physics.md)"},
+    {"swarm_caster_contact", "swarm, the caster as a collision contact (what the support saves)"},
+    {"swarm_no_reach", "swarm, no broadphase box reach (what the reach saves)"},
+    {"swarm_bullet_rows", "swarm, Bullet's solver rows (what the interleaved AVX rows save)"},
+    {"swarm_bullet_ground", "swarm, Bullet's ground contact manifolds (what one point per wheel saves)"},
+};
+constexpr int kSettings = static_cast<int>(std::size(kVariants));
+// Indices into kVariants that the tables refer to.
+constexpr int kDefault = 0;
+constexpr int kBullet = 1;
+constexpr int kSwarm = 3;
+
+// The variant called `name`, or -1.
+int variant_index(const std::string& name) {
+  for (int k = 0; k < kSettings; ++k) {
+    if (name == kVariants[k].name) return k;
+  }
+  return -1;
+}
+
 PhysicsSpec physics_spec(int setting) {
+  const std::string name = kVariants[setting].name;
   PhysicsSpec p;
-  if (setting == 1) {  // Bullet as it comes: its island callback and solver rows, one thread
+  if (name == "bullet") {
     p.islands = PhysicsSpec::Islands::Bullet;
     p.solver_rows = PhysicsSpec::SolverRows::Bullet;
   }
-  if (setting == 2) p.threads = 1;
-  if (setting >= 3) {
+  if (name == "indexed_1thread") p.threads = 1;
+  if (name.starts_with("swarm")) {
     static const PhysicsSpec swarm =
         load_experiment_file(std::string(POLYFORM_SOURCE_DIR) + "/configs/swarm_1000.json").physics;
     p = swarm;
-    if (setting == 4) p.caster = PhysicsSpec::Caster::Contact;
-    if (setting == 5) p.aabb_prediction = 0.0;
-    if (setting == 6) p.solver_rows = PhysicsSpec::SolverRows::Bullet;
-    if (setting == 7) p.ground_contact = PhysicsSpec::GroundContact::Bullet;
+    if (name == "swarm_caster_contact") p.caster = PhysicsSpec::Caster::Contact;
+    if (name == "swarm_no_reach") p.aabb_prediction = 0.0;
+    if (name == "swarm_bullet_rows") p.solver_rows = PhysicsSpec::SolverRows::Bullet;
+    if (name == "swarm_bullet_ground") p.ground_contact = PhysicsSpec::GroundContact::Bullet;
   }
   return p;
 }
@@ -129,9 +143,8 @@ std::unique_ptr<BulletPlant> make_plant(int n, int setting) {
   return plant;
 }
 
-void BM_ControlStep(benchmark::State& state) {
+void BM_ControlStep(benchmark::State& state, int setting) {
   const int n = static_cast<int>(state.range(0));
-  const int setting = static_cast<int>(state.range(1));
   auto plant = make_plant(n, setting);
   std::vector<Command> commands(static_cast<std::size_t>(n));
   long step = 0;
@@ -147,7 +160,6 @@ void BM_ControlStep(benchmark::State& state) {
     contacts.clear();
   }
   state.counters["robots"] = n;
-  state.counters["setting"] = setting;
 }
 
 double median(std::vector<double> v) {
@@ -222,9 +234,8 @@ class Replay {
   std::vector<std::unique_ptr<DiffDriveBody>> bodies_;
 };
 
-void BM_PhysicsOnly(benchmark::State& state) {
+void BM_PhysicsOnly(benchmark::State& state, int setting) {
   const int n = static_cast<int>(state.range(0));
-  const int setting = static_cast<int>(state.range(1));
   const Recording recording = record(n, setting, kWarmup + timed_steps(n));
   Replay replay(n, setting, recording);
   long step = 0;
@@ -232,7 +243,6 @@ void BM_PhysicsOnly(benchmark::State& state) {
   for (auto _ : state) replay.control_step(step++);
   if (!replay.reproduced()) state.SkipWithError("the replay did not reproduce the closed-loop run");
   state.counters["robots"] = n;
-  state.counters["setting"] = setting;
 }
 
 // The physics step's growth from 1000 to 10,000 robots measured in alternating rounds (1000,
@@ -257,7 +267,7 @@ void scaling_rounds(int rounds, int setting) {
   const double nlogn = (kLarge * std::log(double{kLarge})) / (kSmall * std::log(double{kSmall}));
   std::printf(
       "\nscaling of the physics step in alternating rounds (%s, wall, us per control step)\n%6s  %12s  %12s  %8s\n",
-      kSettingName[setting], "round", "1000", "10000", "ratio");
+      kVariants[setting].name, "round", "1000", "10000", "ratio");
   std::vector<double> ratios;
   for (int r = 0; r < rounds; ++r) {
     const double a = time_one(kSmall, small);
@@ -290,7 +300,6 @@ void BM_FormationLaw(benchmark::State& state) {
     benchmark::DoNotOptimize(u.data());
   }
   state.counters["robots"] = n;
-  state.counters["setting"] = 0;
 }
 
 constexpr int kSizes[] = {6, 50, 200, 1000, 5000, 10000};
@@ -302,11 +311,22 @@ void register_all() {
     auto each = [n](benchmark::internal::Benchmark* b) {
       b->Iterations(timed_steps(n))->Repetitions(repetitions(n))->Unit(benchmark::kMicrosecond)->UseRealTime();
     };
-    each(benchmark::RegisterBenchmark("BM_FormationLaw", BM_FormationLaw)->Args({n, 0}));
+    each(benchmark::RegisterBenchmark("BM_FormationLaw", BM_FormationLaw)->Args({n}));
     for (int setting = 0; setting < kSettings; ++setting) {
-      if (setting > 0 && setting != 3 && n > 1000) continue;  // the defaults and the swarm at every size
-      each(benchmark::RegisterBenchmark("BM_ControlStep", BM_ControlStep)->Args({n, setting}));
-      each(benchmark::RegisterBenchmark("BM_PhysicsOnly", BM_PhysicsOnly)->Args({n, setting}));
+      if (setting != kDefault && setting != kSwarm && n > 1000) continue;  // those two at every size
+      // BM_<what>/<variant>, built with += (GCC 12's false -Wrestrict on "x" + std::string).
+      const auto name = [setting](const char* what) {
+        std::string out = what;
+        out += '/';
+        out += kVariants[setting].name;
+        return out;
+      };
+      each(benchmark::RegisterBenchmark(name("BM_ControlStep").c_str(), [setting](benchmark::State& s) {
+             BM_ControlStep(s, setting);
+           })->Args({n}));
+      each(benchmark::RegisterBenchmark(name("BM_PhysicsOnly").c_str(), [setting](benchmark::State& s) {
+             BM_PhysicsOnly(s, setting);
+           })->Args({n}));
     }
   }
 }
@@ -314,7 +334,7 @@ void register_all() {
 // Console output as usual, plus the per-repetition times kept for the summary.
 class Collector : public benchmark::ConsoleReporter {
  public:
-  using Key = std::tuple<std::string, int, int>;  // benchmark, robots, setting
+  using Key = std::tuple<std::string, int, int>;  // benchmark, robots, variant (kVariants)
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& r : runs) {
       if (r.run_type != Run::RT_Iteration || r.error_occurred) {
@@ -322,9 +342,13 @@ class Collector : public benchmark::ConsoleReporter {
         continue;
       }
       const auto n = static_cast<int>(r.counters.at("robots").value);
-      const auto setting = static_cast<int>(r.counters.at("setting").value);
-      times[{r.run_name.function_name, n, setting}].push_back(r.GetAdjustedRealTime());
-      cpu[{r.run_name.function_name, n, setting}].push_back(r.GetAdjustedCPUTime());
+      // BM_<what>/<variant>, or BM_FormationLaw alone (the default physics).
+      const std::string& name = r.run_name.function_name;
+      const auto slash = name.find('/');
+      const std::string what = name.substr(0, slash);
+      const int setting = slash == std::string::npos ? kDefault : variant_index(name.substr(slash + 1));
+      times[{what, n, setting}].push_back(r.GetAdjustedRealTime());
+      cpu[{what, n, setting}].push_back(r.GetAdjustedCPUTime());
     }
     ConsoleReporter::ReportRuns(runs);
   }
@@ -340,8 +364,9 @@ const std::vector<double>* find(const Table& t, const char* what, int n, int set
 }
 
 void print_step_table(const Table& table, const char* clock, int setting) {
-  std::printf("\n%s time per control step (us), %s\n%8s  %28s  %28s  %8s  %10s\n", clock, kSettingName[setting],
-              "robots", "control step (min..max)", "physics only (min..max)", "ratio", "real time");
+  std::printf("\n%s time per control step (us), %s: %s\n%8s  %28s  %28s  %8s  %10s\n", clock, kVariants[setting].name,
+              kVariants[setting].meaning, "robots", "control step (min..max)", "physics only (min..max)", "ratio",
+              "real time");
   for (int n : kSizes) {
     const auto* a = find(table, "BM_ControlStep", n, setting);
     const auto* b = find(table, "BM_PhysicsOnly", n, setting);
@@ -355,18 +380,18 @@ void print_step_table(const Table& table, const char* clock, int setting) {
   }
 }
 
-// Real-time factor of the control step at a setting, its spread, and its speed-up over Bullet's
-// own island callback, both measured in this run.
+// Real-time factor of the control step at a variant, its spread, and its speed-up over Bullet as
+// it comes (variant "bullet"), both measured in this run.
 void print_speedup(const Table& table, int setting) {
   std::printf(
-      "\nspeed-up of %s over Bullet islands (wall, medians; real time (min..max))\n%8s  %24s  %24s  %8s  "
+      "\nspeed-up of %s over bullet (wall, medians; real time (min..max))\n%8s  %24s  %24s  %8s  "
       "%8s\n",
-      kSettingName[setting], "robots", "real time", "real time, bullet isl.", "control", "physics");
+      kVariants[setting].name, "robots", "real time", "real time, bullet", "control", "physics");
   for (int n : kSizes) {
     const auto* a0 = find(table, "BM_ControlStep", n, setting);
-    const auto* a1 = find(table, "BM_ControlStep", n, 1);
+    const auto* a1 = find(table, "BM_ControlStep", n, kBullet);
     const auto* b0 = find(table, "BM_PhysicsOnly", n, setting);
-    const auto* b1 = find(table, "BM_PhysicsOnly", n, 1);
+    const auto* b1 = find(table, "BM_PhysicsOnly", n, kBullet);
     if (a0 == nullptr || a1 == nullptr || b0 == nullptr || b1 == nullptr) continue;
     const auto rt = [](const std::vector<double>& v, char* out) {
       const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
@@ -386,7 +411,7 @@ void print_scaling(const Table& table, int setting) {
   if (base == nullptr) return;
   const double t0 = median(*base);
   std::printf("\nscaling of the physics step (%s, wall), relative to 1000 robots\n%8s  %14s  %12s  %10s  %12s\n",
-              kSettingName[setting], "robots", "physics (us)", "per robot", "t / t1000", "N log N ratio");
+              kVariants[setting].name, "robots", "physics (us)", "per robot", "t / t1000", "N log N ratio");
   for (int n : kSizes) {
     const auto* b = find(table, "BM_PhysicsOnly", n, setting);
     if (b == nullptr) continue;
@@ -400,16 +425,35 @@ void print_scaling(const Table& table, int setting) {
 }  // namespace polyform
 
 int main(int argc, char** argv) {
-  // --scaling_rounds=K: only the alternating-rounds scaling measure, K rounds per setting.
+  // --scaling_rounds=K [--scaling_variants=a,b,...]: only the alternating-rounds scaling measure,
+  // K rounds per variant (default and swarm unless named).
+  int rounds = 0;
+  std::vector<int> variants = {polyform::kDefault, polyform::kSwarm};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    const std::string flag = "--scaling_rounds=";
-    if (arg.rfind(flag, 0) == 0) {
-      const int rounds = std::max(1, std::atoi(arg.c_str() + flag.size()));
-      polyform::scaling_rounds(rounds, 0);
-      polyform::scaling_rounds(rounds, 3);
-      return 0;
+    const std::string rounds_flag = "--scaling_rounds=";
+    const std::string variants_flag = "--scaling_variants=";
+    if (arg.starts_with(rounds_flag)) rounds = std::max(1, std::atoi(arg.c_str() + rounds_flag.size()));
+    if (arg.starts_with(variants_flag)) {
+      variants.clear();
+      std::string list = arg.substr(variants_flag.size());
+      for (std::size_t from = 0; from <= list.size();) {
+        const std::size_t comma = std::min(list.find(',', from), list.size());
+        const std::string name = list.substr(from, comma - from);
+        const int k = polyform::variant_index(name);
+        if (k < 0) {
+          std::fprintf(stderr, "step_bench: unknown variant \"%s\"; the variants:\n", name.c_str());
+          for (const auto& v : polyform::kVariants) std::fprintf(stderr, "  %-22s %s\n", v.name, v.meaning);
+          return 1;
+        }
+        variants.push_back(k);
+        from = comma + 1;
+      }
     }
+  }
+  if (rounds > 0) {
+    for (const int k : variants) polyform::scaling_rounds(rounds, k);
+    return 0;
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
@@ -421,16 +465,16 @@ int main(int argc, char** argv) {
     polyform::print_step_table(collector.cpu, "CPU", setting);
   }
   std::printf("(medians over repetitions; ratio = control step / physics only; real time = simulated / time)\n");
-  polyform::print_speedup(collector.times, 0);
-  polyform::print_speedup(collector.times, 3);
-  polyform::print_scaling(collector.times, 0);
-  polyform::print_scaling(collector.times, 3);
+  polyform::print_speedup(collector.times, polyform::kDefault);
+  polyform::print_speedup(collector.times, polyform::kSwarm);
+  polyform::print_scaling(collector.times, polyform::kDefault);
+  polyform::print_scaling(collector.times, polyform::kSwarm);
   std::printf("\nformation law per control step (wall, us)\n%8s  %28s  %22s\n", "robots", "law (min..max)",
               "(law + control) / physics");
   for (int n : polyform::kSizes) {
-    const auto* l = polyform::find(collector.times, "BM_FormationLaw", n, 0);
-    const auto* a = polyform::find(collector.times, "BM_ControlStep", n, 0);
-    const auto* b = polyform::find(collector.times, "BM_PhysicsOnly", n, 0);
+    const auto* l = polyform::find(collector.times, "BM_FormationLaw", n, polyform::kDefault);
+    const auto* a = polyform::find(collector.times, "BM_ControlStep", n, polyform::kDefault);
+    const auto* b = polyform::find(collector.times, "BM_PhysicsOnly", n, polyform::kDefault);
     if (l == nullptr || a == nullptr || b == nullptr) continue;
     const auto [lo, hi] = std::minmax_element(l->begin(), l->end());
     const double ml = polyform::median(*l);
