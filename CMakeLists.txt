@@ -22,6 +22,32 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 # Double-precision Bullet: the paper's arena spans ~250 m (see README, "Physics").
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+# The Bullet that the bit-identity tests (the golden hashes; IslandWorld and ImpulseSolver, which
+# repeat Bullet's operations, against Bullet's own) were written against. Another one builds, but
+# those tests may fail without a fault of ours (docs/physics.md, "Reliance on Bullet").
+set(POLYFORM_BULLET_TESTED "3.24, BT_BULLET_VERSION 324, libbullet-dev 3.24+dfsg-2")
+find_file(POLYFORM_BT_SCALAR_H LinearMath/btScalar.h PATHS ${BULLET_INCLUDE_DIRS} NO_DEFAULT_PATH)
+set(bt_version "unknown")
+if(POLYFORM_BT_SCALAR_H)
+  file(STRINGS "${POLYFORM_BT_SCALAR_H}" bt_version_line REGEX "^#define BT_BULLET_VERSION [0-9]+")
+  string(REGEX REPLACE "^#define BT_BULLET_VERSION ([0-9]+).*" "\\1" bt_version "${bt_version_line}")
+endif()
+set(bullet_package "none")
+find_program(POLYFORM_DPKG_QUERY dpkg-query)
+if(POLYFORM_DPKG_QUERY)
+  execute_process(COMMAND "${POLYFORM_DPKG_QUERY}" -W -f=\${Version} libbullet-dev
+    OUTPUT_VARIABLE bullet_package OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE dpkg_result)
+  if(NOT dpkg_result EQUAL 0 OR bullet_package STREQUAL "")
+    set(bullet_package "none")
+  endif()
+endif()
+set(POLYFORM_BULLET_BUILT "${BULLET_VERSION}, BT_BULLET_VERSION ${bt_version}, libbullet-dev ${bullet_package}")
+if(NOT POLYFORM_BULLET_BUILT STREQUAL POLYFORM_BULLET_TESTED)
+  message(WARNING "Bullet ${POLYFORM_BULLET_BUILT}: the bit-identity tests were written against Bullet "
+    "${POLYFORM_BULLET_TESTED}. polyform builds and runs with this one, but Golden.BulletHexagon and the "
+    "IslandWorld and ImpulseSolver tests may fail: Bullet's arithmetic, or the operations our subclasses "
+    "repeat, may differ (docs/physics.md, \"Reliance on Bullet\").")
+endif()
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)

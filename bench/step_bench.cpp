@@ -78,22 +78,22 @@ int variant_index(const std::string& name) {
   return -1;
 }
 
-PhysicsSpec physics_spec(int setting) {
+WorldSpec physics_spec(int setting) {
   const std::string name = kVariants[setting].name;
-  PhysicsSpec p;
+  WorldSpec p;
   if (name == "bullet") {
-    p.islands = PhysicsSpec::Islands::Bullet;
-    p.solver_rows = PhysicsSpec::SolverRows::Bullet;
+    p.islands = WorldSpec::Islands::Bullet;
+    p.solver_rows = WorldSpec::SolverRows::Bullet;
   }
   if (name == "indexed_1thread") p.threads = 1;
   if (name.starts_with("swarm")) {
-    static const PhysicsSpec swarm =
+    static const WorldSpec swarm =
         load_experiment_file(std::string(POLYFORM_SOURCE_DIR) + "/configs/swarm_1000.json").physics;
     p = swarm;
-    if (name == "swarm_caster_contact") p.caster = PhysicsSpec::Caster::Contact;
+    if (name == "swarm_caster_contact") p.caster = WorldSpec::Caster::Contact;
     if (name == "swarm_no_reach") p.aabb_prediction = 0.0;
-    if (name == "swarm_bullet_rows") p.solver_rows = PhysicsSpec::SolverRows::Bullet;
-    if (name == "swarm_bullet_ground") p.ground_contact = PhysicsSpec::GroundContact::Bullet;
+    if (name == "swarm_bullet_rows") p.solver_rows = WorldSpec::SolverRows::Bullet;
+    if (name == "swarm_bullet_ground") p.ground_contact = WorldSpec::GroundContact::Bullet;
   }
   return p;
 }
@@ -200,11 +200,11 @@ class Replay {
   Replay(int n, int setting, const Recording& recording)
       : recording_(recording),
         physics_(experiment_for(setting).physics),
-        world_(world_spec(physics_)),
+        world_(physics_),
         substeps_(static_cast<int>(std::lround(kDt * physics_.rate_hz))) {
     bodies_.reserve(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i)
-      bodies_.push_back(std::make_unique<DiffDriveBody>(world_, robot_model(), i, start(i, n)));
+      bodies_.push_back(std::make_unique<DiffDriveBody>(world_, robot_model().body, i, start(i, n)));
   }
   void control_step(long step) {
     const std::size_t nn = bodies_.size();
@@ -228,7 +228,7 @@ class Replay {
 
  private:
   const Recording& recording_;
-  PhysicsSpec physics_;
+  WorldSpec physics_;
   BulletWorld world_;
   int substeps_;
   std::vector<std::unique_ptr<DiffDriveBody>> bodies_;

@@ -7,7 +7,7 @@
 
 #include "polyform/json/config_error.hpp"
 #include "polyform/json/json_reader.hpp"
-#include "polyform/physics/robot_model.hpp"
+#include "polyform/models/robot_model.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -1,6 +1,7 @@
 # One library per concept folder; the dependency arrows point one way:
-#   formation, control (pure math), json (reading files) <- experiment, physics, render <- models <- sim
-#   <- sweep, view <- cli. The physics layer knows nothing of experiments: models builds its specs.
+#   formation, control (pure math), json (reading files), physics (Bullet) <- experiment, render
+#   <- models <- sim <- sweep, view <- cli. The physics layer knows nothing of experiments, files or
+#   control: the experiment holds its WorldSpec, models reads the robot model file.
 function(polyform_module name)
   cmake_parse_arguments(ARG "" "" "PUBLIC;PRIVATE" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
@@ -13,9 +14,9 @@ endfunction()
 polyform_module(formation PUBLIC Eigen3::Eigen)
 polyform_module(control PUBLIC Eigen3::Eigen)
 polyform_module(json PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
-polyform_module(experiment PUBLIC polyform_json polyform_formation polyform_control)
+polyform_module(physics PUBLIC Eigen3::Eigen PkgConfig::BULLET)
+polyform_module(experiment PUBLIC polyform_json polyform_formation polyform_control polyform_physics)
 polyform_module(metrics PUBLIC Eigen3::Eigen)
-polyform_module(physics PUBLIC polyform_json polyform_control PkgConfig::BULLET)
 polyform_module(render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::PNG PkgConfig::FREETYPE)
 polyform_module(models PUBLIC polyform_experiment polyform_physics)
 polyform_module(sim PUBLIC polyform_models polyform_metrics polyform_render)

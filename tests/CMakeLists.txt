@@ -9,7 +9,8 @@ function(polyform_test_module name)
   target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest_main polyform_warnings)
   target_include_directories(test_${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")  # tests/support/
   target_compile_definitions(test_${name} PRIVATE
-    POLYFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" POLYFORM_BINARY="$<TARGET_FILE:polyform>")
+    POLYFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" POLYFORM_BINARY="$<TARGET_FILE:polyform>"
+    POLYFORM_BULLET_TESTED="${POLYFORM_BULLET_TESTED}" POLYFORM_BULLET_BUILT="${POLYFORM_BULLET_BUILT}")
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 

@@ -13,7 +13,7 @@
 #include "polyform/formation/gain_rule.hpp"
 #include "polyform/formation/polygon.hpp"
 #include "polyform/metrics/polygon.hpp"
-#include "polyform/physics/robot_model.hpp"
+#include "polyform/models/robot_model.hpp"
 #include "polyform/sim/plan_limits.hpp"
 
 namespace polyform::cli {
@@ -178,7 +178,7 @@ void require_polygon(const PolygonArgs& a, const std::string& command) {
 }
 
 double minimum_side(const std::string& model, double min_spacing) {
-  return 2.0 * footprint_radius(load_robot_model(robot_model_path(model))) + min_spacing;
+  return 2.0 * footprint_radius(load_robot_model(robot_model_path(model)).body) + min_spacing;
 }
 
 std::optional<PolygonDesign> design_polygon(const PolygonArgs& a, std::ostream& report, int& exit_code) {

@@ -82,7 +82,7 @@ struct NewArgs {
   std::optional<double> duration;
   std::optional<std::string> out;
   // The robots' own states feed the law (closed loop): no agent for a robot to lag behind.
-  PhysicsSpec::Feed feed = PhysicsSpec::Feed::Measured;
+  TrackingSpec::Feed feed = TrackingSpec::Feed::Measured;
   std::vector<std::string> words;  // the command line, for the description
 };
 
@@ -111,9 +111,9 @@ NewArgs parse(const std::vector<std::string>& argv) {
     } else if (s == "--feed") {
       const std::string& v = value();
       if (v == "measured") {
-        a.feed = PhysicsSpec::Feed::Measured;
+        a.feed = TrackingSpec::Feed::Measured;
       } else if (v == "virtual") {
-        a.feed = PhysicsSpec::Feed::Virtual;
+        a.feed = TrackingSpec::Feed::Virtual;
       } else {
         throw UsageError("--feed expects measured or virtual, got \"" + v + "\"");
       }
@@ -181,7 +181,7 @@ int new_command(const std::vector<std::string>& argv) {
     e.plan = d->plan;
     e.goal.position = a.goal;
     e.obstacles = a.obstacles;
-    e.physics.feed = a.feed;
+    e.tracking.feed = a.feed;
     e.sim.duration = a.duration.value_or(default_duration(a, *d));
     std::ostringstream side;
     side << d->side;

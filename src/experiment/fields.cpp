@@ -32,16 +32,16 @@ const Choices<LawParams::FailedRobots> kFailed{{{LawParams::FailedRobots::Obstac
                                                 {LawParams::FailedRobots::Ignore, "ignore"},
                                                 {LawParams::FailedRobots::Neighbour, "neighbour"}}};
 const Choices<ModelKind> kModel{{{ModelKind::PointMass, "point-mass"}, {ModelKind::Bullet, "bullet"}}};
-const Choices<PhysicsSpec::Feed> kFeed{
-    {{PhysicsSpec::Feed::Virtual, "virtual"}, {PhysicsSpec::Feed::Measured, "measured"}}};
-const Choices<PhysicsSpec::Caster> kCaster{
-    {{PhysicsSpec::Caster::Contact, "contact"}, {PhysicsSpec::Caster::Support, "support"}}};
-const Choices<PhysicsSpec::GroundContact> kGroundContact{
-    {{PhysicsSpec::GroundContact::Bullet, "bullet"}, {PhysicsSpec::GroundContact::Single, "single"}}};
-const Choices<PhysicsSpec::VelocitySensing> kVelocitySensing{
-    {{PhysicsSpec::VelocitySensing::Instant, "instant"}, {PhysicsSpec::VelocitySensing::Step, "step"}}};
-const Choices<PhysicsSpec::WheelGyroscopic> kWheelGyroscopic{
-    {{PhysicsSpec::WheelGyroscopic::Bullet, "bullet"}, {PhysicsSpec::WheelGyroscopic::None, "none"}}};
+const Choices<TrackingSpec::Feed> kFeed{
+    {{TrackingSpec::Feed::Virtual, "virtual"}, {TrackingSpec::Feed::Measured, "measured"}}};
+const Choices<WorldSpec::Caster> kCaster{
+    {{WorldSpec::Caster::Contact, "contact"}, {WorldSpec::Caster::Support, "support"}}};
+const Choices<WorldSpec::GroundContact> kGroundContact{
+    {{WorldSpec::GroundContact::Bullet, "bullet"}, {WorldSpec::GroundContact::Single, "single"}}};
+const Choices<WorldSpec::VelocitySensing> kVelocitySensing{
+    {{WorldSpec::VelocitySensing::Instant, "instant"}, {WorldSpec::VelocitySensing::Step, "step"}}};
+const Choices<WorldSpec::WheelGyroscopic> kWheelGyroscopic{
+    {{WorldSpec::WheelGyroscopic::Bullet, "bullet"}, {WorldSpec::WheelGyroscopic::None, "none"}}};
 const Choices<RenderSpec::Camera> kCamera{{{RenderSpec::Camera::Follow, "follow"},
                                            {RenderSpec::Camera::Fixed, "fixed"},
                                            {RenderSpec::Camera::TopDown, "top_down"}}};
@@ -364,7 +364,8 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
     v.number({"sample_period", "s", "time between output rows; >= `dt`"}, e.sim.sample_period, kPositive);
   });
   v.section({"physics", "", "the bullet model only (docs/physics.md)"}, [&] {
-    PhysicsSpec& p = e.physics;
+    WorldSpec& p = e.physics;
+    TrackingSpec& t = e.tracking;
     v.number({"rate_hz", "Hz", "physics steps per second; `dt * rate_hz` must be a whole number (to 1e-6)"}, p.rate_hz,
              {1.0, 100000.0});
     v.number({"gravity", "m/s^2", "gravity"}, p.gravity, kPositive);
@@ -402,7 +403,7 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
     v.choice({"feed", "",
               "\"virtual\": the law runs on ideal agents that the robots track (DFL tracking); \"measured\": on the "
               "robots' measured states"},
-             p.feed, kFeed);
+             t.feed, kFeed);
     // Speed-only switches (Bullet's island scan and solver rows, the same results more slowly)
     // and the unused merged islands are the benchmarks' and tests', set on the WorldSpec.
     v.removed({"islands", "",
@@ -415,8 +416,8 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
               "interleaved");
     v.integer({"threads", "", "threads stepping the world from 256 bodies on; any count gives the same results"},
               p.threads, 1, 64);
-    v.number({"k_p", "1/s^2", "DFL tracking position gain (virtual feed)"}, p.k_p, kNonNegative);
-    v.number({"k_d", "1/s", "DFL tracking velocity gain (virtual feed)"}, p.k_d, kNonNegative);
+    v.number({"k_p", "1/s^2", "DFL tracking position gain (virtual feed)"}, t.k_p, kNonNegative);
+    v.number({"k_d", "1/s", "DFL tracking velocity gain (virtual feed)"}, t.k_d, kNonNegative);
   });
   v.section({"plan", "", "what the plan (agents, centre point) may ask of the robots; docs/formation.md"},
             [&] { visit_plan(v, e.plan); });

@@ -27,46 +27,18 @@ UnicycleCommand align_command(const Eigen::Vector2d& to, double theta) {
 
 }  // namespace
 
-WorldSpec world_spec(const PhysicsSpec& physics) {
-  WorldSpec w;
-  w.rate_hz = physics.rate_hz;
-  w.gravity = physics.gravity;
-  w.ground_friction = physics.ground_friction;
-  w.solver_iterations = physics.solver_iterations;
-  w.friction_directions = physics.friction_directions;
-  w.joint_erp = physics.joint_erp;
-  w.aabb_prediction = physics.aabb_prediction;
-  w.caster = physics.caster == PhysicsSpec::Caster::Support ? WorldSpec::Caster::Support : WorldSpec::Caster::Contact;
-  w.ground_contact = physics.ground_contact == PhysicsSpec::GroundContact::Single ? WorldSpec::GroundContact::Single
-                                                                                  : WorldSpec::GroundContact::Bullet;
-  w.velocity_sensing = physics.velocity_sensing == PhysicsSpec::VelocitySensing::Step
-                           ? WorldSpec::VelocitySensing::Step
-                           : WorldSpec::VelocitySensing::Instant;
-  w.wheel_gyroscopic = physics.wheel_gyroscopic == PhysicsSpec::WheelGyroscopic::None
-                           ? WorldSpec::WheelGyroscopic::None
-                           : WorldSpec::WheelGyroscopic::Bullet;
-  switch (physics.islands) {
-    case PhysicsSpec::Islands::Indexed: w.islands = WorldSpec::Islands::Indexed; break;
-    case PhysicsSpec::Islands::Bullet: w.islands = WorldSpec::Islands::Bullet; break;
-    case PhysicsSpec::Islands::Merged: w.islands = WorldSpec::Islands::Merged; break;
-  }
-  w.solver_rows = physics.solver_rows == PhysicsSpec::SolverRows::Bullet ? WorldSpec::SolverRows::Bullet
-                                                                         : WorldSpec::SolverRows::Interleaved;
-  w.threads = physics.threads;
-  return w;
-}
-
 CylinderSpec cylinder_spec(const Obstacle& obstacle) { return {obstacle.centre, obstacle.radius, obstacle.height}; }
 
 BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model)
     : model_(model),
       physics_(experiment.physics),
+      tracking_(experiment.tracking),
       drive_(drive_model(model)),
       gains_(speed_loop_gains(model)),
       limits_(acceleration_limits(drive_, traction_model(model, physics_.ground_friction, physics_.gravity),
                                   model.controller.acceleration_margin)),
-      footprint_radius_(polyform::footprint_radius(model)),
-      world_(std::make_unique<BulletWorld>(world_spec(physics_))) {
+      footprint_radius_(polyform::footprint_radius(model.body)),
+      world_(std::make_unique<BulletWorld>(physics_)) {
   for (std::size_t k = 0; k < experiment.obstacles.size(); ++k) {
     world_->add_obstacle(cylinder_spec(experiment.obstacles[k]), static_cast<int>(k));
   }
@@ -76,8 +48,8 @@ BulletPlant::~BulletPlant() { robots_.clear(); }
 
 void BulletPlant::add_robot(int id, const Pose2& pose) {
   if (id != static_cast<int>(robots_.size())) throw std::invalid_argument("robots must be added in id order");
-  robots_.push_back(
-      {std::make_unique<DiffDriveBody>(*world_, model_, id, pose), FeedbackLinearization(dfl_params(model_)), false});
+  robots_.push_back({std::make_unique<DiffDriveBody>(*world_, model_.body, id, pose),
+                     FeedbackLinearization(dfl_params(model_)), false});
 }
 
 void BulletPlant::fail_robot(int id) {
@@ -119,7 +91,8 @@ void BulletPlant::advance(const std::vector<Command>& commands, double dt) {
     }
     Eigen::Vector2d u;
     if (cmd.has_reference) {
-      const Eigen::Vector2d full = tracking_acceleration(cmd.u, cmd.q_d, cmd.p_d, s.q, s.p, physics_.k_p, physics_.k_d);
+      const Eigen::Vector2d full =
+          tracking_acceleration(cmd.u, cmd.q_d, cmd.p_d, s.q, s.p, tracking_.k_p, tracking_.k_d);
       u = cap_tracking_acceleration(cmd.u, full - cmd.u, limits_.cap);
     } else {
       u = cap_acceleration(cmd.u, limits_.cap);
@@ -139,13 +112,14 @@ void BulletPlant::advance(const std::vector<Command>& commands, double dt) {
 
 RobotGeometry robot_geometry(const RobotModel& model) {
   RobotGeometry g;
-  g.chassis_length = model.chassis.length;
-  g.chassis_width = model.chassis.width;
-  g.chassis_height = model.chassis.height;
-  g.chassis_offset = model.chassis.offset;
-  g.wheel_radius = model.wheels.radius;
-  g.wheel_width = model.wheels.width;
-  g.track_width = model.wheels.track_width;
+  const RobotBody& b = model.body;
+  g.chassis_length = b.chassis.length;
+  g.chassis_width = b.chassis.width;
+  g.chassis_height = b.chassis.height;
+  g.chassis_offset = b.chassis.offset;
+  g.wheel_radius = b.wheels.radius;
+  g.wheel_width = b.wheels.width;
+  g.track_width = b.wheels.track_width;
   return g;
 }
 

@@ -24,7 +24,7 @@ void tag(btRigidBody& body, int id, RobotPart part) {
 
 }  // namespace
 
-DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotModel& model, int id, const Pose2& pose) : world_(world) {
+DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotBody& model, int id, const Pose2& pose) : world_(world) {
   const auto props = mass_properties(model);
   const double r = model.wheels.radius;
   const double b = 0.5 * model.wheels.track_width;

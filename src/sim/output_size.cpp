@@ -37,7 +37,7 @@ OutputSize estimate_output_size(const Experiment& e) {
   const double samples = std::floor(e.sim.duration / e.sim.sample_period) + 1.0;
   const double row = e.sim.model == ModelKind::Bullet ? kTrajectoryRowBullet : kTrajectoryRowPointMass;
   out.csv_bytes = samples * (row * e.total_robots() + kTimeseriesRow);
-  if (e.sim.model == ModelKind::Bullet && e.physics.feed == PhysicsSpec::Feed::Virtual) {
+  if (e.sim.model == ModelKind::Bullet && e.tracking.feed == TrackingSpec::Feed::Virtual) {
     out.csv_bytes += samples * kAgentsRow * e.total_robots();
   }
   out.view_bytes = kViewBundle + std::min(samples * e.total_robots(), kViewMaxPoses) * kViewPerPose +

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "polyform/control/acceleration_cap.hpp"
-#include "polyform/physics/robot_model.hpp"
+#include "polyform/models/robot_model.hpp"
 
 namespace polyform {
 

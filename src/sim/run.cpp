@@ -9,7 +9,7 @@
 #include "polyform/json/config_error.hpp"
 #include "polyform/models/bullet_plant.hpp"
 #include "polyform/models/point_mass_plant.hpp"
-#include "polyform/physics/robot_model.hpp"
+#include "polyform/models/robot_model.hpp"
 #include "polyform/render/video_encoder.hpp"
 #include "polyform/sim/output_dir.hpp"
 #include "polyform/sim/output_error.hpp"
@@ -69,7 +69,7 @@ std::unique_ptr<Plant> make_plant(const Experiment& experiment) {
     case ModelKind::PointMass: return std::make_unique<PointMassPlant>();
     case ModelKind::Bullet: {
       const RobotModel model = load_robot_model(robot_model_path(experiment.robots.model));
-      check_footprint(experiment, footprint_radius(model));
+      check_footprint(experiment, footprint_radius(model.body));
       return std::make_unique<BulletPlant>(experiment, model);
     }
   }

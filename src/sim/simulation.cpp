@@ -21,7 +21,7 @@ Simulation::Simulation(const Experiment& experiment, std::unique_ptr<Plant> plan
       plant_(std::move(plant)),
       law_(law ? std::move(law) : make_law(experiment.law.name, experiment.law)),
       plan_limits_(resolve_plan_limits(experiment)) {
-  if (experiment_.physics.feed == PhysicsSpec::Feed::Virtual && !plant_->ideal()) {
+  if (experiment_.tracking.feed == TrackingSpec::Feed::Virtual && !plant_->ideal()) {
     if (experiment_.plan.agents == PlanSpec::Agents::Unicycle) {
       auto unicycles = std::make_unique<UnicyclePlant>();
       unicycles_ = unicycles.get();

@@ -9,7 +9,7 @@
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/config_error.hpp"
 #include "polyform/json/json_reader.hpp"
-#include "polyform/physics/robot_model.hpp"
+#include "polyform/models/robot_model.hpp"
 #include "polyform/render/video_encoder.hpp"
 #include "polyform/sweep/identity_hash.hpp"
 
@@ -375,7 +375,7 @@ class Loader {
         path = "/robots/model";
         auto it = footprints_.find(e->robots.model);
         if (it == footprints_.end()) {
-          const double radius = footprint_radius(load_robot_model(robot_model_path(e->robots.model)));
+          const double radius = footprint_radius(load_robot_model(robot_model_path(e->robots.model)).body);
           it = footprints_.emplace(e->robots.model, radius).first;
         }
         path.clear();

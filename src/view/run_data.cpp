@@ -11,7 +11,7 @@
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/json_reader.hpp"
 #include "polyform/models/bullet_plant.hpp"
-#include "polyform/physics/robot_model.hpp"
+#include "polyform/models/robot_model.hpp"
 #include "polyform/render/trail_recorder.hpp"
 #include "polyform/view/base64.hpp"
 #include "polyform/view/csv_rows.hpp"

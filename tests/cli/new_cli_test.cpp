@@ -44,7 +44,7 @@ TEST(NewCli, WritesAWholeExperimentWithTheLawAndThePlanOfGains) {
   EXPECT_EQ(e.law.gamma, LawParams::Gamma::Ring);
   EXPECT_EQ(e.law.side, 12.0);
   EXPECT_EQ(e.sim.model, ModelKind::Bullet);
-  EXPECT_EQ(e.physics.feed, PhysicsSpec::Feed::Measured);  // closed loop: no agent to lag behind
+  EXPECT_EQ(e.tracking.feed, TrackingSpec::Feed::Measured);  // closed loop: no agent to lag behind
   const auto virtual_feed = stdout_of("new --robots 7 --side 12 --feed virtual", dir);
   ASSERT_EQ(virtual_feed.code, 0);
   EXPECT_EQ(nlohmann::json::parse(virtual_feed.output)["physics"]["feed"], "virtual");

@@ -148,7 +148,7 @@ TEST(BadInput, TheSlotsLawsGainsAreCheckedAtTheirPaths) {
 }
 
 TEST(BadInput, OneToleranceForTheWholeNumberOfPhysicsSteps) {
-  PhysicsSpec p;
+  WorldSpec p;
   p.rate_hz = 240.0;
   EXPECT_EQ(p.substeps(0.016666667), 4);  // 4.00000008: what people write for 1/60 s
   EXPECT_EQ(p.substeps(1.0 / 60.0), 4);
@@ -226,6 +226,7 @@ TEST(BadInput, ManyRobotsArePlacedOrRefusedQuickly) {
 
 TEST(BadInput, FirstClosePairIsThePairAScanOfEveryPairFindsFirst) {
   std::vector<Pose2> poses;
+  poses.reserve(400);
   for (int i = 0; i < 400; ++i) poses.push_back({{(i * 37 % 101) * 2.9, (i * 53 % 97) * 3.1}, 0.0});
   auto brute = [&](double d) -> std::optional<std::pair<std::size_t, std::size_t>> {
     for (std::size_t i = 0; i < poses.size(); ++i) {

@@ -22,9 +22,9 @@ constexpr double kDt = 1.0 / 60.0;
 // caster as a one-row support, one ground contact point per wheel, no gyroscopic term on the
 // wheels): real time at 1000 robots (bench/step_bench.cpp), the accuracy in docs/physics.md.
 // Swarm figures quoted "before" are at 18 iterations with Bullet's ground contact manifolds.
-PhysicsSpec swarm() { return testing::swarm_physics(); }
+WorldSpec swarm() { return testing::swarm_physics(); }
 
-void print_physics(const PhysicsSpec& p) { std::printf("%.0f Hz, %d iterations: ", p.rate_hz, p.solver_iterations); }
+void print_physics(const WorldSpec& p) { std::printf("%.0f Hz, %d iterations: ", p.rate_hz, p.solver_iterations); }
 
 using testing::model;
 using testing::pose;
@@ -50,7 +50,7 @@ struct Run {
 };
 
 // `physics`: the defaults (240 Hz, 10 solver iterations) or the swarm settings (swarm()).
-Run track(const ReferenceFn& ref, const Pose2& start, double duration, double transient, const PhysicsSpec& physics) {
+Run track(const ReferenceFn& ref, const Pose2& start, double duration, double transient, const WorldSpec& physics) {
   Experiment e;
   e.physics = physics;
   BulletPlant plant(e, model());
@@ -111,8 +111,8 @@ Run track(const ReferenceFn& ref, const Pose2& start, double duration, double tr
 // 0.5 m/s at most 0.49 rad/s (the DFL bound |xi| / min_turn_radius), joint error under 0.75 mm.
 void expect_smooth(const Run& r) {
   EXPECT_TRUE(r.finite);
-  EXPECT_LE(r.max_torque_step_after_first, 0.25 * model().motor.torque_limit);  // 87.5 N m per 1/60 s
-  EXPECT_LE(r.max_torque_step, model().motor.torque_limit);
+  EXPECT_LE(r.max_torque_step_after_first, 0.25 * model().body.motor.torque_limit);  // 87.5 N m per 1/60 s
+  EXPECT_LE(r.max_torque_step, model().body.motor.torque_limit);
   EXPECT_LE(r.max_abs_omega_slow, 0.55);  // 0.5 / min_turn_radius plus 10 % for the yaw loop's lag
   EXPECT_LT(r.max_joint_error, 1e-3);
 }
@@ -128,7 +128,7 @@ void print(const char* what, const Run& r) {
 // R 30 m at 8 m/s needs 2.1 m/s^2 of the 3.9 m/s^2 cap for the circle itself. (R 20 m at
 // 8 m/s needs 3.2 m/s^2: from rest the lagging robot then has too little acceleration left to
 // catch up and orbits behind the reference with errors of tens of metres.)
-void check_circle(const PhysicsSpec& physics) {
+void check_circle(const WorldSpec& physics) {
   const double R = 30.0;
   const double w = 8.0 / 30.0;
   auto ref = [&](double t) {
@@ -149,7 +149,7 @@ void check_circle(const PhysicsSpec& physics) {
   expect_smooth(r);
 }
 
-void check_figure_eight(const PhysicsSpec& physics) {
+void check_figure_eight(const WorldSpec& physics) {
   const double A = 30.0;
   const double w = 0.2;  // peak 8.5 m/s at the crossing
   auto ref = [&](double t) {
@@ -172,9 +172,9 @@ void check_figure_eight(const PhysicsSpec& physics) {
 
 // The accuracy figures of docs/physics.md at the default physics settings and, with the same
 // bounds, at the swarm settings (configs/swarm_1000.json).
-TEST(BulletPlant, TracksACircleFromRest) { check_circle(PhysicsSpec{}); }
+TEST(BulletPlant, TracksACircleFromRest) { check_circle(WorldSpec{}); }
 TEST(BulletPlant, TracksACircleFromRestSwarm) { check_circle(swarm()); }
-TEST(BulletPlant, TracksAFigureEight) { check_figure_eight(PhysicsSpec{}); }
+TEST(BulletPlant, TracksAFigureEight) { check_figure_eight(WorldSpec{}); }
 TEST(BulletPlant, TracksAFigureEightSwarm) { check_figure_eight(swarm()); }
 
 // A smooth (quintic) rest-to-rest move of `length` along `direction`, over `T` seconds.
@@ -189,7 +189,7 @@ ReferenceFn rest_to_rest(const Eigen::Vector2d& from, Eigen::Vector2d direction,
   };
 }
 
-void check_rest_to_rest(const PhysicsSpec& physics) {
+void check_rest_to_rest(const WorldSpec& physics) {
   // 40 m in 10 s (peak 7.5 m/s), starting at rest with xi = 0 and ending at rest.
   const auto ref = rest_to_rest({0.0, 0.0}, {1.0, 0.0}, 40.0, 10.0);
   const auto r = track(ref, pose(0.0, 0.0, 0.0), 20.0, 12.0, physics);
@@ -208,7 +208,7 @@ void check_rest_to_rest(const PhysicsSpec& physics) {
 
 // Measured: at rest 4.3 mm from the point (swarm settings: 5.3 mm; before 5.2 mm, 5.3 mm with
 // "step" velocity sensing and Bullet's wheel gyroscopic term); yaw rate below 0.5 m/s at most 0.49 rad/s (0.49).
-void check_sideways_start(const PhysicsSpec& physics) {
+void check_sideways_start(const WorldSpec& physics) {
   // The goal lies 90 degrees to the left of the heading: the exact law would demand an
   // infinite yaw rate at t = 0. The robot must drive off forward and curve round.
   const auto ref = rest_to_rest({0.0, 0.0}, {0.0, 1.0}, 40.0, 10.0);
@@ -223,9 +223,9 @@ void check_sideways_start(const PhysicsSpec& physics) {
   expect_smooth(r);
 }
 
-TEST(BulletPlant, StartsFromRestAndStopsAtAPointSmoothly) { check_rest_to_rest(PhysicsSpec{}); }
+TEST(BulletPlant, StartsFromRestAndStopsAtAPointSmoothly) { check_rest_to_rest(WorldSpec{}); }
 TEST(BulletPlant, StartsFromRestAndStopsAtAPointSmoothlySwarm) { check_rest_to_rest(swarm()); }
-TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStops) { check_sideways_start(PhysicsSpec{}); }
+TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStops) { check_sideways_start(WorldSpec{}); }
 TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStopsSwarm) { check_sideways_start(swarm()); }
 
 // Measured feed with the paper's start-up demand (about 5 g) held for 6 s: the cap keeps the
@@ -292,7 +292,7 @@ void drive_towards(BulletPlant& plant, const std::vector<Eigen::Vector2d>& targe
   }
 }
 
-void check_contacts(const PhysicsSpec& physics) {
+void check_contacts(const WorldSpec& physics) {
   Experiment e;
   e.physics = physics;
   Obstacle o;
@@ -336,7 +336,7 @@ void check_contacts(const PhysicsSpec& physics) {
   EXPECT_TRUE(contacts.empty());  // drained
 }
 
-TEST(BulletPlant, RecordsRobotAndObstacleContacts) { check_contacts(PhysicsSpec{}); }
+TEST(BulletPlant, RecordsRobotAndObstacleContacts) { check_contacts(WorldSpec{}); }
 TEST(BulletPlant, RecordsRobotAndObstacleContactsSwarm) { check_contacts(swarm()); }
 
 TEST(BulletPlant, FailedRobotBrakesToRestAndStays) {
@@ -437,7 +437,7 @@ TEST(BulletPlant, MeasuredFeedComesToRestAtTheGoal) {
   EXPECT_LT(err, 0.1 / 0.2302);
   EXPECT_LT(states[0].p.norm(), 1e-3);
   EXPECT_TRUE(plant.dfl(0).holding());
-  EXPECT_LE(max_step, 0.25 * model().motor.torque_limit);
+  EXPECT_LE(max_step, 0.25 * model().body.motor.torque_limit);
   EXPECT_LE(max_omega_slow, 0.55);
 }
 

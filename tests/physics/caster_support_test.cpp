@@ -64,7 +64,7 @@ TEST(CasterSupport, ARobotStandsAsOnItsCasterBall) {
     WorldSpec spec;
     spec.caster = k == 0 ? WorldSpec::Caster::Contact : WorldSpec::Caster::Support;
     BulletWorld world(spec);
-    DiffDriveBody body(world, testing::model(), 0, testing::pose(0.0, 0.0, 0.0));
+    DiffDriveBody body(world, testing::model().body, 0, testing::pose(0.0, 0.0, 0.0));
     step(world, 2.0);
     height[k] = body.chassis_height();
     EXPECT_LT(body.joint_error(), 1e-4);

@@ -33,14 +33,14 @@ void print_onsets(const char* what, const WorldSpec& spec, const std::vector<Con
 }
 
 // The swarm settings of docs/physics.md (configs/swarm_1000.json): contacts must be found there too.
-WorldSpec swarm() { return testing::swarm_world(); }
+WorldSpec swarm() { return testing::swarm_physics(); }
 
 void check_two_robots(const WorldSpec& spec) {
   BulletWorld world(spec);
   ContactTracker tracker;
-  DiffDriveBody a(world, model(), 0, pose(-4.0, 0.0, 0.0));
-  DiffDriveBody b(world, model(), 1, pose(4.0, 0.0, std::numbers::pi));
-  DiffDriveBody lone(world, model(), 2, pose(0.0, 30.0, 0.0));  // drives alone: only ground contact
+  DiffDriveBody a(world, model().body, 0, pose(-4.0, 0.0, 0.0));
+  DiffDriveBody b(world, model().body, 1, pose(4.0, 0.0, std::numbers::pi));
+  DiffDriveBody lone(world, model().body, 2, pose(0.0, 30.0, 0.0));  // drives alone: only ground contact
   a.set_wheel_torques(100.0, 100.0);
   b.set_wheel_torques(100.0, 100.0);
   lone.set_wheel_torques(100.0, 100.0);
@@ -80,7 +80,7 @@ void check_obstacle(const WorldSpec& spec) {
   world.add_obstacle(far, 0);
   world.add_obstacle(wall, 1);
   ContactTracker tracker;
-  DiffDriveBody a(world, model(), 4, pose(0.0, 0.0, 0.0));
+  DiffDriveBody a(world, model().body, 4, pose(0.0, 0.0, 0.0));
   a.set_wheel_torques(100.0, 100.0);
   run(world, {&a}, 4.0, tracker);
   std::vector<ContactOnset> out;

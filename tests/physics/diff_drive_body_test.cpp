@@ -29,7 +29,7 @@ void run(BulletWorld& world, const std::vector<DiffDriveBody*>& bodies, double s
 
 TEST(DiffDriveBody, StartsAtRestWhereItWasPut) {
   BulletWorld world(WorldSpec{});
-  DiffDriveBody body(world, model(), 0, pose(3.0, -2.0, 0.7));
+  DiffDriveBody body(world, model().body, 0, pose(3.0, -2.0, 0.7));
   auto s = body.state();
   EXPECT_NEAR(s.q.x(), 3.0, 1e-12);
   EXPECT_NEAR(s.q.y(), -2.0, 1e-12);
@@ -52,7 +52,7 @@ void check_straight(const WorldSpec& spec) {
   const auto m = model();
   const auto d = drive_model(m);
   BulletWorld world(spec);
-  DiffDriveBody body(world, m, 0, pose(0.0, 0.0, 0.0));
+  DiffDriveBody body(world, m.body, 0, pose(0.0, 0.0, 0.0));
   run(world, {&body}, 0.5);  // settle
   const double tau = 150.0;
   body.set_wheel_torques(tau, tau);
@@ -81,11 +81,11 @@ void check_straight(const WorldSpec& spec) {
 // At the default physics settings and, with the same bounds, at the swarm settings
 // (configs/swarm_1000.json; docs/physics.md).
 TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRate) { check_straight(WorldSpec{}); }
-TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRateSwarm) { check_straight(testing::swarm_world()); }
+TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRateSwarm) { check_straight(testing::swarm_physics()); }
 
 TEST(DiffDriveBody, NoHeadingDriftAtSpeed) {
   BulletWorld world(WorldSpec{});
-  DiffDriveBody body(world, model(), 0, pose(0.0, 0.0, 0.5));
+  DiffDriveBody body(world, model().body, 0, pose(0.0, 0.0, 0.5));
   body.set_wheel_torques(250.0, 250.0);
   run(world, {&body}, 4.0);  // to about 15.9 m/s
   body.set_wheel_torques(0.0, 0.0);
@@ -115,7 +115,7 @@ TEST(DiffDriveBody, OppositeTorquesSpinInPlaceAsTheModelPredicts) {
   const auto m = model();
   const auto d = drive_model(m);
   BulletWorld world(WorldSpec{});
-  DiffDriveBody body(world, m, 0, pose(0.0, 0.0, 0.0));
+  DiffDriveBody body(world, m.body, 0, pose(0.0, 0.0, 0.0));
   run(world, {&body}, 0.5);
   const double T = 60.0;
   body.set_wheel_torques(-T, T);
@@ -157,13 +157,13 @@ struct SteadyTurn {
 
 SteadyTurn steady_turn(const WorldSpec& spec, double v, double omega) {
   BulletWorld world(spec);
-  DiffDriveBody body(world, model(), 0, pose(0.0, 0.0, 0.0));
+  DiffDriveBody body(world, model().body, 0, pose(0.0, 0.0, 0.0));
   const double h = world.time_step();
-  const double b = 0.5 * model().wheels.track_width;
+  const double b = 0.5 * model().body.wheels.track_width;
   SteadyTurn out;
   double diff = 0.0;
   long steps = 0;
-  const double limit = model().motor.torque_limit;
+  const double limit = model().body.motor.torque_limit;
   const auto step = [&] {
     const auto s = body.state();
     // Speed and yaw rate ramped up over 10 s, torques within the motors' limit.
@@ -211,7 +211,7 @@ double sensing_lag_over_half_step_yaw(WorldSpec spec, WorldSpec::VelocitySensing
 }
 
 TEST(DiffDriveBody, SensedVelocityPointsAlongThePathInATurn) {
-  for (const WorldSpec& spec : {WorldSpec{}, testing::swarm_world()}) {
+  for (const WorldSpec& spec : {WorldSpec{}, testing::swarm_physics()}) {
     EXPECT_NEAR(sensing_lag_over_half_step_yaw(spec, WorldSpec::VelocitySensing::Instant), 0.0, 0.02);
     EXPECT_NEAR(sensing_lag_over_half_step_yaw(spec, WorldSpec::VelocitySensing::Step), -1.0, 0.02);
   }
@@ -238,7 +238,7 @@ double turn_torque_over_model(WorldSpec spec, WorldSpec::WheelGyroscopic gyrosco
 // 120 Hz); with Bullet's x 1.0122 at 120 Hz and x 1.0064 at 240 Hz, the excess 1.9 times larger
 // at the longer step.
 TEST(DiffDriveBody, ATurnTakesTheModelsTorqueWithoutTheWheelsGyroscopicTerm) {
-  WorldSpec at_120 = testing::swarm_world();
+  WorldSpec at_120 = testing::swarm_physics();
   EXPECT_NEAR(turn_torque_over_model(at_120, WorldSpec::WheelGyroscopic::None), 1.0, 0.001);
   const double bullet_120 = turn_torque_over_model(at_120, WorldSpec::WheelGyroscopic::Bullet);
   const double bullet_240 = turn_torque_over_model(WorldSpec{}, WorldSpec::WheelGyroscopic::Bullet);
@@ -248,7 +248,7 @@ TEST(DiffDriveBody, ATurnTakesTheModelsTorqueWithoutTheWheelsGyroscopicTerm) {
 
 TEST(DiffDriveBody, BrakeStopsAndHoldsARobot) {
   BulletWorld world(WorldSpec{});
-  DiffDriveBody body(world, model(), 0, pose(0.0, 0.0, 0.0));
+  DiffDriveBody body(world, model().body, 0, pose(0.0, 0.0, 0.0));
   body.set_wheel_torques(200.0, 200.0);
   run(world, {&body}, 3.0);
   EXPECT_GT(body.state().v, 9.0);
@@ -260,7 +260,7 @@ TEST(DiffDriveBody, BrakeStopsAndHoldsARobot) {
   const auto x = s.q.x();
   run(world, {&body}, 2.0);
   EXPECT_NEAR(body.state().q.x(), x, 1e-3);
-  EXPECT_LE(std::abs(body.torque_left()), model().motor.brake_torque);
+  EXPECT_LE(std::abs(body.torque_left()), model().body.motor.brake_torque);
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ struct WheelPoints {
 // A robot driven straight from rest with equal torques for 3 s (to about 7 m/s).
 WheelPoints drive(WorldSpec::GroundContact contact) {
   BulletWorld world(spec(contact));
-  DiffDriveBody body(world, testing::model(), 0, testing::pose(0.0, 0.0, 0.0));
+  DiffDriveBody body(world, testing::model().body, 0, testing::pose(0.0, 0.0, 0.0));
   body.set_wheel_torques(150.0, 150.0);
   WheelPoints points;
   for (int k = 0; k < 360; ++k) {
@@ -83,7 +83,7 @@ TEST(GroundContact, TheCasterBallOfACompoundChassisHasOnePoint) {
     WorldSpec s = spec(k == 0 ? WorldSpec::GroundContact::Bullet : WorldSpec::GroundContact::Single);
     s.caster = WorldSpec::Caster::Contact;
     BulletWorld world(s);
-    DiffDriveBody body(world, testing::model(), 0, testing::pose(0.0, 0.0, 0.0));
+    DiffDriveBody body(world, testing::model().body, 0, testing::pose(0.0, 0.0, 0.0));
     for (int i = 0; i < 240; ++i) world.step();  // settle
     height[k] = body.chassis_height();
     body.set_wheel_torques(100.0, 100.0);

@@ -47,7 +47,8 @@ TEST(ImpulseSolver, ReordersRowsAndUsesItsOwnArithmetic) {
   std::vector<std::unique_ptr<DiffDriveBody>> robots;
   robots.reserve(4);
   for (int i = 0; i < 4; ++i)
-    robots.push_back(std::make_unique<DiffDriveBody>(world, testing::model(), i, testing::pose(10.0 * i, 0.0, 0.0)));
+    robots.push_back(
+        std::make_unique<DiffDriveBody>(world, testing::model().body, i, testing::pose(10.0 * i, 0.0, 0.0)));
   for (int s = 0; s < 10; ++s) world.step();
   auto* solver = dynamic_cast<ImpulseSolver*>(world.dynamics().getConstraintSolver());
   ASSERT_NE(solver, nullptr);

@@ -1,6 +1,7 @@
-// The physics layer knows nothing of experiments, plants, the loop or pictures: it gets its own
-// specs (world_spec.hpp), built by the bullet plant. This reads every physics source for the
-// includes that would break that.
+// The physics layer knows nothing of experiments, files, control, plants, the loop or pictures:
+// the experiment holds its world spec (world_spec.hpp), the models layer reads the robot model
+// file (robot_body.hpp is its physical half). This reads every physics source for the includes
+// that would break that.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,7 +16,8 @@ namespace fs = std::filesystem;
 TEST(Layering, PhysicsIncludesNothingFromTheLayersAboveIt) {
   const fs::path root(POLYFORM_SOURCE_DIR);
   const std::vector<std::string> forbidden{"polyform/experiment/", "polyform/models/", "polyform/sim/",
-                                           "polyform/render/", "polyform/sweep/"};
+                                           "polyform/render/",     "polyform/sweep/",  "polyform/control/",
+                                           "polyform/json/",       "nlohmann/"};
   int files = 0;
   for (const fs::path& dir : {root / "src/physics", root / "include/polyform/physics"}) {
     for (const auto& entry : fs::directory_iterator(dir)) {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/bullet_version.hpp"
 #include "support/scenario.hpp"
 #include "support/shell.hpp"
 
@@ -35,7 +36,8 @@ std::string sha256(const fs::path& file) {
   return r.code == 0 ? r.output.substr(0, 64) : std::string("sha256sum failed");
 }
 
-void check(const std::string& name, const nlohmann::json& patch) {
+// `bullet`: the run steps Bullet, whose own arithmetic the hash then holds.
+void check(const std::string& name, const nlohmann::json& patch, bool bullet) {
   const auto dir = testing::temp_dir("golden-" + name);
   nlohmann::json doc = testing::scenario_doc("hexagon", patch);
   doc["render"] = {{"enabled", false}};
@@ -51,14 +53,15 @@ void check(const std::string& name, const nlohmann::json& patch) {
   const auto golden = read_golden();
   ASSERT_TRUE(golden.count(name)) << name << " is not in " << kGoldenFile;
   EXPECT_EQ(actual, golden.at(name)) << "trajectory.csv of " << name
-                                     << " changed; if that is meant, regenerate (see the top of this file)";
+                                     << " changed; if that is meant, regenerate (see the top of this file)"
+                                     << (bullet ? testing::bullet_note() : std::string());
 }
 
 TEST(Golden, PointMassHexagon) {
-  check("hexagon-point-mass-60s", {{"sim", {{"model", "point-mass"}, {"duration", 60}}}});
+  check("hexagon-point-mass-60s", {{"sim", {{"model", "point-mass"}, {"duration", 60}}}}, false);
 }
 
-TEST(Golden, BulletHexagon) { check("hexagon-bullet-10s", {{"sim", {{"model", "bullet"}, {"duration", 10}}}}); }
+TEST(Golden, BulletHexagon) { check("hexagon-bullet-10s", {{"sim", {{"model", "bullet"}, {"duration", 10}}}}, true); }
 
 }  // namespace
 }  // namespace polyform

@@ -15,6 +15,7 @@
 #include "polyform/physics/bullet_world.hpp"
 #include "polyform/physics/contact_tracker.hpp"
 #include "polyform/physics/diff_drive_body.hpp"
+#include "support/bullet_version.hpp"
 #include "support/robots.hpp"
 
 namespace polyform::testing {
@@ -40,16 +41,18 @@ inline Outcome run_collisions(const WorldSpec& spec) {
   int id = 0;
   for (int k = 0; k < 8; ++k) {
     const double y = 20.0 * k;
-    bodies.push_back(std::make_unique<DiffDriveBody>(world, model(), id++, pose(-4.0, y, 0.0)));
-    bodies.push_back(std::make_unique<DiffDriveBody>(world, model(), id++, pose(4.0, y + 0.3 * k, std::numbers::pi)));
-    bodies.push_back(std::make_unique<DiffDriveBody>(world, model(), id++, pose(40.0, y, 0.5 * k)));
+    bodies.push_back(std::make_unique<DiffDriveBody>(world, model().body, id++, pose(-4.0, y, 0.0)));
+    bodies.push_back(
+        std::make_unique<DiffDriveBody>(world, model().body, id++, pose(4.0, y + 0.3 * k, std::numbers::pi)));
+    bodies.push_back(std::make_unique<DiffDriveBody>(world, model().body, id++, pose(40.0, y, 0.5 * k)));
   }
   for (int k = 0; k < 80; ++k) {
     const int row = k / 10;  // grid of 10 columns
     bodies.push_back(
-        std::make_unique<DiffDriveBody>(world, model(), id++, pose(80.0 + 20.0 * (k % 10), 20.0 * row, 0.3 * k)));
+        std::make_unique<DiffDriveBody>(world, model().body, id++, pose(80.0 + 20.0 * (k % 10), 20.0 * row, 0.3 * k)));
   }
-  bodies.push_back(std::make_unique<DiffDriveBody>(world, model(), id++, pose(0.0, -50.0, 0.5 * std::numbers::pi)));
+  bodies.push_back(
+      std::make_unique<DiffDriveBody>(world, model().body, id++, pose(0.0, -50.0, 0.5 * std::numbers::pi)));
   ContactTracker tracker;
   Outcome out;
   std::vector<btVector3> leaf_min;  // per collision object, its box in the broadphase tree
@@ -90,6 +93,7 @@ inline Outcome run_collisions(const WorldSpec& spec) {
 }
 
 inline void expect_identical(const Outcome& a, const Outcome& b) {
+  SCOPED_TRACE(bullet_note());  // the compared code repeats Bullet's operations
   ASSERT_EQ(a.states.size(), b.states.size());
   for (std::size_t i = 0; i < a.states.size(); ++i) {
     // Exact equality: the same floating-point operations in the same order.

@@ -1,7 +1,7 @@
 #pragma once
 // Shared by the physical-robot tests: the shipped robot model and a pose shorthand.
 #include "polyform/experiment/experiment.hpp"
-#include "polyform/physics/robot_model.hpp"
+#include "polyform/models/robot_model.hpp"
 
 namespace polyform::testing {
 

@@ -8,12 +8,10 @@
 
 namespace polyform::testing {
 
-inline PhysicsSpec swarm_physics() {
-  static const PhysicsSpec physics =
+inline WorldSpec swarm_physics() {
+  static const WorldSpec physics =
       load_experiment_file(std::string(POLYFORM_SOURCE_DIR) + "/configs/swarm_1000.json").physics;
   return physics;
 }
-
-inline WorldSpec swarm_world() { return world_spec(swarm_physics()); }
 
 }  // namespace polyform::testing

@@ -1,6 +1,6 @@
 #pragma once
 // The unicycle's rigid-body model as the low-level layer and the acceleration cap see it:
-// plain numbers, no physics engine. physics/robot_model.hpp derives one from a robot model file.
+// plain numbers, no physics engine. models/robot_model.hpp derives one from a robot model file.
 
 namespace polyform {
 

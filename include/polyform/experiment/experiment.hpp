@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "polyform/control/pose2.hpp"
 #include "polyform/formation/law_params.hpp"
+#include "polyform/physics/pose2.hpp"
+#include "polyform/physics/world_spec.hpp"
 
 namespace polyform {
 
@@ -94,59 +95,10 @@ struct SimSpec {
   bool operator==(const SimSpec&) const = default;
 };
 
-/// Physics options (used by the bullet model only).
-struct PhysicsSpec {
-  double rate_hz = 240.0;        ///< physics steps per second; must be a multiple of 1/dt
-  double gravity = 9.81;         ///< m/s^2
-  double ground_friction = 1.0;  ///< Coulomb coefficient of the ground
-  int solver_iterations = 10;
-  /// Coulomb friction directions per contact: 2 (both tangent directions, isotropic: a rolling
-  /// wheel holds sideways) or 1 (Bullet's default: only along each step's slip, so wheels creep
-  /// sideways in a turn by an amount that grows with the physics step).
-  int friction_directions = 2;
-  /// Fraction of a joint's position error corrected per physics step (Bullet's ERP).
-  double joint_erp = 0.2;
-  /// Half-extents by which a moving body's broadphase box reaches ahead in its direction of
-  /// motion: Bullet updates its tree and searches it for new pairs only when a body leaves its
-  /// box, so a longer reach means fewer updates (Bullet's m_prediction; 0, its default: none).
-  double aabb_prediction = 0.0;
-  /// The caster ball: "contact" (a frictionless sphere of the chassis touching the ground, a
-  /// collision contact) or "support" (the same frictionless point support as one constraint
-  /// row on the flat ground: fewer rows per robot, no contact of its own).
-  enum class Caster { Contact, Support };
-  Caster caster = Caster::Contact;
-  /// How a sphere (a wheel; the caster ball as a contact) touches the ground: "bullet" (Bullet's
-  /// persistent manifold of up to four points: each step's point is added, and the points a
-  /// rolling wheel has turned away from linger while within Bullet's breaking distance; about
-  /// three per wheel at speed) or "single" (one point, each step's replacing the last and taking
-  /// over its impulses: a sphere on a plane touches it at one point; fewer solver rows).
-  enum class GroundContact { Bullet, Single };
-  GroundContact ground_contact = GroundContact::Bullet;
-  /// The robots' sensed velocity: "instant" (at the sampling instant, as the pose is) or "step"
-  /// (Bullet's velocity as stored: that of the last physics step, which in a turn points half a
-  /// step's yaw, omega h / 2, behind the path; the tracking then runs a radial bias of order h).
-  enum class VelocitySensing { Instant, Step };
-  VelocitySensing velocity_sensing = VelocitySensing::Instant;
-  /// The wheels' gyroscopic term: "bullet" (Bullet's implicit one, whose error at a wheel's
-  /// spin rate drags its yaw: a turn then needs more differential torque than the model says,
-  /// about 1 % at 120 Hz and 12 m/s, in proportion to the step) or "none" (wheels integrated
-  /// without it; the gyroscopic roll moment it models is under 0.2 % of a wheel's load here).
-  enum class WheelGyroscopic { Bullet, None };
-  WheelGyroscopic wheel_gyroscopic = WheelGyroscopic::Bullet;
-  /// How Bullet's constraint solve finds each simulation island's joints: "indexed" (an index
-  /// built once per step; the default), "bullet" (Bullet's own scan, O(islands x joints), the
-  /// same results more slowly) or "merged" (islands not split: one solver group, other results).
-  enum class Islands { Indexed, Bullet, Merged };
-  Islands islands = Islands::Indexed;
-  /// How the constraint solver visits its rows: "interleaved" (rows of bodies that share nothing
-  /// taken in turn, with AVX arithmetic where the processor has it; the default) or "bullet"
-  /// (Bullet's order and scalar code): the same results bit for bit, "bullet" more slowly.
-  enum class SolverRows { Interleaved, Bullet };
-  SolverRows solver_rows = SolverRows::Interleaved;
-  /// Threads that step the world (the caller and threads - 1 workers) for the parts of a step
-  /// that are independent per item; any count gives the same results. Used from 256 bodies on,
-  /// and only with islands "indexed" or "merged".
-  int threads = 2;
+/// How the robots follow the plan (the bullet model only): what the formation law is fed and
+/// the gains of the robots' tracking. In the file's `physics` section with the world's physics
+/// (WorldSpec), which is all the bullet model's; it is the control's, not the world's.
+struct TrackingSpec {
   /// How the formation law is fed: "measured" (closed loop on the robots' states) or
   /// "virtual" (ideal double-integrator agents that the robots track, Oriolo's DFL tracking).
   enum class Feed { Measured, Virtual };
@@ -154,12 +106,7 @@ struct PhysicsSpec {
   double k_p = 4.0;  ///< 1/s^2, DFL tracking position gain (virtual feed)
   double k_d = 4.0;  ///< 1/s, DFL tracking velocity gain (virtual feed)
 
-  /// Physics steps per control step of `dt` seconds: dt * rate_hz when it is a whole number >= 1
-  /// (to 1e-6 relative, so dt = 0.016666667 s at 240 Hz is 4); the one check `validate` and
-  /// the Bullet plant both use.
-  [[nodiscard]] std::optional<int> substeps(double dt) const;
-
-  bool operator==(const PhysicsSpec&) const = default;
+  bool operator==(const TrackingSpec&) const = default;
 };
 
 /// What the plan (the ideal agents and the centre point) may ask of the robots. The paper's
@@ -232,7 +179,8 @@ struct Experiment {
   std::vector<Obstacle> obstacles;
   std::vector<Event> events;  ///< sorted by time
   SimSpec sim;
-  PhysicsSpec physics;
+  WorldSpec physics;      ///< the bullet model's world
+  TrackingSpec tracking;  ///< read from the file's `physics` section too
   PlanSpec plan;
   RenderSpec render;
 

@@ -11,15 +11,14 @@
 #include "polyform/control/acceleration_cap.hpp"
 #include "polyform/control/feedback_linearization.hpp"
 #include "polyform/models/plant.hpp"
+#include "polyform/models/robot_model.hpp"
 #include "polyform/physics/bullet_world.hpp"
 #include "polyform/physics/contact_tracker.hpp"
 #include "polyform/physics/diff_drive_body.hpp"
-#include "polyform/physics/robot_model.hpp"
 
 namespace polyform {
 
-/// The physics layer's specs of an experiment's physics options and obstacles.
-WorldSpec world_spec(const PhysicsSpec& physics);
+/// The physics layer's spec of an experiment's obstacle.
 CylinderSpec cylinder_spec(const Obstacle& obstacle);
 /// The body dimensions of a robot model, as the frames and the replay page draw it.
 RobotGeometry robot_geometry(const RobotModel& model);
@@ -27,7 +26,7 @@ RobotGeometry robot_geometry(const RobotModel& model);
 class BulletPlant final : public Plant {
  public:
   /// Builds the world with the experiment's physics options and obstacles; robots come with
-  /// add_robot(). Uses physics.{rate_hz, gravity, ground_friction, solver_iterations, k_p, k_d}.
+  /// add_robot(). Uses the experiment's physics, tracking and obstacles.
   BulletPlant(const Experiment& experiment, const RobotModel& model);
   ~BulletPlant() override;
 
@@ -63,7 +62,8 @@ class BulletPlant final : public Plant {
   int substeps(double dt) const;
 
   RobotModel model_;
-  PhysicsSpec physics_;
+  WorldSpec physics_;
+  TrackingSpec tracking_;
   DriveModel drive_;
   SpeedLoopGains gains_;
   AccelerationLimits limits_;

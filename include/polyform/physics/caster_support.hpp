@@ -5,6 +5,7 @@
 // friction rows that carry nothing (3 of a robot's 19 solver rows with two friction
 // directions); this is the same frictionless point support in one row. Used with
 // physics.caster = "support" (docs/physics.md).
+// Reaches into Bullet's protected members: listed in docs/physics.md, "Reliance on Bullet".
 #include <btBulletDynamicsCommon.h>
 
 namespace polyform {

@@ -7,8 +7,8 @@
 
 #include <memory>
 
-#include "polyform/control/pose2.hpp"
-#include "polyform/physics/robot_model.hpp"
+#include "polyform/physics/pose2.hpp"
+#include "polyform/physics/robot_body.hpp"
 
 class btCompoundShape;
 class btRigidBody;
@@ -35,7 +35,7 @@ struct DiffDriveState {
 class DiffDriveBody {
  public:
   /// Adds the robot to `world` at `pose`, at rest, its wheels on the ground.
-  DiffDriveBody(BulletWorld& world, const RobotModel& model, int id, const Pose2& pose);
+  DiffDriveBody(BulletWorld& world, const RobotBody& model, int id, const Pose2& pose);
   ~DiffDriveBody();
   DiffDriveBody(const DiffDriveBody&) = delete;
   DiffDriveBody& operator=(const DiffDriveBody&) = delete;

@@ -9,6 +9,7 @@
 // linger. A 1000-robot swarm carries about three points per wheel, each a normal row and two
 // friction rows for the solver. This algorithm keeps the one point of a sphere on a plane: each
 // step's point replaces the last and takes over its impulses (Bullet's warm start).
+// Reaches into Bullet's protected members: listed in docs/physics.md, "Reliance on Bullet".
 #include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
 

@@ -14,6 +14,7 @@
 // - AVX rows (when the processor has AVX): Bullet's scalar row, operation for operation in its
 //   order (each dot product summed as (x + y) + z, no fused multiply-add), in 256-bit registers.
 // Bullet's own random order and its interleaved contact-and-friction mode keep Bullet's order.
+// Reaches into Bullet's protected members: listed in docs/physics.md, "Reliance on Bullet".
 #include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
 
 #include <vector>

@@ -10,6 +10,7 @@
 //   solver per thread, and a group's result does not depend on the solver instance), the
 //   per-body prediction and integration, and (island_dispatcher.hpp) the ground contacts.
 // Everything else (broadphase, the other contacts, islands) stays on the calling thread.
+// Reaches into Bullet's protected members: listed in docs/physics.md, "Reliance on Bullet".
 #include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 #include <btBulletDynamicsCommon.h>
 

@@ -1,48 +1,76 @@
 #pragma once
-// What the physics layer needs to build a world and its obstacles: its own small specs, built
-// by the bullet plant from an experiment (the physics layer knows nothing of experiments).
+// The physics of a world: the one description, which the experiment holds as its `physics`
+// section (experiment/fields.cpp reads and documents it) and from which the physics layer builds
+// a world. The physics layer knows nothing of experiments, JSON or files.
 #include <Eigen/Core>
+
+#include <optional>
 
 namespace polyform {
 
 struct WorldSpec {
-  double rate_hz = 240.0;        ///< physics steps per second
+  double rate_hz = 240.0;        ///< physics steps per second; a whole number per control step
   double gravity = 9.81;         ///< m/s^2
   double ground_friction = 1.0;  ///< Coulomb coefficient of the ground (and of obstacles)
   int solver_iterations = 10;
-  /// Coulomb friction directions per contact: 2 (isotropic) or 1 (Bullet's default, along the slip only).
+  /// Coulomb friction directions per contact: 2 (both tangent directions, isotropic: a rolling
+  /// wheel holds sideways) or 1 (Bullet's default: only along each step's slip, so wheels creep
+  /// sideways in a turn by an amount that grows with the physics step).
   int friction_directions = 2;
-  double joint_erp = 0.2;  ///< fraction of a joint's position error corrected per step
+  /// Fraction of a joint's position error corrected per physics step (Bullet's ERP).
+  double joint_erp = 0.2;
   /// Half-extents by which a moving body's broadphase box reaches ahead in its direction of
-  /// motion (Bullet's btDbvtBroadphase::m_prediction; 0 is Bullet's default, no reach).
+  /// motion: Bullet updates its tree and searches it for new pairs only when a body leaves its
+  /// box, so a longer reach means fewer updates (btDbvtBroadphase::m_prediction; 0, Bullet's
+  /// default: none).
   double aabb_prediction = 0.0;
-  /// Robots' caster ball: a collision contact of the chassis (Contact) or a one-row support on
-  /// the ground plane (Support, physics/caster_support.hpp).
+  /// Robots' caster ball: a frictionless sphere of the chassis touching the ground, a collision
+  /// contact (Contact), or the same frictionless point support as one constraint row on the flat
+  /// ground (Support, caster_support.hpp: fewer rows per robot, no contact of its own).
   enum class Caster { Contact, Support };
   Caster caster = Caster::Contact;
-  /// A sphere (wheel, caster ball) on the ground: Bullet's persistent manifold of up to four
-  /// points (Bullet) or one point, each step's replacing the last (Single, ground_contact.hpp).
+  /// How a sphere (a wheel; the caster ball as a contact) touches the ground: Bullet's persistent
+  /// manifold of up to four points (Bullet: each step's point is added, and the points a rolling
+  /// wheel has turned away from linger while within Bullet's breaking distance; about three per
+  /// wheel at speed) or one point, each step's replacing the last and taking over its impulses
+  /// (Single, ground_contact.hpp: a sphere on a plane touches it at one point; fewer solver rows).
   enum class GroundContact { Bullet, Single };
   GroundContact ground_contact = GroundContact::Bullet;
-  /// Robots' sensed velocity: at the sampling instant (Instant), or Bullet's velocity of the
-  /// last step as stored (Step: half a step's yaw behind in a turn). diff_drive_body.hpp.
+  /// Robots' sensed velocity: at the sampling instant, as the pose is (Instant), or Bullet's
+  /// velocity as stored, that of the last physics step (Step: in a turn it points half a step's
+  /// yaw, omega h / 2, behind the path; the tracking then runs a radial bias of order h).
+  /// diff_drive_body.hpp.
   enum class VelocitySensing { Instant, Step };
   VelocitySensing velocity_sensing = VelocitySensing::Instant;
-  /// Wheels' gyroscopic term: Bullet's implicit one (Bullet) or none (None). diff_drive_body.hpp.
+  /// Wheels' gyroscopic term: Bullet's implicit one (Bullet: its error at a wheel's spin rate
+  /// drags its yaw, so a turn needs more differential torque than the model says, about 1 % at
+  /// 120 Hz and 12 m/s, in proportion to the step) or none (None: the gyroscopic roll moment it
+  /// models is under 0.2 % of a wheel's load here). diff_drive_body.hpp.
   enum class WheelGyroscopic { Bullet, None };
   WheelGyroscopic wheel_gyroscopic = WheelGyroscopic::Bullet;
   /// How the solve finds each simulation island's joints: an index built once per step
   /// (Indexed), Bullet's own O(islands x joints) scan with the same results (Bullet), or
-  /// islands not split, one solver group (Merged: other results).
+  /// islands not split, one solver group (Merged: other results). Not in the experiment format:
+  /// every run is Indexed; the benchmark and the tests set the others to compare.
   enum class Islands { Indexed, Bullet, Merged };
   Islands islands = Islands::Indexed;
   /// How the solver visits its constraint rows: interleaved over bodies that share nothing,
   /// with AVX arithmetic where the processor has it (Interleaved, impulse_solver.hpp), or in
-  /// Bullet's order with its scalar code (Bullet). The same results bit for bit.
+  /// Bullet's order with its scalar code (Bullet). The same results bit for bit. Not in the
+  /// experiment format: every run is Interleaved; the benchmark and the tests compare.
   enum class SolverRows { Interleaved, Bullet };
   SolverRows solver_rows = SolverRows::Interleaved;
-  /// Threads stepping the world (the caller and threads - 1 workers); any count, same results.
+  /// Threads stepping the world (the caller and threads - 1 workers) for the parts of a step
+  /// that are independent per item; any count gives the same results. Used from 256 bodies on,
+  /// and only with islands Indexed or Merged.
   int threads = 2;
+
+  /// Physics steps per control step of `dt` seconds: dt * rate_hz when it is a whole number >= 1
+  /// (to 1e-6 relative, so dt = 0.016666667 s at 240 Hz is 4); the one check the experiment's
+  /// validation and the Bullet plant both use.
+  [[nodiscard]] std::optional<int> substeps(double dt) const;
+
+  bool operator==(const WorldSpec&) const = default;
 };
 
 /// A static vertical cylinder standing on the ground.

@@ -1,7 +1,4 @@
-#include "polyform/physics/robot_model.hpp"
-
-#include <algorithm>
-#include <cmath>
+#include "polyform/models/robot_model.hpp"
 
 #include "polyform/json/json_reader.hpp"
 
@@ -29,12 +26,13 @@ std::string robot_model_path(const std::string& name) {
 RobotModel load_robot_model(const std::string& path) { return parse_robot_model(read_json_file(path), path); }
 
 RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file) {
-  RobotModel m;
+  RobotModel model;
+  RobotBody& m = model.body;
   const auto pos = Range::positive();
   const auto nonneg = Range::non_negative();
   JsonObject root(j, "", file);
-  m.name = root.string("name", m.name);
-  m.description = root.string("description", m.description);
+  model.name = root.string("name", model.name);
+  model.description = root.string("description", model.description);
 
   auto ch = root.object("chassis");
   m.chassis.length = ch.number("length", m.chassis.length, pos, "m");
@@ -66,16 +64,17 @@ RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file) {
   mo.finish();
 
   auto co = root.object("controller");
-  m.controller.k_v = co.number("k_v", m.controller.k_v, pos, "1/s");
-  m.controller.k_omega = co.number("k_omega", m.controller.k_omega, pos, "1/s");
-  m.controller.xi_epsilon = co.number("xi_epsilon", m.controller.xi_epsilon, pos, "m/s");
-  m.controller.stop_acceleration = co.number("stop_acceleration", m.controller.stop_acceleration, nonneg, "m/s^2");
-  m.controller.stop_speed = co.number("stop_speed", m.controller.stop_speed, pos, "m/s");
-  m.controller.stop_time = co.number("stop_time", m.controller.stop_time, pos, "s");
-  m.controller.max_lead = co.number("max_lead", m.controller.max_lead, pos, "m/s");
-  m.controller.min_turn_radius = co.number("min_turn_radius", m.controller.min_turn_radius, pos, "m");
-  m.controller.acceleration_margin =
-      co.number("acceleration_margin", m.controller.acceleration_margin, {0.0, 1.0, true, false});
+  model.controller.k_v = co.number("k_v", model.controller.k_v, pos, "1/s");
+  model.controller.k_omega = co.number("k_omega", model.controller.k_omega, pos, "1/s");
+  model.controller.xi_epsilon = co.number("xi_epsilon", model.controller.xi_epsilon, pos, "m/s");
+  model.controller.stop_acceleration =
+      co.number("stop_acceleration", model.controller.stop_acceleration, nonneg, "m/s^2");
+  model.controller.stop_speed = co.number("stop_speed", model.controller.stop_speed, pos, "m/s");
+  model.controller.stop_time = co.number("stop_time", model.controller.stop_time, pos, "s");
+  model.controller.max_lead = co.number("max_lead", model.controller.max_lead, pos, "m/s");
+  model.controller.min_turn_radius = co.number("min_turn_radius", model.controller.min_turn_radius, pos, "m");
+  model.controller.acceleration_margin =
+      co.number("acceleration_margin", model.controller.acceleration_margin, {0.0, 1.0, true, false});
   co.finish();
   root.finish();
 
@@ -92,13 +91,14 @@ RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file) {
         "the caster ball must reach the chassis underside (2 radius >= chassis.ground_clearance)", file);
   check(m.wheels.radius > m.chassis.ground_clearance, "/wheels/radius",
         "the axle (at wheel radius) must be above the chassis underside", file);
-  return m;
+  return model;
 }
 
-nlohmann::json to_json(const RobotModel& m) {
+nlohmann::json to_json(const RobotModel& model) {
+  const RobotBody& m = model.body;
   nlohmann::json j;
-  j["name"] = m.name;
-  j["description"] = m.description;
+  j["name"] = model.name;
+  j["description"] = model.description;
   j["chassis"] = {{"length", m.chassis.length},    {"width", m.chassis.width},
                   {"height", m.chassis.height},    {"mass", m.chassis.mass},
                   {"offset", m.chassis.offset},    {"ground_clearance", m.chassis.ground_clearance},
@@ -110,39 +110,20 @@ nlohmann::json to_json(const RobotModel& m) {
                  {"friction", m.wheels.friction}};
   j["caster"] = {{"position", m.caster.position}, {"radius", m.caster.radius}};
   j["motor"] = {{"torque_limit", m.motor.torque_limit}, {"brake_torque", m.motor.brake_torque}};
-  j["controller"] = {{"k_v", m.controller.k_v},
-                     {"k_omega", m.controller.k_omega},
-                     {"xi_epsilon", m.controller.xi_epsilon},
-                     {"stop_acceleration", m.controller.stop_acceleration},
-                     {"stop_speed", m.controller.stop_speed},
-                     {"stop_time", m.controller.stop_time},
-                     {"max_lead", m.controller.max_lead},
-                     {"min_turn_radius", m.controller.min_turn_radius},
-                     {"acceleration_margin", m.controller.acceleration_margin}};
+  j["controller"] = {{"k_v", model.controller.k_v},
+                     {"k_omega", model.controller.k_omega},
+                     {"xi_epsilon", model.controller.xi_epsilon},
+                     {"stop_acceleration", model.controller.stop_acceleration},
+                     {"stop_speed", model.controller.stop_speed},
+                     {"stop_time", model.controller.stop_time},
+                     {"max_lead", model.controller.max_lead},
+                     {"min_turn_radius", model.controller.min_turn_radius},
+                     {"acceleration_margin", model.controller.acceleration_margin}};
   return j;
 }
 
-double chassis_com_height(const RobotModel& m) { return m.chassis.ground_clearance + 0.5 * m.chassis.height; }
-
-MassProperties mass_properties(const RobotModel& m) {
-  MassProperties p;
-  const double m_c = m.chassis.mass;
-  const double m_w = m.wheels.mass;
-  const double r = m.wheels.radius;
-  const double b = 0.5 * m.wheels.track_width;
-  p.mass = m_c + 2.0 * m_w;
-  p.com_ahead = m_c * m.chassis.offset / p.mass;
-  p.com_height = (m_c * chassis_com_height(m) + 2.0 * m_w * r) / p.mass;
-  p.wheel_spin_inertia = 0.5 * m_w * r * r;
-  p.wheel_tilt_inertia = m_w * (3.0 * r * r + m.wheels.width * m.wheels.width) / 12.0;
-  const double l = m.chassis.length;
-  const double w = m.chassis.width;
-  const double chassis_yaw = m_c * (l * l + w * w) / 12.0 + m_c * m.chassis.offset * m.chassis.offset;
-  p.yaw_inertia = chassis_yaw + 2.0 * (p.wheel_tilt_inertia + m_w * b * b);
-  return p;
-}
-
-DriveModel drive_model(const RobotModel& m) {
+DriveModel drive_model(const RobotModel& model) {
+  const RobotBody& m = model.body;
   const auto p = mass_properties(m);
   DriveModel d;
   d.r = m.wheels.radius;
@@ -154,7 +135,8 @@ DriveModel drive_model(const RobotModel& m) {
   return d;
 }
 
-TractionModel traction_model(const RobotModel& m, double ground_friction, double gravity) {
+TractionModel traction_model(const RobotModel& model, double ground_friction, double gravity) {
+  const RobotBody& m = model.body;
   const auto p = mass_properties(m);
   TractionModel t;
   t.mu = m.wheels.friction * ground_friction;  // Bullet's default combination is the product
@@ -178,16 +160,5 @@ DflParams dfl_params(const RobotModel& m) {
 }
 
 SpeedLoopGains speed_loop_gains(const RobotModel& m) { return {m.controller.k_v, m.controller.k_omega}; }
-
-double footprint_radius(const RobotModel& m) {
-  const double half_w = 0.5 * m.chassis.width;
-  const double front = m.chassis.offset + 0.5 * m.chassis.length;
-  const double rear = m.chassis.offset - 0.5 * m.chassis.length;
-  const double chassis = std::max(std::hypot(front, half_w), std::hypot(rear, half_w));
-  // Wheel collision shapes are spheres of the wheel radius about the wheel centres.
-  const double wheel = 0.5 * m.wheels.track_width + m.wheels.radius;
-  const double caster = m.caster.position + m.caster.radius;
-  return std::max({chassis, wheel, caster});
-}
 
 }  // namespace polyform

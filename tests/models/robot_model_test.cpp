@@ -1,4 +1,4 @@
-#include "polyform/physics/robot_model.hpp"
+#include "polyform/models/robot_model.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,11 +31,11 @@ TEST(RobotModel, AssetFileLoadsWithItsValues) {
   EXPECT_EQ(path, std::string(POLYFORM_SOURCE_DIR) + "/assets/robots/diff_drive.json");
   const auto m = load_robot_model(path);
   EXPECT_EQ(m.name, "diff_drive");
-  EXPECT_DOUBLE_EQ(m.chassis.mass, 300.0);
-  EXPECT_DOUBLE_EQ(m.wheels.radius, 0.35);
-  EXPECT_DOUBLE_EQ(m.wheels.track_width, 1.3);
-  EXPECT_DOUBLE_EQ(m.caster.position, 1.1);
-  EXPECT_DOUBLE_EQ(m.motor.torque_limit, 350.0);
+  EXPECT_DOUBLE_EQ(m.body.chassis.mass, 300.0);
+  EXPECT_DOUBLE_EQ(m.body.wheels.radius, 0.35);
+  EXPECT_DOUBLE_EQ(m.body.wheels.track_width, 1.3);
+  EXPECT_DOUBLE_EQ(m.body.caster.position, 1.1);
+  EXPECT_DOUBLE_EQ(m.body.motor.torque_limit, 350.0);
 }
 
 TEST(RobotModel, ToJsonRoundTrips) {
@@ -43,7 +43,7 @@ TEST(RobotModel, ToJsonRoundTrips) {
   j["wheels"]["radius"] = 0.4;
   j["controller"]["k_v"] = 5.5;
   const auto m = parse_robot_model(j, "x.json");
-  EXPECT_DOUBLE_EQ(m.wheels.radius, 0.4);
+  EXPECT_DOUBLE_EQ(m.body.wheels.radius, 0.4);
   EXPECT_DOUBLE_EQ(m.controller.k_v, 5.5);
   EXPECT_EQ(to_json(m), j);
 }
@@ -108,7 +108,7 @@ TEST(RobotModel, DerivedQuantitiesByHand) {
   // J_e = J + 2*1.225*0.4225/0.1225 = 178.708333.
   EXPECT_NEAR(d.J_e, 178.708333, 1e-5);
   // Footprint: chassis front corner (1.3, 0.5).
-  EXPECT_NEAR(footprint_radius(m), std::hypot(1.3, 0.5), 1e-12);
+  EXPECT_NEAR(footprint_radius(m.body), std::hypot(1.3, 0.5), 1e-12);
 }
 
 }  // namespace

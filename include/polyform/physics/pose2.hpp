@@ -1,6 +1,6 @@
 #pragma once
-// A robot's pose on the ground plane: shared by experiments (where robots start), the physics
-// (where a body is placed) and the plants, none of which owns it.
+// A robot's pose on the ground plane: where the physics places a body, and so where an
+// experiment's robots start and where the plants add them.
 #include <Eigen/Core>
 
 namespace polyform {

@@ -1,0 +1,55 @@
+#pragma once
+// A differential-drive robot model file (assets/robots/<name>.json): what the body is made of,
+// what its motors can do (physics/robot_body.hpp), and the gains of its low-level controller
+// (control/). Read here, where both halves are known, so that the physics needs no control.
+// docs/physics.md is the user-facing reference. Lengths in m, masses in kg, torques in N m.
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "polyform/control/acceleration_cap.hpp"
+#include "polyform/control/drive_model.hpp"
+#include "polyform/control/feedback_linearization.hpp"
+#include "polyform/control/wheel_torques.hpp"
+#include "polyform/physics/robot_body.hpp"
+
+namespace polyform {
+
+struct RobotModel {
+  std::string name = "diff_drive";
+  std::string description;
+
+  /// The body: chassis, wheels, caster and motors (the file's sections of those names).
+  RobotBody body;
+
+  /// The controller tuned to this vehicle.
+  struct Controller {
+    double k_v = 8.0;                   ///< 1/s, speed loop
+    double k_omega = 8.0;               ///< 1/s, yaw-rate loop
+    double xi_epsilon = 1.0;            ///< m/s, DFL singular zone
+    double stop_acceleration = 0.05;    ///< m/s^2, DFL stop zone: |u| below this ...
+    double stop_speed = 0.02;           ///< m/s, ... and |xi| below this: hold at rest
+    double stop_time = 0.5;             ///< s
+    double max_lead = 1.0;              ///< m/s, anti-windup bound on xi - v
+    double min_turn_radius = 1.0;       ///< m, |omega| <= |xi| / min_turn_radius
+    double acceleration_margin = 0.75;  ///< fraction of the derived limit used as the cap
+  } controller;
+};
+
+/// `<POLYFORM_ASSET_DIR>/robots/<name>.json`.
+[[nodiscard]] std::string robot_model_path(const std::string& name);
+/// Reads and validates a model file: unknown keys, wrong types, out-of-range values and
+/// inconsistent geometry throw ConfigError carrying the JSON path and `path`.
+[[nodiscard]] RobotModel load_robot_model(const std::string& path);
+/// Parses an already-read document (`file` only names it in errors).
+[[nodiscard]] RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file);
+/// The model as a document that parse_robot_model reads back to the same values.
+[[nodiscard]] nlohmann::json to_json(const RobotModel& model);
+
+/// The controller's view of the body and its gains.
+[[nodiscard]] DriveModel drive_model(const RobotModel& model);
+[[nodiscard]] TractionModel traction_model(const RobotModel& model, double ground_friction, double gravity);
+[[nodiscard]] DflParams dfl_params(const RobotModel& model);
+[[nodiscard]] SpeedLoopGains speed_loop_gains(const RobotModel& model);
+
+}  // namespace polyform
