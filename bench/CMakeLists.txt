@@ -15,5 +15,6 @@ endforeach()
 # Not a benchmark of time: the physics settings' accuracy against a converged reference.
 add_executable(fidelity fidelity.cpp)
 target_link_libraries(fidelity PRIVATE polyform_sim polyform_warnings)
+target_include_directories(fidelity PRIVATE "${PROJECT_SOURCE_DIR}/tests")  # support/manoeuvres.hpp, shared with the tests
 target_compile_definitions(fidelity PRIVATE POLYFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(fidelity PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")

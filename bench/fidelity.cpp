@@ -16,15 +16,15 @@
 #include <cstdlib>
 #include <functional>
 #include <future>
-#include <map>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "polyform/experiment/load.hpp"
 #include "polyform/models/bullet_plant.hpp"
 #include "polyform/models/robot_model.hpp"
+#include "support/manoeuvres.hpp"
+#include "support/swarm.hpp"
 
 namespace polyform {
 namespace {
@@ -40,10 +40,8 @@ constexpr double kHingeBoundMm = 1.0;
 // Contact onset: one control step, the resolution at which runs report contacts and metrics.
 constexpr double kOnsetBoundMs = 1000.0 * kDt;
 
-struct Reference {
-  Eigen::Vector2d q, p, a;
-};
-using ReferenceFn = std::function<Reference(double)>;
+using testing::Reference;
+using testing::ReferenceFn;
 
 struct Manoeuvre {
   std::string name;  ///< with its path, for the table
@@ -62,27 +60,17 @@ Pose2 pose(double x, double y, double theta) {
 }
 
 Manoeuvre circle(double R, double v, bool held_back) {
-  const double w = v / R;
   std::ostringstream name;
   name << "circle R " << R << " m at " << v << " m/s, from rest on it, 20-40 s";
-  auto ref = [R, w](double t) {
-    const Eigen::Vector2d c(std::cos(w * t), std::sin(w * t));
-    const Eigen::Vector2d s(-std::sin(w * t), std::cos(w * t));
-    return Reference{R * c, R * w * s, -R * w * w * c};
-  };
-  return {name.str(), held_back, ref, pose(R, 0.0, std::numbers::pi / 2), 40.0, 20.0};
+  return {name.str(), held_back, testing::circle_path(R, v), pose(R, 0.0, std::numbers::pi / 2), 40.0, 20.0};
 }
 
 Manoeuvre figure_eight(double A, double w, bool held_back) {
   std::ostringstream name;
   name << "figure-eight " << 2 * A << " x " << A << " m, peak " << std::round(A * w * std::numbers::sqrt2 * 10) / 10.0
        << " m/s, 15-50 s";
-  auto ref = [A, w](double t) {
-    const double s1 = std::sin(w * t), c1 = std::cos(w * t);
-    const double s2 = std::sin(2 * w * t), c2 = std::cos(2 * w * t);
-    return Reference{{A * s1, 0.5 * A * s2}, {A * w * c1, A * w * c2}, {-A * w * w * s1, -2.0 * A * w * w * s2}};
-  };
-  return {name.str(), held_back, ref, pose(0.0, 0.0, std::atan2(0.5, 1.0)), 50.0, 15.0};
+  // Facing along the path at the crossing (its velocity is (A w, A w) at t = 0).
+  return {name.str(), held_back, testing::figure_eight_path(A, w), pose(0.0, 0.0, std::numbers::pi / 4), 50.0, 15.0};
 }
 
 // A smooth (quintic) move of `length` m toward `angle_deg` from the heading, from rest to rest
@@ -93,14 +81,8 @@ Manoeuvre rest_to_rest(double length, double angle_deg, double T, bool held_back
   std::ostringstream name;
   name << "rest to rest " << length << " m, goal " << angle_deg << " deg from the heading, in " << T << " s, 0-"
        << T + 8.0 << " s";
-  auto ref = [=](double t) {
-    const double s = std::clamp(t / T, 0.0, 1.0);
-    const double pos = length * (10 * std::pow(s, 3) - 15 * std::pow(s, 4) + 6 * std::pow(s, 5));
-    const double vel = (t < T) ? length / T * (30 * s * s - 60 * s * s * s + 30 * std::pow(s, 4)) : 0.0;
-    const double acc = (t < T) ? length / (T * T) * (60 * s - 180 * s * s + 120 * s * s * s) : 0.0;
-    return Reference{pos * dir, vel * dir, acc * dir};
-  };
-  return {name.str(), held_back, ref, pose(0.0, 0.0, 0.0), T + 8.0, 0.0};
+  return {name.str(),          held_back, testing::rest_to_rest_path({0.0, 0.0}, dir, length, T),
+          pose(0.0, 0.0, 0.0), T + 8.0,   0.0};
 }
 
 // Constant acceleration along the heading from rest.
@@ -189,33 +171,16 @@ Trace run(const Manoeuvre& m, const WorldSpec& physics) {
 
 std::size_t first_step(const Manoeuvre& m) { return static_cast<std::size_t>(std::lround(m.settle / kDt)); }
 
-// Two robots head-on and one into an obstacle, on the measured feed (a PD command toward a
-// point beyond the other; the scene of BulletPlant.RecordsRobotAndObstacleContacts): the first
-// onset of each kind, s (-1 if none).
+// The contact scene of BulletPlant.RecordsRobotAndObstacleContacts (two robots head-on, one into
+// an obstacle, tests/support/manoeuvres.hpp) for 5 s: the first onset of each kind, s (-1 if none).
 struct Onsets {
   double robot = -1.0;
   double obstacle = -1.0;
 };
 
 Onsets run_contacts(const WorldSpec& physics) {
-  Experiment e;
-  e.physics = physics;
-  Obstacle o;
-  o.centre = {0.0, 30.0};
-  o.radius = 4.0;
-  e.obstacles = {o};
-  BulletPlant plant(e, robot());
-  plant.add_robot(0, pose(-10.0, 0.0, 0.0));
-  plant.add_robot(1, pose(10.0, 0.0, std::numbers::pi));
-  plant.add_robot(2, pose(0.0, 15.0, std::numbers::pi / 2));
-  const std::vector<Eigen::Vector2d> targets = {{10.0, 0.0}, {-10.0, 0.0}, {0.0, 30.0}};
-  std::vector<RobotState> states;
-  std::vector<Command> commands(targets.size());
-  for (int k = 0; k < static_cast<int>(std::lround(5.0 / kDt)); ++k) {
-    plant.sense(states);
-    for (std::size_t i = 0; i < targets.size(); ++i) commands[i].u = (targets[i] - states[i].q) - states[i].p;
-    plant.advance(commands, kDt);
-  }
+  BulletPlant plant(testing::contact_scene(physics), robot());
+  testing::run_contact_scene(plant, 5.0, kDt);
   std::vector<Contact> contacts;
   plant.drain_contacts(contacts);
   Onsets out;
@@ -240,7 +205,7 @@ WorldSpec converged(int refinement) {
 }
 
 std::vector<Setting> known_settings() {
-  const WorldSpec swarm = load_experiment_file(std::string(POLYFORM_SOURCE_DIR) + "/configs/swarm_1000.json").physics;
+  const WorldSpec swarm = testing::swarm_physics();
   WorldSpec swarm60 = swarm;
   swarm60.rate_hz = 60.0;
   WorldSpec swarm240 = swarm;

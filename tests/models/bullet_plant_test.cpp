@@ -2,6 +2,7 @@
 // contacts, failures and determinism. Figures quoted in comments were measured on this build
 // (240 Hz physics, 60 Hz control, assets/robots/diff_drive.json, K_p = K_d = 4).
 #include "polyform/models/bullet_plant.hpp"
+#include "support/manoeuvres.hpp"
 #include "support/robots.hpp"
 #include "support/swarm.hpp"
 
@@ -29,10 +30,8 @@ void print_physics(const WorldSpec& p) { std::printf("%.0f Hz, %d iterations: ",
 using testing::model;
 using testing::pose;
 
-struct Reference {
-  Eigen::Vector2d q, p, a;
-};
-using ReferenceFn = std::function<Reference(double)>;
+using testing::Reference;
+using testing::ReferenceFn;
 
 // What one robot did while tracking a reference with the virtual feed.
 struct Run {
@@ -130,13 +129,7 @@ void print(const char* what, const Run& r) {
 // catch up and orbits behind the reference with errors of tens of metres.)
 void check_circle(const WorldSpec& physics) {
   const double R = 30.0;
-  const double w = 8.0 / 30.0;
-  auto ref = [&](double t) {
-    const Eigen::Vector2d c(std::cos(w * t), std::sin(w * t));
-    const Eigen::Vector2d s(-std::sin(w * t), std::cos(w * t));
-    return Reference{R * c, R * w * s, -R * w * w * c};
-  };
-  const auto r = track(ref, pose(R, 0.0, std::numbers::pi / 2), 40.0, 15.0, physics);
+  const auto r = track(testing::circle_path(R, 8.0), pose(R, 0.0, std::numbers::pi / 2), 40.0, 15.0, physics);
   print_physics(physics);
   print("circle R 30 m, 8 m/s", r);
   ASSERT_TRUE(r.finite);
@@ -150,14 +143,9 @@ void check_circle(const WorldSpec& physics) {
 }
 
 void check_figure_eight(const WorldSpec& physics) {
-  const double A = 30.0;
-  const double w = 0.2;  // peak 8.5 m/s at the crossing
-  auto ref = [&](double t) {
-    const double s1 = std::sin(w * t), c1 = std::cos(w * t);
-    const double s2 = std::sin(2 * w * t), c2 = std::cos(2 * w * t);
-    return Reference{{A * s1, 0.5 * A * s2}, {A * w * c1, A * w * c2}, {-A * w * w * s1, -2.0 * A * w * w * s2}};
-  };
-  const auto r = track(ref, pose(0.0, 0.0, std::numbers::pi / 4), 50.0, 15.0, physics);
+  // 60 x 30 m, peak 8.5 m/s at the crossing.
+  const auto r =
+      track(testing::figure_eight_path(30.0, 0.2), pose(0.0, 0.0, std::numbers::pi / 4), 50.0, 15.0, physics);
   print_physics(physics);
   print("figure-eight 60 x 30 m", r);
   ASSERT_TRUE(r.finite);
@@ -177,21 +165,9 @@ TEST(BulletPlant, TracksACircleFromRestSwarm) { check_circle(swarm()); }
 TEST(BulletPlant, TracksAFigureEight) { check_figure_eight(WorldSpec{}); }
 TEST(BulletPlant, TracksAFigureEightSwarm) { check_figure_eight(swarm()); }
 
-// A smooth (quintic) rest-to-rest move of `length` along `direction`, over `T` seconds.
-ReferenceFn rest_to_rest(const Eigen::Vector2d& from, Eigen::Vector2d direction, double length, double T) {
-  direction.normalize();
-  return [=](double t) {
-    const double s = std::clamp(t / T, 0.0, 1.0);
-    const double pos = length * (10 * std::pow(s, 3) - 15 * std::pow(s, 4) + 6 * std::pow(s, 5));
-    const double vel = (t < T) ? length / T * (30 * s * s - 60 * s * s * s + 30 * std::pow(s, 4)) : 0.0;
-    const double acc = (t < T) ? length / (T * T) * (60 * s - 180 * s * s + 120 * s * s * s) : 0.0;
-    return Reference{from + pos * direction, vel * direction, acc * direction};
-  };
-}
-
 void check_rest_to_rest(const WorldSpec& physics) {
   // 40 m in 10 s (peak 7.5 m/s), starting at rest with xi = 0 and ending at rest.
-  const auto ref = rest_to_rest({0.0, 0.0}, {1.0, 0.0}, 40.0, 10.0);
+  const auto ref = testing::rest_to_rest_path({0.0, 0.0}, {1.0, 0.0}, 40.0, 10.0);
   const auto r = track(ref, pose(0.0, 0.0, 0.0), 20.0, 12.0, physics);
   print_physics(physics);
   print("rest-to-rest 40 m", r);
@@ -211,7 +187,7 @@ void check_rest_to_rest(const WorldSpec& physics) {
 void check_sideways_start(const WorldSpec& physics) {
   // The goal lies 90 degrees to the left of the heading: the exact law would demand an
   // infinite yaw rate at t = 0. The robot must drive off forward and curve round.
-  const auto ref = rest_to_rest({0.0, 0.0}, {0.0, 1.0}, 40.0, 10.0);
+  const auto ref = testing::rest_to_rest_path({0.0, 0.0}, {0.0, 1.0}, 40.0, 10.0);
   const auto r = track(ref, pose(0.0, 0.0, 0.0), 25.0, 15.0, physics);
   print_physics(physics);
   print("sideways start, 40 m", r);
@@ -281,30 +257,12 @@ TEST(BulletPlant, ReportsColumnsFootprintAndGeometry) {
 
 // Measured feed: u applied directly, toward a point.
 void drive_towards(BulletPlant& plant, const std::vector<Eigen::Vector2d>& targets, double seconds) {
-  std::vector<RobotState> states;
-  std::vector<Command> commands(targets.size());
-  for (int k = 0; k < static_cast<int>(std::lround(seconds / kDt)); ++k) {
-    plant.sense(states);
-    for (std::size_t i = 0; i < targets.size(); ++i) {
-      commands[i].u = 1.0 * (targets[i] - states[i].q) - 1.0 * states[i].p;
-    }
-    plant.advance(commands, kDt);
-  }
+  testing::drive_towards(plant, targets, seconds, kDt);
 }
 
 void check_contacts(const WorldSpec& physics) {
-  Experiment e;
-  e.physics = physics;
-  Obstacle o;
-  o.centre = {0.0, 30.0};
-  o.radius = 4.0;
-  e.obstacles = {o};
-  BulletPlant plant(e, model());
-  plant.add_robot(0, pose(-10.0, 0.0, 0.0));
-  plant.add_robot(1, pose(10.0, 0.0, std::numbers::pi));
-  plant.add_robot(2, pose(0.0, 15.0, std::numbers::pi / 2));
-  // Robots 0 and 1 are sent to each other's start, robot 2 to the obstacle's centre.
-  drive_towards(plant, {{10.0, 0.0}, {-10.0, 0.0}, {0.0, 30.0}}, 8.0);
+  BulletPlant plant(testing::contact_scene(physics), model());
+  testing::run_contact_scene(plant, 8.0, kDt);
   std::vector<Contact> contacts;
   plant.drain_contacts(contacts);
   int robot = 0;

@@ -36,8 +36,9 @@ std::string sha256(const fs::path& file) {
   return r.code == 0 ? r.output.substr(0, 64) : std::string("sha256sum failed");
 }
 
-// `bullet`: the run steps Bullet, whose own arithmetic the hash then holds.
-void check(const std::string& name, const nlohmann::json& patch, bool bullet) {
+void check(const std::string& name, const nlohmann::json& patch) {
+  // A run that steps Bullet: the hash then holds Bullet's own arithmetic.
+  const bool bullet = patch.at("sim").at("model") == "bullet";
   const auto dir = testing::temp_dir("golden-" + name);
   nlohmann::json doc = testing::scenario_doc("hexagon", patch);
   doc["render"] = {{"enabled", false}};
@@ -58,10 +59,10 @@ void check(const std::string& name, const nlohmann::json& patch, bool bullet) {
 }
 
 TEST(Golden, PointMassHexagon) {
-  check("hexagon-point-mass-60s", {{"sim", {{"model", "point-mass"}, {"duration", 60}}}}, false);
+  check("hexagon-point-mass-60s", {{"sim", {{"model", "point-mass"}, {"duration", 60}}}});
 }
 
-TEST(Golden, BulletHexagon) { check("hexagon-bullet-10s", {{"sim", {{"model", "bullet"}, {"duration", 10}}}}, true); }
+TEST(Golden, BulletHexagon) { check("hexagon-bullet-10s", {{"sim", {{"model", "bullet"}, {"duration", 10}}}}); }
 
 }  // namespace
 }  // namespace polyform
