@@ -30,7 +30,6 @@ void print_physics(const WorldSpec& p) { std::printf("%.0f Hz, %d iterations: ",
 using testing::model;
 using testing::pose;
 
-using testing::Reference;
 using testing::ReferenceFn;
 
 // What one robot did while tracking a reference with the virtual feed.
