@@ -4,18 +4,20 @@
 #      OSMesa's and llvmpipe's own allocations are suppressed by scripts/lsan.supp);
 #   2. the render tests (frame pipeline threads, PNG writers, ffmpeg feeder) and the physics
 #      worker pool's under TSan.
-# Builds into build-asan/ and build-tsan/; about 20 minutes on a 2-core machine.
+# Builds into build-asan/ and build-tsan/, at -O2 with line tables only (-g1: the sanitizers'
+# reports name files, lines and functions; full debug info made a file compile 1.3x longer).
 #   scripts/sanitizers.sh [address|thread]...   (default: both)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 modes=("$@")
 [ ${#modes[@]} -eq 0 ] && modes=(address thread)
 supp="$PWD/scripts/lsan.supp"
+flags="-O2 -g1 -DNDEBUG"
 for mode in "${modes[@]}"; do
   case $mode in
     address)
       cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYFORM_SANITIZE=address \
-        -DPOLYFORM_BUILD_BENCH=OFF >/dev/null
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DPOLYFORM_BUILD_BENCH=OFF >/dev/null
       cmake --build build-asan -j2
       # Python modules cannot load an ASan runtime into python3: those tests run in the normal build.
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
@@ -25,7 +27,7 @@ for mode in "${modes[@]}"; do
       ;;
     thread)
       cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYFORM_SANITIZE=thread \
-        -DPOLYFORM_BUILD_BENCH=OFF >/dev/null
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DPOLYFORM_BUILD_BENCH=OFF >/dev/null
       cmake --build build-tsan -j2 --target test_render test_physics
       TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp \
         ctest --test-dir build-tsan --output-on-failure -j2 -L render

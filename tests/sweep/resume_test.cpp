@@ -123,7 +123,7 @@ TEST(SweepResume, KilledSweepResumesWithoutLosingOrRepeatingRuns) {
   // written but not renamed, a folder without metrics.json, and a truncated metrics.json.
   std::vector<std::string> missing;
   for (int i = 0; i < 24; ++i) {
-    char id[8];
+    char id[12];  // room for any int: GCC at -O1 cannot see that i < 24
     std::snprintf(id, sizeof id, "%04d", i);
     if (!before.contains(id)) missing.emplace_back(id);
   }
