@@ -44,6 +44,12 @@ double round_down3(double x) {
   return std::floor(x / scale + 1e-9) * scale;
 }
 
+// Decay rate of eq. (10)'s slower pole, s^2 + k_g2 s + k_g1 = 0 (1/s).
+double centre_slow_pole(double k_g1, double k_g2) {
+  const double disc = k_g2 * k_g2 - 4.0 * k_g1;
+  return disc > 0.0 ? 0.5 * (k_g2 - std::sqrt(disc)) : 0.5 * k_g2;
+}
+
 struct Trial {
   LawParams law;
   RingReference ring;
@@ -144,6 +150,8 @@ void ring_rule(const GainRequest& rq, GainResult& out) {
                              t.law.barrier_range, t.law.k_barrier, t.law.obstacle_margin) +
                       format("; the pull to the ring goes around the obstacles grown by %.3g m",
                              t.law.obstacle_margin + t.law.route_clearance));
+  out.notes.push_back(format("centre point: k_g2 = %.4g, its slow pole at %.3g 1/s (k_g1 = %.4g)", t.law.k_g2,
+                             centre_slow_pole(t.law.k_g1, t.law.k_g2), t.law.k_g1));
   if (!out.ok) out.reason = "the rounded gains leave the N-gon " + describe(t.verdict);
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "polyform/control/acceleration_cap.hpp"
+#include "polyform/control/tracking_law.hpp"
 #include "polyform/metrics/polygon.hpp"
 #include "polyform/models/point_mass_plant.hpp"
 #include "polyform/models/unicycle_plant.hpp"
@@ -126,17 +127,29 @@ void Simulation::collect_law_inputs() {
 
 void Simulation::follow_unicycle(int id) {
   // The agent's own acceleration is the feed-forward. Where the agent turns on the spot, a robot
-  // that is slow too turns with it (either way round): tracking a point that does not move would
-  // leave it facing elsewhere, and then ask it to move sideways, which it cannot.
-  constexpr double kSpotSpeed = 0.3;   // m/s: the agent below it turns on the spot
-  constexpr double kRobotSpeed = 0.5;  // m/s: a robot below it turns with its agent
-  constexpr double kSpotAngle = 0.15;  // rad: heading difference worth turning for
+  // that is slow too and on its place turns with it (either way round): tracking a point that
+  // does not move would leave it facing elsewhere, and then ask it to move sideways, which it
+  // cannot. A slow robot off its place drives there first: turning with an agent at rest, whose
+  // heading follows the law's small residual command, would hold it off its place for good.
+  constexpr double kSpotSpeed = 0.3;        // m/s: the agent below it turns on the spot
+  constexpr double kRobotSpeed = 0.5;       // m/s: a robot below it turns with its agent
+  constexpr double kSpotAngle = 0.15;       // rad: heading difference worth turning for
+  constexpr double kPlaceTolerance = 0.05;  // m: a robot farther from its agent is off its place
   const auto i = static_cast<std::size_t>(id);
   const UnicycleMotion m = unicycles_->motion(id, state_.u[i]);
   Command& c = commands_[i];
   c.u = m.acceleration;
   const RobotState& robot = state_.robots[i];
-  if (std::abs(unicycles_->speed(id)) >= kSpotSpeed || robot.p.norm() >= kRobotSpeed) return;
+  if (std::abs(unicycles_->speed(id)) >= kSpotSpeed || robot.p.norm() >= kRobotSpeed) {
+    turning_[i] = 0;
+    return;
+  }
+  if ((c.q_d - robot.q).norm() > kPlaceTolerance) {
+    const TrackingSpec& k = experiment_.tracking;
+    turn_toward(id, tracking_acceleration(c.u, c.q_d, c.p_d, robot.q, robot.p, k.k_p, k.k_d));
+    return;
+  }
+  turning_[i] = 0;
   const double theta_agent = std::atan2(m.heading.y(), m.heading.x());
   const double gap = std::remainder(theta_agent - robot.theta, std::numbers::pi);  // either driving direction
   if (std::abs(gap) > kSpotAngle) {
@@ -145,7 +158,7 @@ void Simulation::follow_unicycle(int id) {
   }
 }
 
-void Simulation::turn_toward_command(int id) {
+void Simulation::turn_toward(int id, const Eigen::Vector2d& a) {
   // A differential-drive robot at rest cannot move sideways: the linearization pushes it along
   // its axis and curves it round (at least min_turn_radius), and where the command points far
   // off that axis (a neighbour's barrier pressing from the side, a place beside it) it rocks to
@@ -158,16 +171,15 @@ void Simulation::turn_toward_command(int id) {
   const auto i = static_cast<std::size_t>(id);
   const RobotState& robot = state_.robots[i];
   Command& c = commands_[i];
-  const double u_norm = c.u.norm();
-  if (robot.p.norm() >= kTurnSpeed || u_norm < kTurnCommand) {
+  if (robot.p.norm() >= kTurnSpeed || a.norm() < kTurnCommand) {
     turning_[i] = 0;
     return;
   }
-  const double off = std::abs(std::remainder(std::atan2(c.u.y(), c.u.x()) - robot.theta, std::numbers::pi));
+  const double off = std::abs(std::remainder(std::atan2(a.y(), a.x()) - robot.theta, std::numbers::pi));
   turning_[i] = off > (turning_[i] != 0 ? kTurnDone : kTurnStart) ? 1 : 0;
   if (turning_[i] != 0) {
     c.align = true;
-    c.align_to = c.u;
+    c.align_to = a;
   }
 }
 
@@ -197,7 +209,7 @@ void Simulation::step() {
       if (unicycles_ != nullptr && state_.agents[id].active && !commands_[id].align)
         follow_unicycle(static_cast<int>(id));
     } else if (!plant_->ideal() && state_.robots[id].active && !commands_[id].align) {
-      turn_toward_command(static_cast<int>(id));
+      turn_toward(static_cast<int>(id), commands_[id].u);
     }
   }
   plant_->advance(commands_, dt);

@@ -194,6 +194,29 @@ TEST(NewCli, OnTheMeasuredFeedARobotTurnsOnTheSpotToReachItsPlace) {
   }
 }
 
+// On the virtual feed a slow robot off its agent's place (more than 5 cm) drives there before
+// it turns with the agent. With the centre point at the goal early (k_g2 = 1.67, its slow pole
+// at 0.15 1/s instead of the printed 0.058 1/s) the agents of this square stand still while
+// their headings follow the law's small residual command; robots that turned with them stayed
+// 0.17-0.36 m off their places for good (error 0.041 and 0.033 at 150 s), and drive there now
+// (0.0044 and 0.0076, measured).
+TEST(NewCli, OnTheVirtualFeedARobotOffItsPlaceDrivesThere) {
+  const auto dir = testing::temp_dir("new-cli-place");
+  const auto made = stdout_of("new --robots 4 --side 6", dir);
+  ASSERT_EQ(made.code, 0);
+  nlohmann::json doc = nlohmann::json::parse(made.output);
+  doc["law"]["k_g2"] = 1.67;
+  doc["physics"] = {{"feed", "virtual"}};
+  doc["render"] = {{"enabled", false}};
+  for (int seed : {21, 22}) {
+    doc["robots"]["placement"]["seed"] = seed;
+    const auto m = testing::run_doc(doc, dir / "out");
+    EXPECT_EQ(m["shape_final"], "4+0") << seed;
+    EXPECT_LE(m["polygon_error_final"].get<double>(), 0.02) << seed;
+    EXPECT_EQ(m["robot_contacts"], 0) << seed;
+  }
+}
+
 TEST(NewCli, RefusesWhatWouldNotRunAndWritesNothing) {
   const auto dir = testing::temp_dir("new-cli-bad");
   // An obstacle over the whole start box: the loader's own message, exit 2, no file.

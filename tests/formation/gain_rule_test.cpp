@@ -4,6 +4,7 @@
 
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "polyform/formation/polygon.hpp"
 #include "polyform/formation/sigma.hpp"
@@ -29,6 +30,21 @@ TEST(GainRule, RingRuleNGonIsAStableEquilibriumForEveryN) {
     // The hierarchy: pair repulsion at 5 m at least eta x the ring pull at max(R, S).
     const double pull = g.law.k_c1 * std::max(g.radius, g.side);
     EXPECT_GE(g.law.k_f1 * pair_repulsion(law, 5.0), 0.999 * rq.ring.hierarchy * pull) << "N = " << n;
+  }
+}
+
+TEST(GainRule, TheBarrierIsNotOutweighedByTheObstacleTerm) {
+  GainRequest rq;
+  for (const auto& [n, side] : {std::pair{4, 8.0}, std::pair{6, 20.0}, std::pair{13, 50.0}, std::pair{30, 120.0}}) {
+    rq.robots = n;
+    rq.side = side;
+    const GainResult g = derive_gains(rq);
+    ASSERT_TRUE(g.ok) << "N = " << n << ", S = " << side << ": " << g.reason;
+    // In a gap the obstacle term pushes a robot toward the one across from it: the barrier
+    // between them is at least as strong, and both outweigh a neighbour.
+    EXPECT_GE(g.law.k_barrier, g.law.k_o1) << "N = " << n;
+    EXPECT_GT(g.law.k_o1, g.law.k_f1) << "N = " << n;
+    EXPECT_LT(g.law.barrier_range, 0.5 * side) << "N = " << n;
   }
 }
 

@@ -28,7 +28,7 @@ struct RingRuleConstants {
   double obstacle_factor = 1.5;  ///< k_o1 = obstacle_factor k_f1: the obstacle outweighs a neighbour
   double d_beta = 10.0;          ///< obstacle influence distance (m)
   double barrier_range = 6.0;    ///< m, taken as min(this, 0.45 S)
-  double barrier_factor = 0.3;   ///< k_barrier = barrier_factor k_f1
+  double barrier_factor = 1.5;   ///< k_barrier = barrier_factor k_f1: as strong as the obstacle term
   double obstacle_margin = 1.5;  ///< m: the diff_drive footprint radius (1.39 m) and a little
 };
 
@@ -37,8 +37,8 @@ struct GainRequest {
   double side = 0.0;                                 ///< S (m); or
   double radius = 0.0;                               ///< R (m); exactly one of the two > 0
   LawParams::Gamma family = LawParams::Gamma::Ring;  ///< ring, or centre (the paper's printed law)
-  /// Gains the rule does not set (epsilon, h_alpha, k_f2, k_g1, k_g2, obstacle terms; for the
-  /// centre family also d and k_c2): the paper's printed values by default.
+  /// Gains the rule does not set (epsilon, h_alpha, k_f2, k_g1, k_g2, k_o2, h_beta; for the
+  /// centre family also d, k_c2 and the safety terms): the paper's printed values by default.
   LawParams base;
   RingRuleConstants ring;
 };

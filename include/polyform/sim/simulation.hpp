@@ -71,13 +71,14 @@ class Simulation {
 
   const Experiment& experiment_;
   std::unique_ptr<Plant> plant_;
-  std::unique_ptr<Plant> reference_;  // virtual agents (virtual feed only)
-  UnicyclePlant* unicycles_ = nullptr;
-  void follow_unicycle(
-      int id);  ///< robot id's command from its unicycle agent  // reference_ when plan.agents is "unicycle"
-  /// Measured feed on a physical robot: a slow robot whose command points well off its axis
-  /// turns on the spot toward it first (commands_[id].align).
-  void turn_toward_command(int id);
+  std::unique_ptr<Plant> reference_;    // virtual agents (virtual feed only)
+  UnicyclePlant* unicycles_ = nullptr;  // reference_ when plan.agents is "unicycle"
+  /// Robot id's command from its unicycle agent.
+  void follow_unicycle(int id);
+  /// A slow physical robot whose acceleration `a` points well off its axis turns on the spot
+  /// toward it first (commands_[id].align): on the measured feed its command, on the virtual
+  /// feed its tracking acceleration when it is off its agent's place.
+  void turn_toward(int id, const Eigen::Vector2d& a);
   std::unique_ptr<Law> law_;  // the law named by law.name
   PlanLimits plan_limits_;
   SimState state_;
@@ -89,7 +90,7 @@ class Simulation {
   std::vector<Circle> circles_;
   std::vector<Eigen::Vector2d> u_law_;
   std::vector<Command> commands_;
-  std::vector<char> turning_;  // per robot: turning on the spot toward its command (measured feed)
+  std::vector<char> turning_;  // per robot: turning on the spot (turn_toward)
   std::vector<Command> reference_commands_;
   std::vector<Eigen::Vector2d> points_;
 };
