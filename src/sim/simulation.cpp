@@ -1,5 +1,6 @@
 #include "polyform/sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -62,11 +63,31 @@ Simulation::Simulation(const Experiment& experiment, std::unique_ptr<Plant> plan
 
 bool Simulation::done() const { return state_.step >= total_steps_; }
 
+bool Simulation::place_clear(const Eigen::Vector2d& x) const {
+  // A robot entering where another is, or is about to be, would appear inside it or in front of
+  // it faster than either can brake: the place is clear when no robot (failed ones included,
+  // they stand where they stopped) comes within min_spacing of it over the next kJoinLookahead
+  // seconds at its present velocity.
+  constexpr double kJoinLookahead = 2.0;  // s
+  const double spacing = experiment_.robots.min_spacing;
+  for (const RobotState& r : state_.robots) {
+    const Eigen::Vector2d d = r.q - x;
+    const double v2 = r.active ? r.p.squaredNorm() : 0.0;
+    const double tau = v2 > 0.0 ? std::clamp(-d.dot(r.p) / v2, 0.0, kJoinLookahead) : 0.0;
+    if ((d + (r.active ? tau : 0.0) * r.p).norm() < spacing) return false;
+  }
+  return true;
+}
+
 void Simulation::apply_events() {
   const auto& events = experiment_.events;
   // Half a step of slack: an event at t fires at the first step at or after t.
   while (state_.next_event < events.size() && events[state_.next_event].time <= state_.t + 0.5 * experiment_.sim.dt) {
-    const Event& e = events[state_.next_event++];
+    const Event& e = events[state_.next_event];
+    // A join waits until its place is clear, and the events after it wait with it (they keep
+    // their order: a later event may name the robot that joins).
+    if (e.kind == Event::Kind::Join && !place_clear(e.pose.position)) break;
+    ++state_.next_event;
     if (e.kind == Event::Kind::Fail) {
       plant_->fail_robot(e.robot);
       if (reference_) reference_->fail_robot(e.robot);

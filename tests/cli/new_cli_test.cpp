@@ -217,6 +217,25 @@ TEST(NewCli, OnTheVirtualFeedARobotOffItsPlaceDrivesThere) {
   }
 }
 
+// A robot joining at a random place (event grid seed 6344, twelve robots on the measured feed)
+// was put 2.51 m from robot 1, which drove at 4 m/s toward the place: they touched 0.27 s later
+// (closest 1.81 m). The join now waits until its place is clear, and nobody touches.
+TEST(NewCli, AJoiningRobotEntersWhenItsPlaceIsClear) {
+  const auto dir = testing::temp_dir("new-cli-join");
+  const auto made = stdout_of("new --robots 12 --side 20 --seed 6344", dir);
+  ASSERT_EQ(made.code, 0);
+  nlohmann::json doc = nlohmann::json::parse(made.output);
+  doc["events"] = nlohmann::json::parse(R"([{"time": 42.9, "type": "join", "position": [28.66, 50.03], "theta": -1.716}])");
+  doc["sim"]["duration"] = 140.0;
+  doc["physics"] = {{"feed", "measured"}};
+  doc["render"] = {{"enabled", false}};
+  const auto m = testing::run_doc(doc, dir / "out");
+  EXPECT_EQ(m["shape_final"], "13+0");
+  EXPECT_LE(m["polygon_error_final"].get<double>(), 0.02);
+  EXPECT_EQ(m["robot_contacts"], 0);
+  EXPECT_GE(m["min_robot_distance_m"].get<double>(), 3.0);
+}
+
 TEST(NewCli, RefusesWhatWouldNotRunAndWritesNothing) {
   const auto dir = testing::temp_dir("new-cli-bad");
   // An obstacle over the whole start box: the loader's own message, exit 2, no file.

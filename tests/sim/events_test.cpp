@@ -30,6 +30,29 @@ TEST(Events, AJoiningRobotAppearsAtItsPositionAndJoinsTheGroup) {
   EXPECT_LT((sim.state().robots[5].q - e.goal.position).norm(), 40.0);  // it went to the group at the goal
 }
 
+TEST(Events, AJoinWaitsUntilItsPlaceIsClear) {
+  nlohmann::json doc = base(150);
+  doc["robots"] = {{"count", 5}};
+  // Where robot 0 is at t = 30 s without the join: the join's place is taken then.
+  Eigen::Vector2d taken;
+  {
+    const Experiment e = load_experiment(doc);
+    Simulation sim(e, std::make_unique<PointMassPlant>());
+    while (sim.state().t < 30.0 - 1e-9) sim.step();
+    taken = sim.state().robots[0].q;
+    ASSERT_GT(sim.state().robots[0].p.norm(), 0.5);  // moving through it
+  }
+  doc["events"] = {{{"time", 30}, {"type", "join"}, {"position", {taken.x(), taken.y()}}}};
+  const Experiment e = load_experiment(doc);
+  Simulation sim(e, std::make_unique<PointMassPlant>());
+  while (sim.state().robots.size() == 5 && !sim.done()) sim.step();
+  ASSERT_EQ(sim.state().robots.size(), 6U);
+  EXPECT_GT(sim.state().t, 30.0);  // it waited
+  for (int id = 0; id < 5; ++id) EXPECT_GE((sim.state().robots[id].q - taken).norm(), e.robots.min_spacing) << id;
+  while (!sim.done()) sim.step();
+  EXPECT_EQ(sim.sample().active, 6);
+}
+
 // Smallest distance from any other robot to robot 0 after it fails (failure scenario).
 double closest_to_failed_robot(const char* policy, unsigned seed) {
   const auto doc = testing::scenario_doc("printed_failure", {{"law", {{"failed_robots", policy}}},

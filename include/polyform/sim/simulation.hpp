@@ -65,6 +65,8 @@ class Simulation {
 
  private:
   void apply_events();
+  /// No robot within robots.min_spacing of `x`, now or (at its velocity) over the next 2 s.
+  [[nodiscard]] bool place_clear(const Eigen::Vector2d& x) const;
   void sense();
   void collect_law_inputs();
   void check_finite() const;
