@@ -206,8 +206,9 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     ran = {f: t for f, t in hex_formation.items() if t is not None}
     targets.append(("Formation time, N = 6, side 20 m, free space", "median <= 30 s on Bullet",
                     "median %s (`configs/hexagon.json` on Bullet, 100 starts per feed; `polyform new --robots 6 "
-                    "--side 20` writes the same law and plan, the route, braking and failed-robot rule acting only "
-                    "near obstacles, closing robots and failures)" % ", ".join(
+                    "--side 20` writes the same gains and plan but a barrier five times as strong, 1.5 k_f1 = 101, "
+                    "against 0.3 k_f1 here, and the route, braking and failed-robot rule; all of these act only "
+                    "near obstacles, closing robots (below 6 m) and failures)" % ", ".join(
                         "%.1f s (%s feed)" % (t, f) for f, t in ran.items()) if ran else "not run",
                     "met" if ran and all(t <= 30 for t in ran.values()) else "missed"))
 

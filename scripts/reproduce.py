@@ -80,24 +80,17 @@ class Runner:
         self.timings = {}
         self._gains = {}
 
-    def record(self, name, seconds, part):
-        """Keep each sweep's wall time in OUT/timings.json (merged over invocations)."""
-        path = os.path.join(self.out, "timings.json")
-        data = {}
-        if os.path.exists(path):
-            with open(path) as f:
-                data = json.load(f)
-        data[name] = {"seconds": seconds, "part": part}
-        os.makedirs(self.out, exist_ok=True)
-        with open(path, "w") as f:
-            json.dump(data, f, indent=1)
-        self.timings = data
-
-    def load_timings(self):
-        path = os.path.join(self.out, "timings.json")
-        if os.path.exists(path):
-            with open(path) as f:
-                self.timings = json.load(f)
+    def record(self, name, outdir, part):
+        """A sweep's run time: the sum of its runs' own wall times (`wall_time_s` in each run's
+        metrics.json), the same however many invocations ran or resumed it."""
+        seconds = 0.0
+        runs = os.path.join(outdir, "runs")
+        for run_id in sorted(os.listdir(runs)) if os.path.isdir(runs) else []:
+            path = os.path.join(runs, run_id, "metrics.json")
+            if os.path.exists(path):
+                with open(path) as f:
+                    seconds += json.load(f).get("wall_time_s") or 0.0
+        self.timings[name] = {"seconds": seconds, "part": part}
 
     def gains(self, n):
         if n not in self._gains:
@@ -124,13 +117,12 @@ class Runner:
         if not self.args.report_only and self.args.only in ("all", part, group):
             with open(path, "w") as f:
                 f.write(text)
-            t0 = time.time()
             print("reproduce: sweep %s (%d seeds) -> %s" % (name, seeds, outdir), flush=True)
             res = subprocess.run([self.polyform, "sweep", path, "--out", outdir,
                                   "--jobs", str(self.args.jobs), "--quiet"], cwd=REPO)
             if res.returncode not in (0, 1):
                 sys.exit("reproduce.py: polyform sweep %s exited with %d" % (path, res.returncode))
-            self.record(name, time.time() - t0, part)
+        self.record(name, outdir, part)
         return read_rows(os.path.join(outdir, "summary.csv")), outdir
 
 
@@ -478,7 +470,6 @@ def main():
     t_all = time.time() - t_start
 
     fraction_plot(ring, printed, S)
-    run.load_timings()
     tp = sum(v["seconds"] for v in run.timings.values() if v["part"] == "pm")
     tb = sum(v["seconds"] for v in run.timings.values() if v["part"] == "bullet")
 
@@ -498,15 +489,16 @@ def main():
       "below was measured by the command below; nothing is hand-edited.\n")
     w("## How to regenerate\n")
     w("```sh\n%s\n```\n" % cmd)
-    w("Sweeps' wall times on this 2-core machine (shared with other work; recorded in "
-      "`%s/timings.json` by the invocation that ran each sweep; a sweep resumed after an "
-      "interruption records only its resumed part, so these are lower bounds): point-mass sweeps %.0f s "
-      "(%.1f min), Bullet sweeps %.0f s (%.1f min), %.1f min in all when run one after the other. "
+    w("Sweeps' run times on this 2-core machine (the sum of their runs' own wall times, "
+      "`wall_time_s` in each run's metrics.json, so the same however often a sweep was resumed; "
+      "with `--jobs 2` the wall time is about half, more when the machine is shared; the grids of "
+      "the general section are not included): point-mass sweeps %.0f s "
+      "(%.1f min), Bullet sweeps %.0f s (%.1f min), %.1f min in all. "
       "The point-mass and Bullet parts can run at the same time in two invocations "
       "(`--only pm` and `--only bullet`, same other options). Sweeps are resumable: an interrupted command can be rerun and skips "
       "the complete runs. The sweep files are in `configs/sweeps/reproduction/`, the run folders "
       "in `%s/<sweep>-s<seeds>/`.\n"
-      % (os.path.relpath(run.out, REPO), tp, tp / 60, tb, tb / 60, (tp + tb) / 60, os.path.relpath(run.out, REPO)))
+      % (tp, tp / 60, tb, tb / 60, (tp + tb) / 60, os.path.relpath(run.out, REPO)))
     w("Starts: **%d** seeds (1 ... %d) per point-mass sweep; **%d** seeds per Bullet sweep%s. "
       "Failure sweeps vary the failing robot over every index, with %d seeds per robot for N = 6 "
       "(%d runs) and %d for N = 15 (%d runs) on point masses, and %d per robot (%d runs) on Bullet.\n"
@@ -822,12 +814,12 @@ def main():
 
     w("## Run times of the sweeps\n")
     if run.timings:
-        w("| sweep | wall time (s) |\n|---|---|")
+        w("| sweep | run time: its runs' wall times summed (s) |\n|---|---|")
         for k, v in run.timings.items():
             w("| %s | %.0f |" % (k, v["seconds"]))
         w("")
     else:
-        w("(not recorded: `--report-only`)\n")
+        w("(no sweep ran)\n")
 
     with open(DOC, "w") as f:
         f.write("\n".join(L) + "\n")
