@@ -5,6 +5,7 @@ calls this; it writes the section of docs/REPRODUCTION.md).
 The grids run what is missing and read what is there (renders/reproduction/<grid>/), so the
 section is rebuilt from the same runs by `scripts/reproduce.py --report-only`.
 """
+import json
 import math
 import os
 import subprocess
@@ -29,6 +30,15 @@ def gains_grid(polyform):
     below = subprocess.run([polyform, "gains", "--robots", "6", "--side", "5"], capture_output=True, text=True)
     refused = below.returncode == 2 and "below the smallest" in below.stderr
     return ok, len(GAINS_NS) * len(GAINS_SIDES), refused, below.stderr.strip().splitlines()[-1]
+
+
+def barrier_factors(polyform):
+    """k_barrier / k_f1 of what `polyform gains --robots 6 --side 20` prints and of configs/hexagon.json."""
+    made = json.loads(subprocess.run([polyform, "gains", "--robots", "6", "--side", "20"], check=True,
+                                     capture_output=True, text=True).stdout)["law"]
+    with open(os.path.join(REPO, "configs", "hexagon.json")) as f:
+        shipped = json.load(f)["law"]
+    return made["k_barrier"], made["k_barrier"] / made["k_f1"], shipped["k_barrier"] / shipped["k_f1"]
 
 
 def grid_args(module, out, polyform, jobs, extra):
@@ -204,12 +214,14 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
                     "<br>".join(parts), "met" if met else "missed (see below)"))
     # hex_formation: {feed: median formation time (s) or None}
     ran = {f: t for f, t in hex_formation.items() if t is not None}
+    k_barrier, made_factor, shipped_factor = barrier_factors(polyform)
     targets.append(("Formation time, N = 6, side 20 m, free space", "median <= 30 s on Bullet",
                     "median %s (`configs/hexagon.json` on Bullet, 100 starts per feed; `polyform new --robots 6 "
-                    "--side 20` writes the same gains and plan but a barrier five times as strong, 1.5 k_f1 = 101, "
-                    "against 0.3 k_f1 here, and the route, braking and failed-robot rule; all of these act only "
-                    "near obstacles, closing robots (below 6 m) and failures)" % ", ".join(
-                        "%.1f s (%s feed)" % (t, f) for f, t in ran.items()) if ran else "not run",
+                    "--side 20` writes the same gains and plan but the barrier %.2g k_f1 = %.4g, against %.2g k_f1 "
+                    "here, and the route, braking and failed-robot rule; all of these act only near obstacles, "
+                    "closing robots (below 6 m) and failures)" % (", ".join(
+                        "%.1f s (%s feed)" % (t, f) for f, t in ran.items()), made_factor, k_barrier, shipped_factor)
+                    if ran else "not run",
                     "met" if ran and all(t <= 30 for t in ran.values()) else "missed"))
 
     w("## The polygon on the physical robots in general\n")

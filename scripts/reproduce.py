@@ -445,7 +445,6 @@ def main():
     p_fail_pm, _ = run.sweep("printed_failure_pm", "printed_failure.json", S, overrides=PM)
     p_fail6_pm, _ = run.sweep("printed_failure_any_pm", "printed_failure.json", S6, overrides=PM,
                               axes={"/events/0/robot": list(range(6))})
-    t_pm = time.time() - t_start
 
     # ---- figures (point masses, one seed each)
     for cfg, claim in (("hexagon.json", "hexagon"), ("fifteen.json", "fifteen"),
@@ -453,7 +452,6 @@ def main():
         representative(run, cfg, claim)
 
     # ---- Bullet (slow), by priority
-    t_b0 = time.time()
     feeds = {"/physics/feed": ["virtual", "measured"]}
     hex_bu, hex_bu_dir = run.sweep("hexagon_bullet", "hexagon.json", SB, overrides=BU, axes=feeds)
     obs_bu, obs_bu_dir = run.sweep("obstacle_bullet", "obstacle.json", SB, overrides=BU, axes=feeds)
@@ -466,8 +464,6 @@ def main():
     p_obs_bu, _ = run.sweep("printed_obstacle_bullet", "printed_obstacle.json", SB, overrides=BU)
     p_fail_bu, _ = run.sweep("printed_failure_bullet", "printed_failure.json", SB, overrides=BU)
     p_fif_bu, _ = run.sweep("printed_fifteen_bullet", "printed_fifteen.json", SB, overrides=BU)
-    t_bu = time.time() - t_b0
-    t_all = time.time() - t_start
 
     fraction_plot(ring, printed, S)
     tp = sum(v["seconds"] for v in run.timings.values() if v["part"] == "pm")

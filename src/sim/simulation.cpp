@@ -72,9 +72,9 @@ bool Simulation::place_clear(const Eigen::Vector2d& x) const {
   const double spacing = experiment_.robots.min_spacing;
   for (const RobotState& r : state_.robots) {
     const Eigen::Vector2d d = r.q - x;
-    const double v2 = r.active ? r.p.squaredNorm() : 0.0;
+    const double v2 = r.active ? r.p.squaredNorm() : 0.0;  // a failed robot is braked to rest
     const double tau = v2 > 0.0 ? std::clamp(-d.dot(r.p) / v2, 0.0, kJoinLookahead) : 0.0;
-    if ((d + (r.active ? tau : 0.0) * r.p).norm() < spacing) return false;
+    if ((d + tau * r.p).norm() < spacing) return false;
   }
   return true;
 }
