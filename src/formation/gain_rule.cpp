@@ -89,6 +89,8 @@ void ring_rule(const GainRequest& rq, GainResult& out) {
   law.side = out.side;
   law.r = law.d = c.range_factor * out.side;
   law.k_c2 = c.k_c2;
+  law.k_g1 = c.centre_rate * c.centre_rate;  // (10): s^2 + k_g2 s + k_g1 = (s + lambda)^2
+  law.k_g2 = 2.0 * c.centre_rate;
   law.k_f1 = 1.0;
   law.k_c1 = 1.0;
   const double d_close = std::min(c.close_distance, out.side / 4.0);

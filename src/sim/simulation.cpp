@@ -152,6 +152,8 @@ void Simulation::follow_unicycle(int id) {
   // does not move would leave it facing elsewhere, and then ask it to move sideways, which it
   // cannot. A slow robot off its place drives there first: turning with an agent at rest, whose
   // heading follows the law's small residual command, would hold it off its place for good.
+  // It may turn at up to kRobotSpeed: the linearization's turning radius bound and its forward
+  // push in the singular zone would otherwise keep it circling a place beside it for good.
   constexpr double kSpotSpeed = 0.3;        // m/s: the agent below it turns on the spot
   constexpr double kRobotSpeed = 0.5;       // m/s: a robot below it turns with its agent
   constexpr double kSpotAngle = 0.15;       // rad: heading difference worth turning for
@@ -167,7 +169,7 @@ void Simulation::follow_unicycle(int id) {
   }
   if ((c.q_d - robot.q).norm() > kPlaceTolerance) {
     const TrackingSpec& k = experiment_.tracking;
-    turn_toward(id, tracking_acceleration(c.u, c.q_d, c.p_d, robot.q, robot.p, k.k_p, k.k_d));
+    turn_toward(id, tracking_acceleration(c.u, c.q_d, c.p_d, robot.q, robot.p, k.k_p, k.k_d), kRobotSpeed);
     return;
   }
   turning_[i] = 0;
@@ -179,20 +181,19 @@ void Simulation::follow_unicycle(int id) {
   }
 }
 
-void Simulation::turn_toward(int id, const Eigen::Vector2d& a) {
+void Simulation::turn_toward(int id, const Eigen::Vector2d& a, double below_speed) {
   // A differential-drive robot at rest cannot move sideways: the linearization pushes it along
   // its axis and curves it round (at least min_turn_radius), and where the command points far
   // off that axis (a neighbour's barrier pressing from the side, a place beside it) it rocks to
   // and fro without getting there. Slow, with such a command, it turns on the spot instead,
   // until its axis (either way) is within kTurnDone of the command.
-  constexpr double kTurnSpeed = 0.1;    // m/s: a robot below it may turn on the spot
   constexpr double kTurnCommand = 0.1;  // m/s^2: a smaller command is a stop (the stop zone's)
   constexpr double kTurnStart = 0.5;    // rad off the axis: turn on the spot
   constexpr double kTurnDone = 0.1;     // rad off the axis: drive
   const auto i = static_cast<std::size_t>(id);
   const RobotState& robot = state_.robots[i];
   Command& c = commands_[i];
-  if (robot.p.norm() >= kTurnSpeed || a.norm() < kTurnCommand) {
+  if (robot.p.norm() >= below_speed || a.norm() < kTurnCommand) {
     turning_[i] = 0;
     return;
   }

@@ -2,8 +2,13 @@
 // overwrites or half-writes a file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/json_reader.hpp"
@@ -131,18 +136,18 @@ TEST(NewCli, TheRobotsPassAGateNarrowerThanTheRingAndReform) {
   }
 }
 
-// Robot 2 of the hexagon `new` writes fails at 90 s, on the ring by then: `new` writes
+// Robot 2 of the hexagon `new` writes fails at 70 s, on the ring by then: `new` writes
 // law.failed_robots "neighbour", so only the barrier keeps the others off it, and the pentagon
-// is exact 60 s later on both feeds (measured: error 0.0025 ... 0.0038). As a beta obstacle (the
-// paper's treatment) its reach holds the survivors off their places: error 0.045 ... 0.048.
+// is exact 60 s later on both feeds (measured: error 0.0026 ... 0.0027). As a beta obstacle (the
+// paper's treatment) its reach holds the survivors off their places: error 0.043 ... 0.046.
 TEST(NewCli, AFailedRobotOnTheRingIsPassedAndThePentagonReforms) {
   const auto dir = testing::temp_dir("new-cli-fail");
   const auto made = run_polyform("new --robots 6 --side 20 --out fail.json", dir);
   ASSERT_EQ(made.code, 0) << made.output;
   nlohmann::json doc = read_json_file((dir / "fail.json").string());
   EXPECT_EQ(doc["law"]["failed_robots"], "neighbour");
-  doc["events"] = nlohmann::json::parse(R"([{"time": 90, "type": "fail", "robot": 2}])");
-  doc["sim"]["duration"] = 150.0;
+  doc["events"] = nlohmann::json::parse(R"([{"time": 70, "type": "fail", "robot": 2}])");
+  doc["sim"]["duration"] = 130.0;
   doc["render"] = {{"enabled", false}};
   for (int seed : {31, 33}) {
     doc["robots"]["placement"]["seed"] = seed;
@@ -195,8 +200,8 @@ TEST(NewCli, OnTheMeasuredFeedARobotTurnsOnTheSpotToReachItsPlace) {
 }
 
 // On the virtual feed a slow robot off its agent's place (more than 5 cm) drives there before
-// it turns with the agent. With the centre point at the goal early (k_g2 = 1.67, its slow pole
-// at 0.15 1/s instead of the printed 0.058 1/s) the agents of this square stand still while
+// it turns with the agent. With the centre point at the goal early (the printed k_g1 and
+// k_g2 = 1.67, its slow pole at 0.15 1/s instead of the printed 0.058 1/s) the agents of this square stand still while
 // their headings follow the law's small residual command; robots that turned with them stayed
 // 0.17-0.36 m off their places for good (error 0.041 and 0.033 at 150 s), and drive there now
 // (0.0044 and 0.0076, measured).
@@ -205,6 +210,7 @@ TEST(NewCli, OnTheVirtualFeedARobotOffItsPlaceDrivesThere) {
   const auto made = stdout_of("new --robots 4 --side 6", dir);
   ASSERT_EQ(made.code, 0);
   nlohmann::json doc = nlohmann::json::parse(made.output);
+  doc["law"]["k_g1"] = 0.229;
   doc["law"]["k_g2"] = 1.67;
   doc["physics"] = {{"feed", "virtual"}};
   doc["render"] = {{"enabled", false}};
@@ -217,6 +223,58 @@ TEST(NewCli, OnTheVirtualFeedARobotOffItsPlaceDrivesThere) {
   }
 }
 
+// A slow robot off its place may turn on the spot up to 0.5 m/s, not only below 0.1 m/s. With
+// robot 5 of this hexagon failing at 69.7 s (event grid seed 6311, the law 1.02 x as stiff as
+// `new` writes), robot 2 ended 1 m beside its agent at rest and circled it for good at 0.2-0.74
+// m/s: the linearization's turning radius (1 m) kept it off, and its forward push in the
+// singular zone kept it above 0.1 m/s (tracking error 0.55-1.49 m, polygon error 0.028 at the
+// end). Now it stops, turns and drives there: 0.05 m off, error 0.0013 (measured).
+TEST(NewCli, OnTheVirtualFeedARobotDoesNotCircleItsPlace) {
+  const auto dir = testing::temp_dir("new-cli-orbit");
+  const auto made = stdout_of("new --robots 6 --side 20 --seed 6311", dir);
+  ASSERT_EQ(made.code, 0);
+  nlohmann::json doc = nlohmann::json::parse(made.output);
+  for (const auto& [key, value] : {std::pair{"k_f1", 88.844}, std::pair{"k_c1", 1.5428}, std::pair{"k_o1", 134.33},
+                                   std::pair{"k_barrier", 134.33}, std::pair{"k_g1", 0.04}, std::pair{"k_g2", 0.4}})
+    doc["law"][key] = value;
+  doc["events"] = nlohmann::json::parse(R"([{"time": 69.7, "type": "fail", "robot": 5}])");
+  doc["sim"]["duration"] = 159.7;
+  doc["physics"] = {{"feed", "virtual"}};
+  doc["render"] = {{"enabled", false}};
+  const auto dir_out = dir / "out";
+  const auto m = testing::run_doc(doc, dir_out);
+  EXPECT_EQ(m["shape_final"], "5+0");
+  EXPECT_LE(m["polygon_error_final"].get<double>(), 0.005);
+  EXPECT_EQ(m["robot_contacts"], 0);
+  // The last 30 s: every robot within 0.2 m of its agent (it was up to 1.49 m).
+  std::ifstream csv(dir_out / "timeseries.csv");
+  std::string line;
+  std::getline(csv, line);
+  auto fields = [](const std::string& l) {
+    std::vector<std::string> out;
+    std::stringstream ss(l);
+    for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
+    return out;
+  };
+  const auto header = fields(line);
+  const auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t t_col = column("t");
+  const std::size_t err_col = column("tracking_error_max");
+  ASSERT_LT(err_col, header.size());
+  double worst = 0.0;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    const auto f = fields(line);
+    if (std::stod(f.at(t_col)) < 129.7) continue;
+    worst = std::max(worst, std::stod(f.at(err_col)));
+    ++rows;
+  }
+  EXPECT_GT(rows, 100);
+  EXPECT_LT(worst, 0.2);
+}
+
 // A robot joining at a random place (event grid seed 6344, twelve robots on the measured feed)
 // was put 2.51 m from robot 1, which drove at 4 m/s toward the place: they touched 0.27 s later
 // (closest 1.81 m). The join now waits until its place is clear, and nobody touches.
@@ -225,7 +283,8 @@ TEST(NewCli, AJoiningRobotEntersWhenItsPlaceIsClear) {
   const auto made = stdout_of("new --robots 12 --side 20 --seed 6344", dir);
   ASSERT_EQ(made.code, 0);
   nlohmann::json doc = nlohmann::json::parse(made.output);
-  doc["events"] = nlohmann::json::parse(R"([{"time": 42.9, "type": "join", "position": [28.66, 50.03], "theta": -1.716}])");
+  doc["events"] =
+      nlohmann::json::parse(R"([{"time": 42.9, "type": "join", "position": [28.66, 50.03], "theta": -1.716}])");
   doc["sim"]["duration"] = 140.0;
   doc["physics"] = {{"feed", "measured"}};
   doc["render"] = {{"enabled", false}};

@@ -21,8 +21,12 @@ struct RingRuleConstants {
   double range_factor = 1.05;   ///< r = d = c_r S: only the ring neighbours in range, in the bump's tail
   double hierarchy = 2.0;       ///< eta: pair repulsion at d_close >= eta x the ring pull at D_off
   double close_distance = 5.0;  ///< d_close (m), taken as min(this, S/4)
-  double target_rate = 0.15;    ///< slowest decay rate asked for at the N-gon (1/s)
+  double target_rate = 0.2;     ///< slowest decay rate asked for at the N-gon (1/s)
   double k_c2 = 2.0;            ///< velocity damping toward the centre point (1/s)
+  /// The centre point's double pole lambda (1/s): k_g1 = lambda^2, k_g2 = 2 lambda in eq. (10).
+  /// It reaches the goal without overshoot at the rate the formation settles, braking from a
+  /// cruise speed v at most v lambda / e (0.29 m/s^2 from 4 m/s), under the plan's cap.
+  double centre_rate = 0.2;
   // Safety terms, scaled with k_f1 so the hierarchy holds for every N (docs/formation.md,
   // "The collision barrier"): they act only well inside the side, so the N-gon is unchanged.
   double obstacle_factor = 1.5;  ///< k_o1 = obstacle_factor k_f1: the obstacle outweighs a neighbour
@@ -37,8 +41,8 @@ struct GainRequest {
   double side = 0.0;                                 ///< S (m); or
   double radius = 0.0;                               ///< R (m); exactly one of the two > 0
   LawParams::Gamma family = LawParams::Gamma::Ring;  ///< ring, or centre (the paper's printed law)
-  /// Gains the rule does not set (epsilon, h_alpha, k_f2, k_g1, k_g2, k_o2, h_beta; for the
-  /// centre family also d, k_c2 and the safety terms): the paper's printed values by default.
+  /// Gains the rule does not set (epsilon, h_alpha, k_f2, k_o2, h_beta; for the
+  /// centre family also d, k_c2, k_g1, k_g2 and the safety terms): the paper's printed values by default.
   LawParams base;
   RingRuleConstants ring;
 };

@@ -79,8 +79,9 @@ class Simulation {
   void follow_unicycle(int id);
   /// A slow physical robot whose acceleration `a` points well off its axis turns on the spot
   /// toward it first (commands_[id].align): on the measured feed its command, on the virtual
-  /// feed its tracking acceleration when it is off its agent's place.
-  void turn_toward(int id, const Eigen::Vector2d& a);
+  /// feed its tracking acceleration when it is off its agent's place. Slow: below `below_speed`.
+  static constexpr double kTurnSpeed = 0.1;  ///< m/s: the measured feed's robot below it may turn on the spot
+  void turn_toward(int id, const Eigen::Vector2d& a, double below_speed = kTurnSpeed);
   std::unique_ptr<Law> law_;  // the law named by law.name
   PlanLimits plan_limits_;
   SimState state_;
