@@ -32,15 +32,6 @@ def gains_grid(polyform):
     return ok, len(GAINS_NS) * len(GAINS_SIDES), refused, below.stderr.strip().splitlines()[-1]
 
 
-def barrier_factors(polyform):
-    """k_barrier / k_f1 of what `polyform gains --robots 6 --side 20` prints and of configs/hexagon.json."""
-    made = json.loads(subprocess.run([polyform, "gains", "--robots", "6", "--side", "20"], check=True,
-                                     capture_output=True, text=True).stdout)["law"]
-    with open(os.path.join(REPO, "configs", "hexagon.json")) as f:
-        shipped = json.load(f)["law"]
-    return made["k_barrier"], made["k_barrier"] / made["k_f1"], shipped["k_barrier"] / shipped["k_f1"]
-
-
 def grid_args(module, out, polyform, jobs, extra):
     return module.parser().parse_args(extra + ["--out", out, "--polyform", polyform, "--jobs", str(jobs)])
 
@@ -134,7 +125,7 @@ def measured_feed_misses(pg_rows, bu_rows, ev_rows):
 
 
 def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
-    """Markdown lines. seeds: dict of 'obstacle', 'event', 'polygon' seed-range strings."""
+    """Markdown lines. seeds: dict of 'obstacle', 'event', 'polygon', 'formation' seed-range strings."""
     L = []
     w = L.append
     pm_rows = obstacle_grid.stats(grid_args(obstacle_grid, os.path.join(root, "obstacle_grid"), polyform, jobs,
@@ -146,6 +137,9 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
                                          ["--seeds", seeds["event"]]))
     pg_rows = polygon_grid.stats(grid_args(polygon_grid, os.path.join(root, "polygon_grid"), polyform, jobs,
                                            ["--seeds", seeds["polygon"]]))
+    # The formation-time target, on what `polyform new --robots 6 --side 20` writes, both feeds.
+    ft_rows = polygon_grid.stats(grid_args(polygon_grid, os.path.join(root, "formation_grid"), polyform, jobs,
+                                           ["--robots", "6", "--sides", "20", "--seeds", seeds["formation"]]))
     g_ok, g_n, refused, refusal = gains_grid(polyform)
 
     targets = []
@@ -212,17 +206,24 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     targets.append(("Failure of any one robot and a join at a random time and place, N = 6 and 12, Bullet, both feeds",
                     ">= 99 of 100 regular (N-1)- or (N+1)-gon within 60 s of the event, 0 contacts",
                     "<br>".join(parts), "met" if met else "missed (see below)"))
-    # hex_formation: {feed: median formation time (s) or None}
-    ran = {f: t for f, t in hex_formation.items() if t is not None}
-    k_barrier, made_factor, shipped_factor = barrier_factors(polyform)
+    # hex_formation: {feed: median formation time (s) or None} of configs/hexagon.json, for comparison
+    made = {r["feed"]: r["formation_median"] for r in ft_rows}
+    shipped = {f: t for f, t in hex_formation.items() if t is not None}
+    with open(os.path.join(REPO, "configs", "hexagon.json")) as f:
+        hexagon_law = json.load(f)["law"]
+    ft_runs = ft_rows[0]["runs"] if ft_rows else 0
     targets.append(("Formation time, N = 6, side 20 m, free space", "median <= 30 s on Bullet",
-                    "median %s (`configs/hexagon.json` on Bullet, 100 starts per feed; `polyform new --robots 6 "
-                    "--side 20` writes the same gains and plan but the barrier %.2g k_f1 = %.4g, against %.2g k_f1 "
-                    "here, and the route, braking and failed-robot rule; all of these act only near obstacles, "
-                    "closing robots (below 6 m) and failures)" % (", ".join(
-                        "%.1f s (%s feed)" % (t, f) for f, t in ran.items()), made_factor, k_barrier, shipped_factor)
-                    if ran else "not run",
-                    "met" if ran and all(t <= 30 for t in ran.values()) else "missed"))
+                    "median %s (`polyform new --robots 6 --side 20`, %d starts per feed, seeds %s; regular at the "
+                    "end %s)%s" % (
+                        ", ".join("%s (%s feed)" % ("%.1f s" % t if t is not None else "none", f)
+                                  for f, t in made.items()),
+                        ft_runs, seeds["formation"],
+                        ", ".join("%d/%d %s" % (r["regular"], r["runs"], r["feed"]) for r in ft_rows),
+                        "; `configs/hexagon.json` (its own law: k_f1 %.4g, the centre point's k_g1 %.4g, k_g2 %.4g): %s"
+                        % (hexagon_law["k_f1"], hexagon_law["k_g1"], hexagon_law["k_g2"],
+                           ", ".join("%.1f s (%s feed)" % (t, f) for f, t in shipped.items()))
+                        if shipped else ""),
+                    "met" if made and all(t is not None and t <= 30 for t in made.values()) else "missed"))
 
     w("## The polygon on the physical robots in general\n")
     w("What a new user gets from `polyform new` (the gain rule's law with the pull around the "
@@ -235,6 +236,8 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     w("scripts/obstacle_grid.py --models bullet --seeds %s" % seeds["obstacle"])
     w("scripts/event_grid.py --seeds %s" % seeds["event"])
     w("scripts/polygon_grid.py --seeds %s" % seeds["polygon"])
+    w("scripts/polygon_grid.py --robots 6 --sides 20 --seeds %s   # the formation-time row, in <grid> formation_grid"
+      % seeds["formation"])
     w("```\n")
     w("(each with `--out %s/<grid>`). \"Apart\": the run ends with a robot not on the polygon "
       "(held behind an obstacle, or still on its way).\n" % os.path.relpath(root, REPO))
@@ -262,27 +265,36 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     contact_bu = sum(r["contact"] for r in bu_rows)
     between, by_one, elsewhere = apart_detail(os.path.join(root, "obstacle_grid"),
                                               set(polygon_grid.seed_range(seeds["obstacle"])))
-    w("Why the Bullet obstacle cells miss: of the %d runs not re-formed (both feeds), %d end as one "
-      "polygon of all the robots whose error is still above 0.02 at 250 s. Of the %d runs that end with a "
-      "robot apart, %d end with it between two obstacles (within `d_beta` + 2 m of both: it went into "
-      "a gap narrower than the route's clearance and the repulsion from both sides holds it there), "
-      "%d next to one obstacle and %d elsewhere. Runs with a contact: %d.\n" % (
-          missed, settling, apart_bu, between, by_one, elsewhere, contact_bu))
+    if missed or apart_bu or contact_bu:
+        w("Why the Bullet obstacle cells miss: of the %d runs not re-formed (both feeds), %d end as one "
+          "polygon of all the robots whose error is still above 0.02 at 250 s. Of the %d runs that end with a "
+          "robot apart, %d end with it between two obstacles (within `d_beta` + 2 m of both: it went into "
+          "a gap narrower than the route's clearance and the repulsion from both sides holds it there), "
+          "%d next to one obstacle and %d elsewhere. Runs with a contact: %d.\n" % (
+              missed, settling, apart_bu, between, by_one, elsewhere, contact_bu))
+    else:
+        w("Every Bullet obstacle run re-formed (both feeds), none ended with a robot apart, and none had a "
+          "contact.\n")
     w("### A robot fails or joins at a random time and place\n")
     L.extend(event_grid.table(ev_rows))
     w("")
     fail_miss = sum(r["runs"] - r["settled"] for r in ev_rows if r["event"] == "fail")
     fail_late = sum(r["late_misses"] for r in ev_rows if r["event"] == "fail")
     fail_end = sum(r["end"] - r["settled"] for r in ev_rows if r["event"] == "fail")
-    w("Why failures miss: %d failure runs are not a regular (N-1)-gon 60 s after the event; %d of them "
-      "had the failure at 60 s or later, with the formation near or at the goal, where the failed robot "
-      "stops on or next to the new ring, and %d more runs are regular by the end, 90 s after the event, "
-      "than at 60 s. The (N-1)-gon of survivors has to turn about the centre until no vertex is within "
-      "the barrier's range of the failed robot (`law.failed_robots`: \"neighbour\"), and nothing but that "
-      "fading push turns it. Tracking: the virtual feed's agents move as soon as the law asks, and robots "
-      "lag them by metres where the law's command turns sharply (the spreading start, around an obstacle, "
-      "after an event, when a barrier pushes); on the measured feed there is no agent to lag.\n" % (
-          fail_miss, fail_late, fail_end))
+    if fail_miss:
+        w("Why failures miss: failure runs that are not a regular (N-1)-gon 60 s after the event: %d, of "
+          "which %d had the failure at 60 s or later (the formation near or at the goal, where the failed robot "
+          "stops on or next to the new ring); %d more runs are regular by the end, 90 s after the event, than "
+          "at 60 s. The gap across the stopped robot is wider than the sensing range `r`, so until it "
+          "closes the survivors are an open chain, which relaxes several times slower than the closed ring "
+          "(docs/formation.md, the gain rule's step 4), and the chain has to spread until no vertex is within "
+          "the barrier's range of the failed robot (`law.failed_robots`: \"neighbour\")." % (
+              fail_miss, fail_late, fail_end))
+    else:
+        w("Every failure run is a regular (N-1)-gon 60 s after the event.")
+    w("Tracking: the virtual feed's agents move as soon as the law asks, and robots lag them by metres where "
+      "the law's command turns sharply (the spreading start, around an obstacle, after an event, when a "
+      "barrier pushes); on the measured feed there is no agent to lag.\n")
     w("### Free space, N = 4 ... 20, sides 8 ... 40 m\n")
     L.extend(polygon_grid.table(pg_rows))
     w("")

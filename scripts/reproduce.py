@@ -393,6 +393,8 @@ def main():
     ap.add_argument("--obstacle-seeds", default="5000-5099", help="seeds of the clutter and gate layouts")
     ap.add_argument("--event-seeds", default="6000-6049", help="seeds of the failure and join runs")
     ap.add_argument("--polygon-seeds", default="401-405", help="starts per cell of the free-space N x S grid")
+    ap.add_argument("--formation-seeds", default="701-800",
+                    help="starts of the formation-time row (polyform new, six robots, side 20 m)")
     ap.add_argument("--only", choices=["all", "pm", "bullet", "compare"], default="all",
                     help="run only the point-mass or only the Bullet sweeps (two invocations can "
                          "run at the same time; the doc reads every sweep's results from --out); "
@@ -472,8 +474,9 @@ def main():
     # ------------------------------------------------------------------------- the document
     L = []
     w = L.append
-    cmd = "scripts/reproduce.py --jobs %d --seeds %d --bullet-seeds %d --obstacle-seeds %s --event-seeds %s --polygon-seeds %s" % (
-        args.jobs, S, SB, args.obstacle_seeds, args.event_seeds, args.polygon_seeds)
+    cmd = ("scripts/reproduce.py --jobs %d --seeds %d --bullet-seeds %d --obstacle-seeds %s --event-seeds %s "
+           "--polygon-seeds %s --formation-seeds %s" % (args.jobs, S, SB, args.obstacle_seeds, args.event_seeds,
+                                                        args.polygon_seeds, args.formation_seeds))
     if args.compare_seeds:
         cmd += " --compare-seeds %d" % args.compare_seeds
     if args.compare_bullet_seeds:
@@ -803,7 +806,8 @@ def main():
                      for feed in ("virtual", "measured")}
     L.extend(general_targets.section(
         os.path.join(run.out), run.polyform, args.jobs,
-        {"obstacle": args.obstacle_seeds, "event": args.event_seeds, "polygon": args.polygon_seeds},
+        {"obstacle": args.obstacle_seeds, "event": args.event_seeds, "polygon": args.polygon_seeds,
+         "formation": args.formation_seeds},
         IMG_DIR, IMG_REL, hex_formation))
 
     L.extend(law_comparison.section(run, SC, SCB, regular, side_ok, num))
