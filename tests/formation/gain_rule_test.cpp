@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 #include <random>
 #include <utility>
 
+#include "polyform/formation/agents.hpp"
 #include "polyform/formation/polygon.hpp"
 #include "polyform/formation/sigma.hpp"
 
@@ -46,6 +48,56 @@ TEST(GainRule, TheBarrierIsNotOutweighedByTheObstacleTerm) {
     EXPECT_GT(g.law.k_o1, g.law.k_f1) << "N = " << n;
     EXPECT_LT(g.law.barrier_range, 0.5 * side) << "N = " << n;
   }
+}
+
+// The ruled centre point (a double pole at centre_rate) from 200 m away at the plan's limits
+// (0.5 m/s^2, 4 m/s): braking never asks more than the cap (v lambda / e = 0.294 m/s^2), it
+// never passes the goal, and 60 s after it starts braking it is within 0.01 m (0.0018 m). The
+// printed k_g1, k_g2 are still 2.06 m away then: their slow pole (0.059 1/s) creeps.
+TEST(GainRule, TheRuledCentrePointArrivesUnderThePlansCapWithoutOvershoot) {
+  constexpr double kCap = 0.5;    // m/s^2, the plan's centre_max_acceleration
+  constexpr double kSpeed = 4.0;  // m/s, its centre_max_speed
+  constexpr double dt = 0.01;
+  struct Arrival {
+    double peak_braking = 0.0;     // m/s^2 asked by eq. (10) while moving toward the goal
+    double overshoot = 0.0;        // m past the goal
+    double left_after_60s = -1.0;  // m from the goal 60 s after braking began
+  };
+  auto arrive = [&](double k_g1, double k_g2) {
+    Arrival r;
+    CentreState c{{-200.0, 0.0}, {0.0, 0.0}};
+    const Eigen::Vector2d q_g = Eigen::Vector2d::Zero();
+    double braking_since = -1.0;
+    for (int k = 0; k < 40000 && r.left_after_60s < 0.0; ++k) {
+      const Eigen::Vector2d a = centre_acceleration(c, q_g, Eigen::Vector2d::Zero(), k_g1, k_g2);
+      if (c.p_c.x() > 0.0 && a.x() < 0.0) {
+        r.peak_braking = std::max(r.peak_braking, -a.x());
+        if (braking_since < 0.0) braking_since = k * dt;
+      }
+      c.p_c += (a.norm() > kCap ? Eigen::Vector2d(a * (kCap / a.norm())) : a) * dt;
+      if (c.p_c.norm() > kSpeed) c.p_c *= kSpeed / c.p_c.norm();
+      c.q_c += c.p_c * dt;
+      r.overshoot = std::max(r.overshoot, c.q_c.x());
+      if (braking_since >= 0.0 && k * dt >= braking_since + 60.0) r.left_after_60s = c.q_c.norm();
+    }
+    return r;
+  };
+  GainRequest rq;
+  rq.robots = 6;
+  rq.side = 20.0;
+  const GainResult g = derive_gains(rq);
+  ASSERT_TRUE(g.ok) << g.reason;
+  EXPECT_DOUBLE_EQ(g.law.k_g1, rq.ring.centre_rate * rq.ring.centre_rate);
+  EXPECT_DOUBLE_EQ(g.law.k_g2, 2.0 * rq.ring.centre_rate);
+  const Arrival ruled = arrive(g.law.k_g1, g.law.k_g2);
+  EXPECT_LT(ruled.peak_braking, kSpeed * rq.ring.centre_rate / std::numbers::e + 1e-3);
+  EXPECT_LT(ruled.peak_braking, kCap);
+  EXPECT_LT(ruled.overshoot, 1e-9);
+  EXPECT_GE(ruled.left_after_60s, 0.0);
+  EXPECT_LT(ruled.left_after_60s, 0.01);
+  const LawParams printed;
+  const Arrival creeping = arrive(printed.k_g1, printed.k_g2);
+  EXPECT_GT(creeping.left_after_60s, 1.0);
 }
 
 TEST(GainRule, RadiusGivesTheSamePolygonAsItsSide) {
