@@ -171,6 +171,34 @@ TEST(NewCli, AFailedRobotOnTheRingIsPassedAndThePentagonReforms) {
   }
 }
 
+// A robot fails as the hexagon `new` writes arrives at the goal (event grid seeds 6336 and 6310,
+// robot 5 at 68.9 s and robot 3 at 74.6 s, measured feed): the stopped robot ends on or next to
+// the new ring. With the printed centre point, which crept the last 15-25 m for a minute, and
+// the rule's earlier 0.15 1/s, the pentagon's error 60 s later was 0.159 and 0.066; with the
+// ruled centre point (a double pole at 0.2 1/s) and 0.2 1/s it is 0.0069 and 0.0033 (measured).
+TEST(NewCli, AFailureNearTheGoalReformsWithinAMinute) {
+  const auto dir = testing::temp_dir("new-cli-late-fail");
+  struct Case {
+    int seed;
+    int robot;
+    double time;
+  };
+  for (const Case c : {Case{6336, 5, 68.9}, Case{6310, 3, 74.6}}) {
+    const auto made = stdout_of("new --robots 6 --side 20 --seed " + std::to_string(c.seed), dir);
+    ASSERT_EQ(made.code, 0);
+    nlohmann::json doc = nlohmann::json::parse(made.output);
+    doc["events"] = {{{"time", c.time}, {"type", "fail"}, {"robot", c.robot}}};
+    doc["sim"]["duration"] = c.time + 60.0;
+    doc["physics"] = {{"feed", "measured"}};
+    doc["render"] = {{"enabled", false}};
+    const auto m = testing::run_doc(doc, dir / "out");
+    EXPECT_EQ(m["shape_final"], "5+0") << c.seed;
+    EXPECT_LE(m["polygon_error_final"].get<double>(), 0.02) << c.seed;
+    EXPECT_NEAR(m["polygon_side_final_m"].get<double>(), 20.0, 0.4) << c.seed;
+    EXPECT_EQ(m["robot_contacts"], 0) << c.seed;
+  }
+}
+
 // On the measured feed a robot at rest whose command points far off its axis turns on the spot
 // toward it. Without that, survivors of these failures (event grid seeds 6016 and 6044, robot 0
 // or 4 failing at 103.4 s and 104.4 s) stood rocking beside their places, error 0.033 and 0.025
