@@ -34,6 +34,28 @@ testing::ShellResult stdout_of(const std::string& args, const fs::path& cwd) {
   return testing::run_shell(cmd);
 }
 
+// One robot of the hexagon `new --seed` writes fails: the event-grid cases below.
+struct FailureCase {
+  int seed;
+  int robot;
+  double time;  ///< s
+};
+
+// The hexagon `polyform new --robots 6 --side 20 --seed SEED` writes, on the measured feed, with
+// c.robot failing at c.time and the run ending 60 s later; empty if `new` failed.
+nlohmann::json hexagon_with_failure(const FailureCase& c, const fs::path& dir) {
+  std::string args = "new --robots 6 --side 20 --seed ";
+  args += std::to_string(c.seed);
+  const auto made = stdout_of(args, dir);
+  if (made.code != 0) return {};
+  nlohmann::json doc = nlohmann::json::parse(made.output);
+  doc["events"] = {{{"time", c.time}, {"type", "fail"}, {"robot", c.robot}}};
+  doc["sim"]["duration"] = c.time + 60.0;
+  doc["physics"] = {{"feed", "measured"}};
+  doc["render"] = {{"enabled", false}};
+  return doc;
+}
+
 TEST(NewCli, WritesAWholeExperimentWithTheLawAndThePlanOfGains) {
   const auto dir = testing::temp_dir("new-cli");
   const auto r = run_polyform("new --robots 7 --side 12 --obstacle 0,5,4 --goal 60,-40 --seed 5 --out seven.json", dir);
@@ -178,19 +200,9 @@ TEST(NewCli, AFailedRobotOnTheRingIsPassedAndThePentagonReforms) {
 // ruled centre point (a double pole at 0.2 1/s) and 0.2 1/s it is 0.0069 and 0.0033 (measured).
 TEST(NewCli, AFailureNearTheGoalReformsWithinAMinute) {
   const auto dir = testing::temp_dir("new-cli-late-fail");
-  struct Case {
-    int seed;
-    int robot;
-    double time;
-  };
-  for (const Case c : {Case{6336, 5, 68.9}, Case{6310, 3, 74.6}}) {
-    const auto made = stdout_of("new --robots 6 --side 20 --seed " + std::to_string(c.seed), dir);
-    ASSERT_EQ(made.code, 0);
-    nlohmann::json doc = nlohmann::json::parse(made.output);
-    doc["events"] = {{{"time", c.time}, {"type", "fail"}, {"robot", c.robot}}};
-    doc["sim"]["duration"] = c.time + 60.0;
-    doc["physics"] = {{"feed", "measured"}};
-    doc["render"] = {{"enabled", false}};
+  for (const FailureCase& c : {FailureCase{6336, 5, 68.9}, FailureCase{6310, 3, 74.6}}) {
+    const nlohmann::json doc = hexagon_with_failure(c, dir);
+    ASSERT_FALSE(doc.is_null()) << c.seed;
     const auto m = testing::run_doc(doc, dir / "out");
     EXPECT_EQ(m["shape_final"], "5+0") << c.seed;
     EXPECT_LE(m["polygon_error_final"].get<double>(), 0.02) << c.seed;
@@ -205,21 +217,9 @@ TEST(NewCli, AFailureNearTheGoalReformsWithinAMinute) {
 // 60 s after; with it 0.0033 and 0.0028 (measured).
 TEST(NewCli, OnTheMeasuredFeedARobotTurnsOnTheSpotToReachItsPlace) {
   const auto dir = testing::temp_dir("new-cli-turn");
-  struct Case {
-    int seed;
-    int robot;
-    double time;
-  };
-  for (const Case& c : {Case{6016, 0, 103.4}, Case{6044, 4, 104.4}}) {
-    std::string args = "new --robots 6 --side 20 --seed ";
-    args += std::to_string(c.seed);
-    const auto made = stdout_of(args, dir);
-    ASSERT_EQ(made.code, 0);
-    nlohmann::json doc = nlohmann::json::parse(made.output);
-    doc["events"] = {{{"time", c.time}, {"type", "fail"}, {"robot", c.robot}}};
-    doc["sim"]["duration"] = c.time + 60.0;
-    doc["physics"] = {{"feed", "measured"}};
-    doc["render"] = {{"enabled", false}};
+  for (const FailureCase& c : {FailureCase{6016, 0, 103.4}, FailureCase{6044, 4, 104.4}}) {
+    const nlohmann::json doc = hexagon_with_failure(c, dir);
+    ASSERT_FALSE(doc.is_null()) << c.seed;
     const auto m = testing::run_doc(doc, dir / "out");
     EXPECT_EQ(m["shape_final"], "5+0") << c.seed;
     EXPECT_LE(m["polygon_error_final"].get<double>(), 0.02) << c.seed;
