@@ -39,7 +39,6 @@ def grid_args(module, out, polyform, jobs, extra):
 def gate_figure(run_dir, dst):
     """Trails and final poses of one gate run, with the posts."""
     import csv
-    import json
     import matplotlib.pyplot as plt
     with open(run_dir + ".json") as f:
         doc = json.load(f)
@@ -71,7 +70,6 @@ def apart_detail(grid_dir, seeds):
     judged from the robots' last positions (an obstacle counts within d_beta + 2 m of its surface)."""
     import csv
     import glob
-    import json
     between = by_one = elsewhere = 0
     for metrics in glob.glob(os.path.join(grid_dir, "*_bullet_*_around_obstacles_*", "metrics.json")):
         run = os.path.dirname(metrics)
