@@ -7,7 +7,7 @@
 // same measures for the reference at half its step and twice its iterations.
 // Manoeuvres are "chosen" (the ones the settings were chosen on) or "held back" (reported, never
 // used to choose). Prints a markdown table; docs/physics.md ("Fidelity") holds its output.
-// Run: build/bench/fidelity [--settings=defaults,swarm,...] [--reference=16] [--jobs=2]
+// Run: build/bench/fidelity [--settings=defaults,full_model,...] [--reference=16] [--jobs=2]
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -24,7 +24,6 @@
 #include "polyform/models/bullet_plant.hpp"
 #include "polyform/models/robot_model.hpp"
 #include "support/manoeuvres.hpp"
-#include "support/swarm.hpp"
 
 namespace polyform {
 namespace {
@@ -198,29 +197,38 @@ struct Setting {
 };
 
 WorldSpec converged(int refinement) {
-  WorldSpec w;  // the default model: the same options, a finer step and more iterations
-  w.rate_hz = WorldSpec{}.rate_hz * refinement;
-  w.solver_iterations = WorldSpec{}.solver_iterations * refinement;
+  WorldSpec w = WorldSpec::full_model();  // every option at its most detailed, finer and longer
+  w.rate_hz *= refinement;
+  w.solver_iterations *= refinement;
   return w;
 }
 
+// The defaults, and each setting one change away from them that would be faster (a longer
+// step, fewer iterations) or more detailed; the full model at three rates.
 std::vector<Setting> known_settings() {
-  const WorldSpec swarm = testing::swarm_physics();
-  WorldSpec swarm60 = swarm;
-  swarm60.rate_hz = 60.0;
-  WorldSpec swarm240 = swarm;
-  swarm240.rate_hz = 240.0;
-  WorldSpec defaults120;
-  defaults120.rate_hz = 120.0;
-  WorldSpec defaults480;
-  defaults480.rate_hz = 480.0;
+  const WorldSpec d;
+  WorldSpec d60 = d;
+  d60.rate_hz = 60.0;
+  WorldSpec d8 = d;
+  d8.solver_iterations = 8;
+  WorldSpec d16 = d;
+  d16.solver_iterations = 16;
+  WorldSpec d_step = d;
+  d_step.velocity_sensing = WorldSpec::VelocitySensing::Step;
+  const WorldSpec full = WorldSpec::full_model();
+  WorldSpec full120 = full;
+  full120.rate_hz = 120.0;
+  WorldSpec full480 = full;
+  full480.rate_hz = 480.0;
   return {
-      {"defaults", "the defaults (240 Hz, 10 iterations)", WorldSpec{}},
-      {"defaults_120hz", "the defaults at 120 Hz", defaults120},
-      {"defaults_480hz", "the defaults at 480 Hz", defaults480},
-      {"swarm", "configs/swarm_1000.json (120 Hz, 16 iterations, ...)", swarm},
-      {"swarm_60hz", "the swarm settings at 60 Hz", swarm60},
-      {"swarm_240hz", "the swarm settings at 240 Hz", swarm240},
+      {"defaults", "the defaults (120 Hz, 10 iterations, the caster a support, one ground point per wheel, ...)", d},
+      {"defaults_60hz", "the defaults at 60 Hz, one physics step per control step", d60},
+      {"defaults_8it", "the defaults with 8 solver iterations", d8},
+      {"defaults_16it", "the defaults with 16 solver iterations", d16},
+      {"defaults_step_sensing", "the defaults with the velocity read as Bullet stores it", d_step},
+      {"full_model", "WorldSpec::full_model() (240 Hz, 10 iterations, every option at its most detailed)", full},
+      {"full_model_120hz", "the full model at 120 Hz", full120},
+      {"full_model_480hz", "the full model at 480 Hz", full480},
   };
 }
 
@@ -258,8 +266,9 @@ std::string cell(double value, double bound) {
 int usage(const char* why) {
   std::fprintf(stderr,
                "fidelity: %s\nusage: fidelity [--settings=NAME,NAME,...] [--reference=K] [--jobs=N]\n"
-               "settings: defaults, defaults_120hz, defaults_480hz, swarm, swarm_60hz, swarm_240hz (default: all)\n"
-               "--reference=K: the reference is the default model at K times the rate and the iterations (16),\n"
+               "settings: defaults, defaults_60hz, defaults_8it, defaults_16it, defaults_step_sensing, full_model, "
+               "full_model_120hz, full_model_480hz (default: all)\n"
+               "--reference=K: the reference is the full model at K times its rate and iterations (16),\n"
                "its convergence shown at 2K\n",
                why);
   return 2;

@@ -6,14 +6,14 @@
 // next ones (120, or 30 from 5000 robots). The baseline replays, in a fresh identical world, the
 // torques a closed-loop run produced for exactly those steps: Bullet does bit-identical work in
 // both (checked: the final poses must match exactly), so the difference is what the project adds.
-// Every size runs with the default physics options (variant "default") and the swarm settings
-// ("swarm"); up to 1000 robots also with the other variants of kVariants, in the same run (Bullet
+// Every size runs with the default physics (variant "default") and the full model at 240 Hz
+// ("full_model"); up to 1000 robots also with the other variants of kVariants, in the same run (Bullet
 // as it comes, "bullet", is the baseline of the speed-up). A benchmark is named
-// BM_<what>/<variant>/<robots>, so --benchmark_filter='(ControlStep|PhysicsOnly)/swarm/1000/'
+// BM_<what>/<variant>/<robots>, so --benchmark_filter='(ControlStep|PhysicsOnly)/default/1000/'
 // picks one variant at one size.
 // Run: build-*/bench/step_bench [--benchmark_filter=...]; the tables at the end give medians
 // over repetitions, the spread (min..max), the ratio and the real-time factor.
-// build-*/bench/step_bench --scaling_rounds=K [--scaling_variants=default,swarm]: only the growth
+// build-*/bench/step_bench --scaling_rounds=K [--scaling_variants=default,full_model]: only the growth
 // from 1000 to 10,000 robots, in K alternating rounds per variant.
 #include <benchmark/benchmark.h>
 
@@ -55,20 +55,20 @@ struct Variant {
   const char* meaning;
 };
 constexpr Variant kVariants[] = {
-    {"default", "the defaults (island index, 2 threads, 240 Hz)"},
-    {"bullet", "Bullet as it comes: its own island scan and solver rows, one thread"},
+    {"default", "the default physics (island index, 2 threads, 120 Hz, ...; docs/physics.md)"},
+    {"bullet", "Bullet as it comes: the full model, its own island scan and solver rows, one thread"},
     {"indexed_1thread", "the defaults on one thread"},
-    {"swarm", "the swarm settings of configs/swarm_1000.json (fidelity in docs/physics.md)"},
-    {"swarm_caster_contact", "swarm, the caster as a collision contact (what the support saves)"},
-    {"swarm_no_reach", "swarm, no broadphase box reach (what the reach saves)"},
-    {"swarm_bullet_rows", "swarm, Bullet's solver rows (what the interleaved AVX rows save)"},
-    {"swarm_bullet_ground", "swarm, Bullet's ground contact manifolds (what one point per wheel saves)"},
+    {"full_model", "WorldSpec::full_model(): 240 Hz, every option at its most detailed"},
+    {"default_caster_contact", "the defaults, the caster as a collision contact (what the support saves)"},
+    {"default_no_reach", "the defaults, no broadphase box reach (what the reach saves)"},
+    {"default_bullet_rows", "the defaults, Bullet's solver rows (what the interleaved AVX rows save)"},
+    {"default_bullet_ground", "the defaults, Bullet's ground contact manifolds (what one point per wheel saves)"},
 };
 constexpr int kSettings = static_cast<int>(std::size(kVariants));
 // Indices into kVariants that the tables refer to.
 constexpr int kDefault = 0;
 constexpr int kBullet = 1;
-constexpr int kSwarm = 3;
+constexpr int kFullModel = 3;
 
 // The variant called `name`, or -1.
 int variant_index(const std::string& name) {
@@ -81,20 +81,17 @@ int variant_index(const std::string& name) {
 WorldSpec physics_spec(int setting) {
   const std::string name = kVariants[setting].name;
   WorldSpec p;
+  if (name == "bullet" || name == "full_model") p = WorldSpec::full_model();
   if (name == "bullet") {
     p.islands = WorldSpec::Islands::Bullet;
     p.solver_rows = WorldSpec::SolverRows::Bullet;
+    p.threads = 1;
   }
   if (name == "indexed_1thread") p.threads = 1;
-  if (name.starts_with("swarm")) {
-    static const WorldSpec swarm =
-        load_experiment_file(std::string(POLYFORM_SOURCE_DIR) + "/configs/swarm_1000.json").physics;
-    p = swarm;
-    if (name == "swarm_caster_contact") p.caster = WorldSpec::Caster::Contact;
-    if (name == "swarm_no_reach") p.aabb_prediction = 0.0;
-    if (name == "swarm_bullet_rows") p.solver_rows = WorldSpec::SolverRows::Bullet;
-    if (name == "swarm_bullet_ground") p.ground_contact = WorldSpec::GroundContact::Bullet;
-  }
+  if (name == "default_caster_contact") p.caster = WorldSpec::Caster::Contact;
+  if (name == "default_no_reach") p.aabb_prediction = 0.0;
+  if (name == "default_bullet_rows") p.solver_rows = WorldSpec::SolverRows::Bullet;
+  if (name == "default_bullet_ground") p.ground_contact = WorldSpec::GroundContact::Bullet;
   return p;
 }
 Experiment experiment_for(int setting) {
@@ -313,7 +310,7 @@ void register_all() {
     };
     each(benchmark::RegisterBenchmark("BM_FormationLaw", BM_FormationLaw)->Args({n}));
     for (int setting = 0; setting < kSettings; ++setting) {
-      if (setting != kDefault && setting != kSwarm && n > 1000) continue;  // those two at every size
+      if (setting != kDefault && setting != kFullModel && n > 1000) continue;  // those two at every size
       // BM_<what>/<variant>, built with += (GCC 12's false -Wrestrict on "x" + std::string).
       const auto name = [setting](const char* what) {
         std::string out = what;
@@ -426,9 +423,9 @@ void print_scaling(const Table& table, int setting) {
 
 int main(int argc, char** argv) {
   // --scaling_rounds=K [--scaling_variants=a,b,...]: only the alternating-rounds scaling measure,
-  // K rounds per variant (default and swarm unless named).
+  // K rounds per variant (default and full_model unless named).
   int rounds = 0;
-  std::vector<int> variants = {polyform::kDefault, polyform::kSwarm};
+  std::vector<int> variants = {polyform::kDefault, polyform::kFullModel};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const std::string rounds_flag = "--scaling_rounds=";
@@ -466,9 +463,9 @@ int main(int argc, char** argv) {
   }
   std::printf("(medians over repetitions; ratio = control step / physics only; real time = simulated / time)\n");
   polyform::print_speedup(collector.times, polyform::kDefault);
-  polyform::print_speedup(collector.times, polyform::kSwarm);
+  polyform::print_speedup(collector.times, polyform::kFullModel);
   polyform::print_scaling(collector.times, polyform::kDefault);
-  polyform::print_scaling(collector.times, polyform::kSwarm);
+  polyform::print_scaling(collector.times, polyform::kFullModel);
   std::printf("\nformation law per control step (wall, us)\n%8s  %28s  %22s\n", "robots", "law (min..max)",
               "(law + control) / physics");
   for (int n : polyform::kSizes) {

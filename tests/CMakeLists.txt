@@ -23,7 +23,7 @@ polyform_test_module(formation polyform_formation)
 polyform_test_module(control polyform_control)
 polyform_test_module(experiment polyform_experiment)
 polyform_test_module(metrics polyform_metrics)
-polyform_test_module(physics polyform_physics polyform_models)  # models: the swarm settings from their config
+polyform_test_module(physics polyform_physics polyform_models)  # models: the shipped robot model file
 polyform_test_module(render polyform_render)
 polyform_test_module(models polyform_models)
 polyform_test_module(sim polyform_sim)

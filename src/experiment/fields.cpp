@@ -363,7 +363,7 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
     v.number({"duration", "s", "simulated time (`--duration`)"}, e.sim.duration, {0.0, 1e7, true, false});
     v.number({"sample_period", "s", "time between output rows; >= `dt`"}, e.sim.sample_period, kPositive);
   });
-  v.section({"physics", "", "the bullet model only (docs/physics.md)"}, [&] {
+  v.section({"physics", "", "the bullet model only (docs/physics.md; defaults: its fastest faithful setting)"}, [&] {
     WorldSpec& p = e.physics;
     TrackingSpec& t = e.tracking;
     v.number({"rate_hz", "Hz", "physics steps per second; `dt * rate_hz` must be a whole number (to 1e-6)"}, p.rate_hz,
@@ -391,9 +391,9 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
               "point, each step's replacing the last with its impulses; fewer solver rows)"},
              p.ground_contact, kGroundContact);
     v.choice({"velocity_sensing", "",
-              "the robots' sensed velocity: \"instant\" (at the sampling instant, as the pose: Bullet's velocity of "
-              "the last physics step turned by half that step's yaw) or \"step\" (Bullet's as stored, half a step's "
-              "yaw behind the path in a turn: a radial tracking bias that grows with the physics step)"},
+              "the robots' sensed velocity and yaw rate: \"instant\" (at the sampling instant, as the pose: the last "
+              "two physics steps' extrapolated by half a step) or \"step\" (Bullet's as stored, half a step before "
+              "the pose: tracking biases that grow with the physics step)"},
              p.velocity_sensing, kVelocitySensing);
     v.choice({"wheel_gyroscopic", "",
               "the wheels' gyroscopic term: \"bullet\" (Bullet's implicit one; its error at the wheels' spin rate "

@@ -31,11 +31,7 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotBody& model, int id,
   const double z_c = chassis_com_height(model);
   axle_to_com_ = model.chassis.offset;
   axle_below_com_ = z_c - r;
-  // Bullet moves a body over a step with the velocity solved at its start, then turns it: the
-  // stored velocity is that of the step just taken (its chord), while the pose is at its end.
-  // In a turn at yaw rate omega the path there points omega h / 2 further on (the mean of this
-  // chord and the next), and a rolling robot's velocity with it.
-  if (world.spec().velocity_sensing == WorldSpec::VelocitySensing::Instant) sensing_lead_ = 0.5 * world.time_step();
+  sense_at_instant_ = world.spec().velocity_sensing == WorldSpec::VelocitySensing::Instant;
   brake_torque_ = model.motor.brake_torque;
   // Stable for the lightest case (a wheel off the ground): one step removes half its spin.
   brake_gain_ = 0.5 * props.wheel_spin_inertia / world.time_step();
@@ -138,6 +134,11 @@ void DiffDriveBody::engage_brake() {
 }
 
 void DiffDriveBody::apply_torques(double dt) {
+  if (sense_at_instant_) {
+    p_chord_before_ = axle_chord_velocity();
+    omega_chord_before_ = chassis_->getAngularVelocity().z();
+    chord_step_ = world_.steps();
+  }
   const btVector3 axis = spin_axis(*chassis_);
   double left = tau_left_;
   double right = tau_right_;
@@ -156,27 +157,35 @@ void DiffDriveBody::apply_torques(double dt) {
   chassis_->applyTorqueImpulse(axis * (-(left + right) * dt));
 }
 
+Eigen::Vector2d DiffDriveBody::axle_chord_velocity() const {
+  const btMatrix3x3& basis = chassis_->getWorldTransform().getBasis();
+  const btVector3 to_axle = basis * btVector3(-axle_to_com_, 0.0, -axle_below_com_);
+  const btVector3 v = chassis_->getLinearVelocity() + chassis_->getAngularVelocity().cross(to_axle);
+  return {v.x(), v.y()};
+}
+
 DiffDriveState DiffDriveBody::state() const {
   const btTransform& t = chassis_->getWorldTransform();
   const btMatrix3x3& basis = t.getBasis();
-  const btVector3 to_axle = basis * btVector3(-axle_to_com_, 0.0, -axle_below_com_);
-  const btVector3 axle = t.getOrigin() + to_axle;
+  const btVector3 axle = t.getOrigin() + basis * btVector3(-axle_to_com_, 0.0, -axle_below_com_);
   const btVector3& w = chassis_->getAngularVelocity();
-  const btVector3 axle_velocity = chassis_->getLinearVelocity() + w.cross(to_axle);
   const btVector3 forward = basis.getColumn(0);
   DiffDriveState s;
   s.q = {axle.x(), axle.y()};
-  s.p = {axle_velocity.x(), axle_velocity.y()};
-  if (sensing_lead_ != 0.0) {
-    const double lead = sensing_lead_ * w.z();  // rad
-    const double c = std::cos(lead);
-    const double sn = std::sin(lead);
-    s.p = Eigen::Vector2d(c * s.p.x() - sn * s.p.y(), sn * s.p.x() + c * s.p.y());
+  s.p = axle_chord_velocity();
+  s.omega = w.z();
+  // Bullet moves a body over a step with the velocity solved at the step's start: the stored
+  // velocity is the chord of the step just taken, the velocity half a step before the pose,
+  // which is at the step's end. At the sampling instant the velocity is the last two chords
+  // extrapolated by that half step (in a turn the path points omega h / 2 further on; under
+  // an acceleration a the speed is a h / 2 more), known once a step has passed since the last.
+  if (sense_at_instant_ && chord_step_ + 1 == world_.steps()) {
+    s.p += 0.5 * (s.p - p_chord_before_);
+    s.omega += 0.5 * (s.omega - omega_chord_before_);
   }
   s.theta = std::atan2(forward.y(), forward.x());
   const Eigen::Vector2d heading(std::cos(s.theta), std::sin(s.theta));
   s.v = s.p.dot(heading);
-  s.omega = w.z();
   const btVector3 axis = basis.getColumn(1);
   s.wheel_left = (wheel_left_->getAngularVelocity() - w).dot(axis);
   s.wheel_right = (wheel_right_->getAngularVelocity() - w).dot(axis);

@@ -12,4 +12,16 @@ std::optional<int> WorldSpec::substeps(double dt) const {
   return static_cast<int>(rounded);
 }
 
+WorldSpec WorldSpec::full_model() {
+  WorldSpec w;
+  w.rate_hz = 240.0;
+  w.solver_iterations = 10;
+  w.joint_erp = 0.2;
+  w.aabb_prediction = 0.0;
+  w.caster = Caster::Contact;
+  w.ground_contact = GroundContact::Bullet;
+  w.wheel_gyroscopic = WheelGyroscopic::Bullet;
+  return w;
+}
+
 }  // namespace polyform

@@ -156,8 +156,8 @@ TEST(BadInput, OneToleranceForTheWholeNumberOfPhysicsSteps) {
   EXPECT_FALSE(p.substeps(0.001));  // 0.24 of a step
   const Experiment e =
       load_experiment(json::parse(R"({"sim": {"dt": 0.016666667}, "plan": {"max_acceleration": "unlimited"}})"));
-  EXPECT_EQ(e.physics.substeps(e.sim.dt), 4);
-  EXPECT_NE(text_error(R"({"sim": {"dt": 0.017}})").find("sim.dt * rate_hz = 4.08)"), std::string::npos);
+  EXPECT_EQ(e.physics.substeps(e.sim.dt), 2);  // at the default 120 Hz
+  EXPECT_NE(text_error(R"({"sim": {"dt": 0.017}})").find("sim.dt * rate_hz = 2.04)"), std::string::npos);
 }
 
 TEST(BadInput, NumbersNoDoubleCanHoldGiveTheLineAndColumn) {

@@ -1,10 +1,10 @@
 // BulletPlant: DFL tracking on physical robots, the start from rest and the stop at a point,
 // contacts, failures and determinism. Figures quoted in comments were measured on this build
-// (240 Hz physics, 60 Hz control, assets/robots/diff_drive.json, K_p = K_d = 4).
+// (the default physics, 120 Hz, and the full model at 240 Hz; 60 Hz control,
+// assets/robots/diff_drive.json, K_p = K_d = 4).
 #include "polyform/models/bullet_plant.hpp"
 #include "support/manoeuvres.hpp"
 #include "support/robots.hpp"
-#include "support/swarm.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,11 +19,10 @@ namespace {
 
 constexpr double kDt = 1.0 / 60.0;
 
-// The swarm settings (configs/swarm_1000.json: 120 Hz, 16 solver iterations, joint ERP 0.3, the
-// caster as a one-row support, one ground contact point per wheel, no gyroscopic term on the
-// wheels): real time at 1000 robots (bench/step_bench.cpp), the accuracy in docs/physics.md.
-// Swarm figures quoted "before" are at 18 iterations with Bullet's ground contact manifolds.
-WorldSpec swarm() { return testing::swarm_physics(); }
+// Every accuracy check runs at the default physics (120 Hz, 10 iterations, the caster a support,
+// one ground point per wheel, no gyroscopic term on the wheels) and, with the same bounds, at
+// the full model (WorldSpec::full_model(): 240 Hz, every option at its most detailed).
+WorldSpec full() { return WorldSpec::full_model(); }
 
 void print_physics(const WorldSpec& p) { std::printf("%.0f Hz, %d iterations: ", p.rate_hz, p.solver_iterations); }
 
@@ -47,7 +46,7 @@ struct Run {
   bool holding = false;
 };
 
-// `physics`: the defaults (240 Hz, 10 solver iterations) or the swarm settings (swarm()).
+// `physics`: the defaults or the full model (full()).
 Run track(const ReferenceFn& ref, const Pose2& start, double duration, double transient, const WorldSpec& physics) {
   Experiment e;
   e.physics = physics;
@@ -132,10 +131,9 @@ void check_circle(const WorldSpec& physics) {
   print_physics(physics);
   print("circle R 30 m, 8 m/s", r);
   ASSERT_TRUE(r.finite);
-  // Measured after 15 s: RMS 1.4 mm, max 1.4 mm (swarm settings: 0.6 mm, 0.6 mm; before 0.7 mm,
-  // 0.7 mm, 1.8 mm with Bullet's gyroscopic term on the wheels; with the velocity sensed half a physics step behind,
-  // physics.velocity_sensing "step", 3.0 mm, and 6.0 mm at the swarm settings with that term;
-  // with one friction direction as well 4.8 and 5.2 mm at 240 Hz). Asserted about 3x the latter.
+  // Measured after 15 s: RMS 0.9 mm, max 0.9 mm (full model: 1.4 mm, 1.4 mm; with the velocity
+  // sensed as Bullet stores it, physics.velocity_sensing "step", 3.0 mm at 240 Hz; with one
+  // friction direction as well 4.8 and 5.2 mm at 240 Hz). Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.015);
   EXPECT_LT(r.max_after, 0.02);
   expect_smooth(r);
@@ -148,21 +146,19 @@ void check_figure_eight(const WorldSpec& physics) {
   print_physics(physics);
   print("figure-eight 60 x 30 m", r);
   ASSERT_TRUE(r.finite);
-  // Measured after 15 s (one period is 31.4 s): RMS 10.4 mm, max 15.8 mm (swarm settings:
-  // 10.6 mm, 15.8 mm, before 16.5 mm; with "step" velocity sensing 10.2 and 16.2 mm, swarm with Bullet's wheel
-  // gyroscopic term 10.8 and 16.9 mm; with one friction direction and "step" 12.5 and 19.3 mm).
+  // Measured after 15 s (one period is 31.4 s): RMS 10.6 mm, max 16.3 mm (full model: 10.5 mm,
+  // 16.0 mm; with one friction direction and "step" sensing at 240 Hz 12.5 and 19.3 mm).
   // Asserted about 3x the latter.
   EXPECT_LT(r.rms_after, 0.04);
   EXPECT_LT(r.max_after, 0.06);
   expect_smooth(r);
 }
 
-// The accuracy figures of docs/physics.md at the default physics settings and, with the same
-// bounds, at the swarm settings (configs/swarm_1000.json).
+// The accuracy figures at the default physics and, with the same bounds, at the full model.
 TEST(BulletPlant, TracksACircleFromRest) { check_circle(WorldSpec{}); }
-TEST(BulletPlant, TracksACircleFromRestSwarm) { check_circle(swarm()); }
+TEST(BulletPlant, TracksACircleFromRestFullModel) { check_circle(full()); }
 TEST(BulletPlant, TracksAFigureEight) { check_figure_eight(WorldSpec{}); }
-TEST(BulletPlant, TracksAFigureEightSwarm) { check_figure_eight(swarm()); }
+TEST(BulletPlant, TracksAFigureEightFullModel) { check_figure_eight(full()); }
 
 void check_rest_to_rest(const WorldSpec& physics) {
   // 40 m in 10 s (peak 7.5 m/s), starting at rest with xi = 0 and ending at rest.
@@ -172,17 +168,16 @@ void check_rest_to_rest(const WorldSpec& physics) {
   print("rest-to-rest 40 m", r);
   std::printf("  final error %.4f m, speed %.2e m/s\n", (r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), r.last_v);
   ASSERT_TRUE(r.finite);
-  // Measured: 4.4 mm RMS after 12 s, at rest 4.4 mm from the point, holding (stop zone);
-  // swarm settings: 5.4 mm RMS, at rest 5.4 mm from the point (before 5.3 mm; the same with
-  // "step" sensing: a straight move does not turn).
+  // Measured: 3.6 mm RMS after 12 s, at rest 3.6 mm from the point, holding (stop zone); full
+  // model: 3.5 mm, 3.5 mm.
   EXPECT_LT((r.last.q - Eigen::Vector2d(40.0, 0.0)).norm(), 0.01);
   EXPECT_LT(std::abs(r.last_v), 1e-3);
   EXPECT_TRUE(r.holding);
   expect_smooth(r);
 }
 
-// Measured: at rest 4.3 mm from the point (swarm settings: 5.3 mm; before 5.2 mm, 5.3 mm with
-// "step" velocity sensing and Bullet's wheel gyroscopic term); yaw rate below 0.5 m/s at most 0.49 rad/s (0.49).
+// Measured: at rest 3.5 mm from the point (full model: 3.4 mm); yaw rate below 0.5 m/s at most
+// 0.49 rad/s (0.49).
 void check_sideways_start(const WorldSpec& physics) {
   // The goal lies 90 degrees to the left of the heading: the exact law would demand an
   // infinite yaw rate at t = 0. The robot must drive off forward and curve round.
@@ -199,9 +194,9 @@ void check_sideways_start(const WorldSpec& physics) {
 }
 
 TEST(BulletPlant, StartsFromRestAndStopsAtAPointSmoothly) { check_rest_to_rest(WorldSpec{}); }
-TEST(BulletPlant, StartsFromRestAndStopsAtAPointSmoothlySwarm) { check_rest_to_rest(swarm()); }
+TEST(BulletPlant, StartsFromRestAndStopsAtAPointSmoothlyFullModel) { check_rest_to_rest(full()); }
 TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStops) { check_sideways_start(WorldSpec{}); }
-TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStopsSwarm) { check_sideways_start(swarm()); }
+TEST(BulletPlant, StartsSidewaysFromRestWithoutSpinningAndStopsFullModel) { check_sideways_start(full()); }
 
 // Measured feed with the paper's start-up demand (about 5 g) held for 6 s: the cap keeps the
 // robot's acceleration at what the model allows and xi never runs away from the real speed.
@@ -237,12 +232,12 @@ TEST(BulletPlant, AdvanceRejectsAStepThatIsNotAWholeNumberOfPhysicsSteps) {
   BulletPlant plant(e, model());
   plant.add_robot(0, pose(0.0, 0.0, 0.0));
   std::vector<Command> commands(1);
-  EXPECT_THROW(plant.advance(commands, 1.0 / 50.0), std::invalid_argument);  // 4.8 steps
+  EXPECT_THROW(plant.advance(commands, 1.0 / 50.0), std::invalid_argument);  // 2.4 steps
   EXPECT_THROW(plant.advance(commands, 0.0), std::invalid_argument);
   std::vector<Command> two(2);
   EXPECT_THROW(plant.advance(two, kDt), std::invalid_argument);
-  plant.advance(commands, 1.0 / 30.0);  // 8 steps
-  EXPECT_EQ(plant.world().steps(), 8);
+  plant.advance(commands, 1.0 / 30.0);  // 4 steps
+  EXPECT_EQ(plant.world().steps(), 4);
 }
 
 TEST(BulletPlant, ReportsColumnsFootprintAndGeometry) {
@@ -281,8 +276,9 @@ void check_contacts(const WorldSpec& physics) {
     EXPECT_GT(c.time, 0.5);
   }
   // Measured: first robot-robot contact at 2.12 s, robot-obstacle at 2.30 s; the PD command keeps
-  // pushing, so the bodies bounce and touch again (about ten onsets in 8 s). A contact that
-  // chattered every physics step would give hundreds (8 s = 1920 steps at 240 Hz).
+  // pushing, so the bodies bounce and touch again (4 onsets in 8 s at the defaults, 16 with the
+  // full model). A contact that chattered every physics step would give hundreds (8 s = 960
+  // steps at 120 Hz).
   EXPECT_GE(robot, 1);
   EXPECT_GE(obstacle, 1);
   EXPECT_LE(contacts.size(), 30u);
@@ -294,7 +290,7 @@ void check_contacts(const WorldSpec& physics) {
 }
 
 TEST(BulletPlant, RecordsRobotAndObstacleContacts) { check_contacts(WorldSpec{}); }
-TEST(BulletPlant, RecordsRobotAndObstacleContactsSwarm) { check_contacts(swarm()); }
+TEST(BulletPlant, RecordsRobotAndObstacleContactsFullModel) { check_contacts(full()); }
 
 TEST(BulletPlant, FailedRobotBrakesToRestAndStays) {
   Experiment e;

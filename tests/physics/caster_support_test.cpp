@@ -61,7 +61,7 @@ TEST(CasterSupport, DoesNotPullWhileAboveTheGroundThenHolds) {
 TEST(CasterSupport, ARobotStandsAsOnItsCasterBall) {
   double height[2] = {0.0, 0.0};
   for (int k = 0; k < 2; ++k) {
-    WorldSpec spec;
+    WorldSpec spec = WorldSpec::full_model();  // 240 Hz, Bullet's joint ERP: the hinges hold to 0.1 mm
     spec.caster = k == 0 ? WorldSpec::Caster::Contact : WorldSpec::Caster::Support;
     BulletWorld world(spec);
     DiffDriveBody body(world, testing::model().body, 0, testing::pose(0.0, 0.0, 0.0));

@@ -10,7 +10,6 @@
 #include "polyform/physics/bullet_world.hpp"
 #include "polyform/physics/diff_drive_body.hpp"
 #include "support/robots.hpp"
-#include "support/swarm.hpp"
 
 namespace polyform {
 namespace {
@@ -32,8 +31,8 @@ void print_onsets(const char* what, const WorldSpec& spec, const std::vector<Con
               out.size(), out.empty() ? -1.0 : out[0].time);
 }
 
-// The swarm settings of docs/physics.md (configs/swarm_1000.json): contacts must be found there too.
-WorldSpec swarm() { return testing::swarm_physics(); }
+// The full model (WorldSpec::full_model(), 240 Hz): contacts must be found there too.
+WorldSpec full() { return WorldSpec::full_model(); }
 
 void check_two_robots(const WorldSpec& spec) {
   BulletWorld world(spec);
@@ -50,9 +49,9 @@ void check_two_robots(const WorldSpec& spec) {
   EXPECT_TRUE(out.empty());
   run(world, {&a, &b, &lone}, 2.5, tracker);
   tracker.drain(out);
-  // Measured: the first impact at 1.85 s, then the chassis bounce apart on their hinged wheels and
-  // the motors, still pushing, make a second impact at 2.25 s. A contact that chattered every
-  // physics step would give hundreds.
+  // Measured: the first impact at 1.85 s (at the defaults the one onset; with the full model the
+  // chassis bounce apart on their hinged wheels and the motors, still pushing, make a second
+  // impact). A contact that chattered every physics step would give hundreds.
   print_onsets("head-on", spec, out);
   ASSERT_GE(out.size(), 1u);
   EXPECT_LE(out.size(), 3u);
@@ -68,7 +67,7 @@ void check_two_robots(const WorldSpec& spec) {
 }
 
 TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherAreRecorded) { check_two_robots(WorldSpec{}); }
-TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherAreRecordedSwarm) { check_two_robots(swarm()); }
+TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherAreRecordedFullModel) { check_two_robots(full()); }
 
 void check_obstacle(const WorldSpec& spec) {
   BulletWorld world(spec);
@@ -85,7 +84,7 @@ void check_obstacle(const WorldSpec& spec) {
   run(world, {&a}, 4.0, tracker);
   std::vector<ContactOnset> out;
   tracker.drain(out);
-  // Measured: impact at 2.68 s, a bounce, a second impact at 3.05 s.
+  // Measured: impact at 2.69 s (2.68 s with the full model), a bounce, a second impact.
   print_onsets("into an obstacle", spec, out);
   ASSERT_GE(out.size(), 1u);
   EXPECT_LE(out.size(), 3u);
@@ -99,7 +98,7 @@ void check_obstacle(const WorldSpec& spec) {
 }
 
 TEST(ContactTracker, RobotDrivenAtAnObstacleRecordsItsIndex) { check_obstacle(WorldSpec{}); }
-TEST(ContactTracker, RobotDrivenAtAnObstacleRecordsItsIndexSwarm) { check_obstacle(swarm()); }
+TEST(ContactTracker, RobotDrivenAtAnObstacleRecordsItsIndexFullModel) { check_obstacle(full()); }
 
 }  // namespace
 }  // namespace polyform

@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
 #include "polyform/physics/bullet_world.hpp"
 #include "support/robots.hpp"
-#include "support/swarm.hpp"
 
 namespace polyform {
 namespace {
@@ -78,10 +78,11 @@ void check_straight(const WorldSpec& spec) {
       body.joint_error());
 }
 
-// At the default physics settings and, with the same bounds, at the swarm settings
-// (configs/swarm_1000.json; docs/physics.md).
+// At the default physics and, with the same bounds, at the full model (WorldSpec::full_model()).
 TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRate) { check_straight(WorldSpec{}); }
-TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRateSwarm) { check_straight(testing::swarm_physics()); }
+TEST(DiffDriveBody, EqualTorquesAccelerateStraightAtThePredictedRateFullModel) {
+  check_straight(WorldSpec::full_model());
+}
 
 TEST(DiffDriveBody, NoHeadingDriftAtSpeed) {
   BulletWorld world(WorldSpec{});
@@ -104,8 +105,8 @@ TEST(DiffDriveBody, NoHeadingDriftAtSpeed) {
 // Opposite torques +-T: at v = 0 the model gives J_e omega' = 2 b T / r. With the centre of
 // mass d ahead of the axle the coupled model also pushes the axle forward, M_e v' = m_d omega^2
 // (the prototype's "a spin is not a spin"), and slows the spin by m_d v omega / J_e.
-// Measured: omega follows the coupled model to 6e-4 (1.23051 against 1.23127 rad/s at 1 s; the
-// uncoupled J_e omega' = 2bT/r gives 1.3 % more), and the forward drift matches it to 1 %.
+// Measured: omega follows the coupled model to 4e-3 (1.23603 against 1.23155 rad/s at 1 s; the
+// uncoupled J_e omega' = 2bT/r gives 1.3 % more), and the forward drift matches it to 1.3 %.
 // (With one friction direction, physics.friction_directions = 1, Bullet let the axle creep
 // sideways at about 2 cm/s instead of providing the full lateral force, and omega followed the
 // uncoupled value to 1e-4.) Asserted: omega within 0.5 % of the coupled model's (less than half
@@ -125,7 +126,8 @@ TEST(DiffDriveBody, OppositeTorquesSpinInPlaceAsTheModelPredicts) {
   double yaw = 0.0;
   Eigen::Vector2d drift = Eigen::Vector2d::Zero();
   const double h = world.time_step();
-  for (int k = 0; k < 240; ++k) {  // 1 s
+  const long steps = std::lround(1.0 / h);  // 1 s
+  for (long k = 0; k < steps; ++k) {
     body.apply_torques(h);
     world.step();
     const double v_dot = d.m_d * omega * omega / d.M_e;
@@ -188,9 +190,9 @@ SteadyTurn steady_turn(const WorldSpec& spec, double v, double omega) {
 // In a steady turn the sensed velocity points along the path at the sampling instant. The path
 // is read from the poses alone: the central difference over the physics steps around it.
 // Bullet's stored velocity is that of the step just taken and points half a step's yaw,
-// omega h / 2, behind ("step" sensing); "instant" turns it by that much.
-// Measured (6 m/s at 0.18 rad/s): instant -0.001 and +0.000 mrad off the path at 240 and 120 Hz;
-// step -0.374 and -0.750 mrad, omega h / 2 to 0.3 %. Asserted to 2 % of omega h / 2.
+// omega h / 2, behind ("step" sensing); "instant" extrapolates the last two steps' by half a step.
+// Measured (6 m/s at 0.12 rad/s): instant +0.000 and +0.001 mrad off the path at 120 and 240 Hz;
+// step -0.750 and -0.374 mrad, omega h / 2 to 0.3 %. Asserted to 2 % of omega h / 2.
 double sensing_lag_over_half_step_yaw(WorldSpec spec, WorldSpec::VelocitySensing sensing) {
   spec.velocity_sensing = sensing;
   const auto states = steady_turn(spec, 6.0, 0.2).states;
@@ -211,9 +213,63 @@ double sensing_lag_over_half_step_yaw(WorldSpec spec, WorldSpec::VelocitySensing
 }
 
 TEST(DiffDriveBody, SensedVelocityPointsAlongThePathInATurn) {
-  for (const WorldSpec& spec : {WorldSpec{}, testing::swarm_physics()}) {
+  for (const WorldSpec& spec : {WorldSpec{}, WorldSpec::full_model()}) {
     EXPECT_NEAR(sensing_lag_over_half_step_yaw(spec, WorldSpec::VelocitySensing::Instant), 0.0, 0.02);
     EXPECT_NEAR(sensing_lag_over_half_step_yaw(spec, WorldSpec::VelocitySensing::Step), -1.0, 0.02);
+  }
+}
+
+// Under acceleration the sensed speed and yaw rate are those at the sampling instant, as read
+// from the poses alone (central differences over the physics steps around it). Bullet's stored
+// velocities are the last step's chords, half a step before the pose: a h / 2 slow under an
+// acceleration a ("step"); "instant" extrapolates the last two by half a step. Measured (a robot
+// from rest under 40 and 70 N m, 0.1-0.6 s): instant +0.004 of the half step's change in speed
+// and +0.002 in yaw rate at 120 Hz (+0.004, +0.001 at 240 Hz), step -0.996 and -0.999 (-0.996,
+// -0.999). Asserted to 5 % of it.
+struct InstantLag {
+  double speed = 0.0;     // mean (sensed - from the poses) / (a h / 2)
+  double yaw_rate = 0.0;  // the same for omega
+};
+
+InstantLag sensing_lag_under_acceleration(WorldSpec spec, WorldSpec::VelocitySensing sensing) {
+  spec.velocity_sensing = sensing;
+  BulletWorld world(spec);
+  DiffDriveBody body(world, model().body, 0, pose(0.0, 0.0, 0.0));
+  const double h = world.time_step();
+  body.set_wheel_torques(40.0, 70.0);
+  std::vector<DiffDriveState> states;
+  for (long k = 0; k < std::lround(0.6 / h); ++k) {
+    states.push_back(body.state());
+    body.apply_torques(h);
+    world.step();
+  }
+  double speed_lag = 0.0;
+  double yaw_lag = 0.0;
+  double speed_half_step = 0.0;
+  double yaw_half_step = 0.0;
+  for (std::size_t k = static_cast<std::size_t>(std::lround(0.1 / h)); k + 1 < states.size(); ++k) {
+    const double speed = (states[k + 1].q - states[k - 1].q).norm() / (2.0 * h);
+    const double yaw_rate =
+        std::remainder(states[k + 1].theta - states[k - 1].theta, 2.0 * std::numbers::pi) / (2.0 * h);
+    speed_lag += states[k].p.norm() - speed;
+    yaw_lag += states[k].omega - yaw_rate;
+    speed_half_step += 0.25 * (states[k + 1].p.norm() - states[k - 1].p.norm());  // a h / 2
+    yaw_half_step += 0.25 * (states[k + 1].omega - states[k - 1].omega);
+  }
+  std::printf("%.0f Hz, %s: speed %+.4f of a h / 2, yaw rate %+.4f of alpha h / 2\n", spec.rate_hz,
+              sensing == WorldSpec::VelocitySensing::Instant ? "instant" : "step", speed_lag / speed_half_step,
+              yaw_lag / yaw_half_step);
+  return {speed_lag / speed_half_step, yaw_lag / yaw_half_step};
+}
+
+TEST(DiffDriveBody, SensedSpeedAndYawRateAreThoseAtTheSamplingInstantUnderAcceleration) {
+  for (const WorldSpec& spec : {WorldSpec{}, WorldSpec::full_model()}) {
+    const InstantLag instant = sensing_lag_under_acceleration(spec, WorldSpec::VelocitySensing::Instant);
+    const InstantLag step = sensing_lag_under_acceleration(spec, WorldSpec::VelocitySensing::Step);
+    EXPECT_NEAR(instant.speed, 0.0, 0.05);
+    EXPECT_NEAR(instant.yaw_rate, 0.0, 0.05);
+    EXPECT_NEAR(step.speed, -1.0, 0.05);
+    EXPECT_NEAR(step.yaw_rate, -1.0, 0.05);
   }
 }
 
@@ -238,10 +294,10 @@ double turn_torque_over_model(WorldSpec spec, WorldSpec::WheelGyroscopic gyrosco
 // 120 Hz); with Bullet's x 1.0122 at 120 Hz and x 1.0064 at 240 Hz, the excess 1.9 times larger
 // at the longer step.
 TEST(DiffDriveBody, ATurnTakesTheModelsTorqueWithoutTheWheelsGyroscopicTerm) {
-  WorldSpec at_120 = testing::swarm_physics();
+  const WorldSpec at_120;  // the defaults
   EXPECT_NEAR(turn_torque_over_model(at_120, WorldSpec::WheelGyroscopic::None), 1.0, 0.001);
   const double bullet_120 = turn_torque_over_model(at_120, WorldSpec::WheelGyroscopic::Bullet);
-  const double bullet_240 = turn_torque_over_model(WorldSpec{}, WorldSpec::WheelGyroscopic::Bullet);
+  const double bullet_240 = turn_torque_over_model(WorldSpec::full_model(), WorldSpec::WheelGyroscopic::Bullet);
   EXPECT_GT(bullet_120 - 1.0, 0.005);
   EXPECT_NEAR((bullet_120 - 1.0) / (bullet_240 - 1.0), 2.0, 0.3);  // in proportion to the step
 }

@@ -45,7 +45,7 @@ TEST(IslandWorld, BitIdenticalToBulletsOwnIslandCallbackOnAnyNumberOfThreads) {
   expect_identical(stock, run(WorldSpec::Islands::Indexed, 3));
 }
 
-// The swarm settings' broadphase boxes reach three half-extents ahead of a moving body
+// The default physics' broadphase boxes reach three half-extents ahead of a moving body
 // (WorldSpec::aabb_prediction), so that a box leaves its place in the tree, which then has to be
 // updated and searched for new pairs, far less often. The shared-out step stays bit-identical to
 // Bullet's with it. It changes which pairs exist, and with them the order in which Bullet sorts
@@ -55,7 +55,7 @@ TEST(IslandWorld, ABroadphaseReachingAheadMovesFewerBoxes) {
   const auto with = run(WorldSpec::Islands::Bullet, 1, 3.0, WorldSpec::SolverRows::Bullet);
   expect_identical(with, run(WorldSpec::Islands::Indexed, 2, 3.0));
   const auto without = run(WorldSpec::Islands::Bullet, 1);
-  // Measured: 40450 box moves without the reach, 2017 with it; loners 0.058 mm apart.
+  // Measured: 35961 box moves without the reach, 1983 with it; loners 0.103 mm apart.
   std::printf("broadphase tree updates in 3 s: %ld without the reach, %ld with it\n", without.tree_updates,
               with.tree_updates);
   EXPECT_LT(with.tree_updates, without.tree_updates / 10);

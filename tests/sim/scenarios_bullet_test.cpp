@@ -82,8 +82,8 @@ TEST(PaperResultScenariosBullet, ObstaclePassKeepsOutOfTheObstacleButTwoRobotsTo
   EXPECT_GT(num(m, "min_obstacle_clearance_m"), 0.0);
   EXPECT_EQ(m["obstacle_contacts"], 0);
   // Squeezed beside the obstacle (see the config's description): robots 3 and 4 touch at 14.9 s
-  // and again at 16.1 s (once, at the first, with one friction direction).
-  EXPECT_EQ(m["robot_contacts"], 2);
+  // (with the full model at 240 Hz, WorldSpec::full_model(), again at 16.1 s).
+  EXPECT_EQ(m["robot_contacts"], 1);
   EXPECT_EQ(m["shape_final"], "6+0");
   // With the measured feed the same pass has no contact (measured: closest 4.08 m).
   const auto measured = bullet("paper_result_obstacle", "measured");

@@ -34,15 +34,14 @@ TEST(JoinScenario, OnPhysicalRobotsTheHexagonIsBarelyFormedAt200s) {
   const auto dir = testing::temp_dir("join-bullet") / "out";
   const auto m = testing::run_doc(testing::scenario_doc("join", {{"render", {{"enabled", false}}}}), dir);
   EXPECT_EQ(m["shape_final"], "6+0");
-  // Measured 0.0566 (0.0619 with the velocity sensed as Bullet stores it, half a physics step
-  // behind; 0.0472 with one friction direction as well).
-  EXPECT_NEAR(m["polygon_error_final"].get<double>(), 0.057, 0.005);
+  // Measured 0.0510 at the default physics (0.0566 with the full model at 240 Hz and the velocity
+  // turned but not extrapolated to the sampling instant, 0.0619 with it as Bullet stores it).
+  EXPECT_NEAR(m["polygon_error_final"].get<double>(), 0.051, 0.005);
   EXPECT_EQ(m["robot_contacts"], 0);
-  // Before the join the robots sit on their ideal agents (5.7e-5 m). The re-forming after it
+  // Before the join the robots sit on their ideal agents (7.4e-5 m). The re-forming after it
   // asks for slow moves of a metre or so from near rest, which the nonholonomic robots do not
-  // track: they circle their agents, still 1.61 m off at t = 150 s (0.59-1.63 m from 120 s on;
-  // with the velocity sensed half a physics step behind 1.38 m and 0.54-1.63 m; with one
-  // friction direction as well 1.21 m and 1.2-1.3 m).
+  // track: they circle their agents, still 1.58 m off at t = 150 s (0.54-1.63 m from 120 s on;
+  // 1.61 m and 0.59-1.63 m with the full model at 240 Hz before the sensing's extrapolation).
   const std::string ts = testing::read_file(dir / "timeseries.csv");
   auto tracking_at = [&](const std::string& t) {
     const std::string row = row_at(ts, t);

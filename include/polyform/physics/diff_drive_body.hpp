@@ -44,7 +44,8 @@ class DiffDriveBody {
   void set_wheel_torques(double left, double right);
   /// Motors off for good; from then on the holding brake acts on the wheels.
   void engage_brake();
-  /// Applies this physics step's torque impulses (motor or brake); call before every step.
+  /// Applies this physics step's torque impulses (motor or brake); call before every step
+  /// (it also records the velocities the sensing at the sampling instant extrapolates from).
   void apply_torques(double dt);
 
   [[nodiscard]] DiffDriveState state() const;
@@ -58,10 +59,18 @@ class DiffDriveBody {
   [[nodiscard]] const btRigidBody& chassis() const { return *chassis_; }
 
  private:
+  /// The axle midpoint's velocity as Bullet stores it (the last step's chord), m/s.
+  [[nodiscard]] Eigen::Vector2d axle_chord_velocity() const;
+
   BulletWorld& world_;
-  double axle_to_com_ = 0.0;     // m, chassis centre of mass ahead of the axle midpoint
-  double axle_below_com_ = 0.0;  // m, axle below the chassis centre of mass
-  double sensing_lead_ = 0.0;    // s, yaw rate to heading lead of the sensed velocity (h / 2 or 0)
+  double axle_to_com_ = 0.0;      // m, chassis centre of mass ahead of the axle midpoint
+  double axle_below_com_ = 0.0;   // m, axle below the chassis centre of mass
+  bool sense_at_instant_ = true;  // WorldSpec::VelocitySensing::Instant
+  // The velocities Bullet stored before the last step (apply_torques records them), and the
+  // world's step count then: state() extrapolates from them when exactly one step has passed.
+  Eigen::Vector2d p_chord_before_ = Eigen::Vector2d::Zero();
+  double omega_chord_before_ = 0.0;
+  long chord_step_ = -2;
   double brake_torque_ = 0.0;
   double brake_gain_ = 0.0;  // N m s/rad
   double tau_left_ = 0.0;
