@@ -87,9 +87,9 @@ TEST(NewCli, WritesAWholeExperimentWithTheLawAndThePlanOfGains) {
 // Polygons far smaller than the paper's, down to near the smallest diff_drive allows, as a user
 // writes them with `polyform new`, on the physical robots with both feeds. Measured (seeds 21,
 // 22): every run regular with the requested side, no contact, closest pair 3.22 m (9-gon of
-// side 12 m) to 4.8 m; the virtual feed's worst tracking error 0.18 ... 0.71 m but 4.4 m for the
-// hexagon of side 8 m from seed 21 (small polygons are where the unicycle agents' robots still
-// lag, docs/formation.md).
+// side 12 m) to 4.85 m; the virtual feed's worst tracking error 0.27 ... 0.42 m but 1.85 and
+// 4.58 m for the hexagon of side 8 m from seeds 21 and 22 (small polygons are where the unicycle
+// agents' robots still lag, docs/formation.md).
 TEST(NewCli, TheRobotsFormTheSmallPolygonsItWrites) {
   const auto dir = testing::temp_dir("new-cli-small");
   struct Polygon {
@@ -160,8 +160,8 @@ TEST(NewCli, TheRobotsPassAGateNarrowerThanTheRingAndReform) {
 
 // Robot 2 of the hexagon `new` writes fails at 70 s, on the ring by then: `new` writes
 // law.failed_robots "neighbour", so only the barrier keeps the others off it, and the pentagon
-// is exact 60 s later on both feeds (measured: error 0.0026 ... 0.0027). As a beta obstacle (the
-// paper's treatment) its reach holds the survivors off their places: error 0.043 ... 0.046.
+// is exact 60 s later on both feeds (measured: error 0.0006 ... 0.0034). As a beta obstacle (the
+// paper's treatment) its reach holds the survivors off their places: error 0.045.
 TEST(NewCli, AFailedRobotOnTheRingIsPassedAndThePentagonReforms) {
   const auto dir = testing::temp_dir("new-cli-fail");
   const auto made = run_polyform("new --robots 6 --side 20 --out fail.json", dir);
@@ -196,8 +196,9 @@ TEST(NewCli, AFailedRobotOnTheRingIsPassedAndThePentagonReforms) {
 // A robot fails as the hexagon `new` writes arrives at the goal (event grid seeds 6336 and 6310,
 // robot 5 at 68.9 s and robot 3 at 74.6 s, measured feed): the stopped robot ends on or next to
 // the new ring. With the printed centre point, which crept the last 15-25 m for a minute, and
-// the rule's earlier 0.15 1/s, the pentagon's error 60 s later was 0.159 and 0.066; with the
-// ruled centre point (a double pole at 0.2 1/s) and 0.2 1/s it is 0.0069 and 0.0033 (measured).
+// the rule's earlier 0.15 1/s, the pentagon's error 60 s later was 0.159 and 0.066 (at the former
+// defaults, the full model at 240 Hz); with the ruled centre point (a double pole at 0.2 1/s) and
+// 0.2 1/s it is 0.0066 and 0.0047 (measured).
 TEST(NewCli, AFailureNearTheGoalReformsWithinAMinute) {
   const auto dir = testing::temp_dir("new-cli-late-fail");
   for (const FailureCase& c : {FailureCase{6336, 5, 68.9}, FailureCase{6310, 3, 74.6}}) {
@@ -214,7 +215,8 @@ TEST(NewCli, AFailureNearTheGoalReformsWithinAMinute) {
 // On the measured feed a robot at rest whose command points far off its axis turns on the spot
 // toward it. Without that, survivors of these failures (event grid seeds 6016 and 6044, robot 0
 // or 4 failing at 103.4 s and 104.4 s) stood rocking beside their places, error 0.033 and 0.025
-// 60 s after; with it 0.0033 and 0.0028 (measured).
+// 60 s after (at the former defaults, the full model at 240 Hz); with it 0.0031 and 0.0035
+// (measured).
 TEST(NewCli, OnTheMeasuredFeedARobotTurnsOnTheSpotToReachItsPlace) {
   const auto dir = testing::temp_dir("new-cli-turn");
   for (const FailureCase& c : {FailureCase{6016, 0, 103.4}, FailureCase{6044, 4, 104.4}}) {
@@ -231,8 +233,8 @@ TEST(NewCli, OnTheMeasuredFeedARobotTurnsOnTheSpotToReachItsPlace) {
 // it turns with the agent. With the centre point at the goal early (the printed k_g1 and
 // k_g2 = 1.67, its slow pole at 0.15 1/s instead of the printed 0.058 1/s) the agents of this square stand still while
 // their headings follow the law's small residual command; robots that turned with them stayed
-// 0.17-0.36 m off their places for good (error 0.041 and 0.033 at 150 s), and drive there now
-// (0.0044 and 0.0076, measured).
+// 0.17-0.36 m off their places for good (error 0.041 and 0.033 at 150 s, at the former defaults,
+// the full model at 240 Hz), and drive there now (0.0080 and 0.0052, measured).
 TEST(NewCli, OnTheVirtualFeedARobotOffItsPlaceDrivesThere) {
   const auto dir = testing::temp_dir("new-cli-place");
   const auto made = stdout_of("new --robots 4 --side 6", dir);
@@ -253,10 +255,11 @@ TEST(NewCli, OnTheVirtualFeedARobotOffItsPlaceDrivesThere) {
 
 // A slow robot off its place may turn on the spot up to 0.5 m/s, not only below 0.1 m/s. With
 // robot 5 of this hexagon failing at 69.7 s (event grid seed 6311, the law 1.02 x as stiff as
-// `new` writes), robot 2 ended 1 m beside its agent at rest and circled it for good at 0.2-0.74
-// m/s: the linearization's turning radius (1 m) kept it off, and its forward push in the
-// singular zone kept it above 0.1 m/s (tracking error 0.55-1.49 m, polygon error 0.028 at the
-// end). Now it stops, turns and drives there: 0.05 m off, error 0.0013 (measured).
+// `new` writes; at the former defaults, the full model at 240 Hz), robot 2 ended 1 m beside its
+// agent at rest and circled it for good at 0.2-0.74 m/s: the linearization's turning radius
+// (1 m) kept it off, and its forward push in the singular zone kept it above 0.1 m/s (tracking
+// error 0.55-1.49 m, polygon error 0.028 at the end). Now it stops, turns and drives there:
+// 0.014 m off its agent at the end, error 0.0019 (measured).
 TEST(NewCli, OnTheVirtualFeedARobotDoesNotCircleItsPlace) {
   const auto dir = testing::temp_dir("new-cli-orbit");
   const auto made = stdout_of("new --robots 6 --side 20 --seed 6311", dir);
@@ -305,7 +308,8 @@ TEST(NewCli, OnTheVirtualFeedARobotDoesNotCircleItsPlace) {
 
 // A robot joining at a random place (event grid seed 6344, twelve robots on the measured feed)
 // was put 2.51 m from robot 1, which drove at 4 m/s toward the place: they touched 0.27 s later
-// (closest 1.81 m). The join now waits until its place is clear, and nobody touches.
+// (closest 1.81 m; at the former defaults, the full model at 240 Hz). The join now waits until
+// its place is clear, and nobody touches (measured: closest pair 3.29 m).
 TEST(NewCli, AJoiningRobotEntersWhenItsPlaceIsClear) {
   const auto dir = testing::temp_dir("new-cli-join");
   const auto made = stdout_of("new --robots 12 --side 20 --seed 6344", dir);

@@ -105,7 +105,8 @@ Run track(const ReferenceFn& ref, const Pose2& start, double duration, double tr
 // Shared by every run that starts from rest: no torque spikes after the first control step
 // (the first one steps from 0 to the command), no pivoting at low speed, no joint drift.
 // Measured: torque steps 8 to 47 N m per control step after the first, yaw rate below
-// 0.5 m/s at most 0.49 rad/s (the DFL bound |xi| / min_turn_radius), joint error under 0.75 mm.
+// 0.5 m/s at most 0.49 rad/s (the DFL bound |xi| / min_turn_radius), joint error under 0.9 mm
+// (0.88 mm at the defaults, under 0.7 mm with the full model).
 void expect_smooth(const Run& r) {
   EXPECT_TRUE(r.finite);
   EXPECT_LE(r.max_torque_step_after_first, 0.25 * model().body.motor.torque_limit);  // 87.5 N m per 1/60 s
@@ -221,7 +222,7 @@ TEST(BulletPlant, HugeCommandsAreCappedAndXiDoesNotWindUp) {
   }
   std::printf("5 g demand: max |xi - v| %.4f m/s, max acceleration %.3f m/s^2 (cap %.3f), speed %.2f m/s\n", max_lead,
               max_accel, cap, states[0].p.norm());
-  // Measured: max |xi - v| 0.0056 m/s, max acceleration 3.934 m/s^2 against the cap 3.889.
+  // Measured: max |xi - v| 0.0140 m/s, max acceleration 3.889 m/s^2 against the cap 3.889.
   EXPECT_LE(max_lead, 0.1);                              // the anti-windup clamp (1 m/s) is never needed
   EXPECT_LE(max_accel, 1.1 * cap);                       // the point's acceleration follows the capped command
   EXPECT_GT(states[0].p.norm(), 0.9 * cap * 6.0 - 3.0);  // and it does use the cap

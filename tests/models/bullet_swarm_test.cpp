@@ -1,6 +1,6 @@
-// A thousand Bullet robots end to end (configs/swarm_1000.json at its 120 Hz, 3 s of its 30: the
-// 2 s turn in place and 1 s of driving): two runs give the same bytes, and so does a run stepped
-// on one thread instead of the default two.
+// A thousand Bullet robots end to end (configs/swarm_1000.json at the default 120 Hz, 3 s of its
+// 30: the 2 s turn in place and 1 s of driving): two runs give the same bytes, and so does a run
+// stepped on one thread instead of the default two.
 #include <gtest/gtest.h>
 #include <unistd.h>
 

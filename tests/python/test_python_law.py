@@ -36,8 +36,9 @@ def test_the_paper_law_in_numpy_gives_the_cpp_trajectory():
 
 
 def test_on_bullet_the_numpy_law_drives_the_robots_as_the_cpp_law_does():
-    # The commands agree to ~1e-15 m/s^2, which the contact solver amplifies: measured 2.6 mm
-    # over 20 s, so Bullet is compared with a margin, not to 1e-9 m.
+    # The commands agree to ~1e-15 m/s^2, which the contact solver can amplify: measured 1.3e-13 m
+    # over 20 s (2.6 mm at the former defaults, the full model at 240 Hz), so Bullet is compared
+    # with a margin, not to 1e-9 m.
     e = polyform.load(config_doc("printed_hexagon", sim={"duration": 20.0, "model": "bullet"},
                                  render={"enabled": False}))
     cpp = polyform.Simulation(e)

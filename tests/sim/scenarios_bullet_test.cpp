@@ -40,8 +40,8 @@ TEST(PaperScenariosBullet, FifteenRobotsEndInTwoLayersWithoutContacts) {
 
 TEST(PaperScenariosBullet, RobotsHitTheObstacle) {
   const auto m = bullet("printed_obstacle");
-  // Bodies (footprint radius 1.39 m) reach 0.53 m into the 5 m cylinder: one contact (two with
-  // the velocity read as Bullet stores it, physics.velocity_sensing "step").
+  // Bodies (footprint radius 1.39 m) reach 0.53 m into the 5 m cylinder: one contact (likewise,
+  // 0.54 m in, with the velocity read as Bullet stores it, physics.velocity_sensing "step").
   EXPECT_LT(num(m, "min_obstacle_clearance_m"), 0.0);
   EXPECT_GE(m["obstacle_contacts"].get<int>(), 1);
   EXPECT_EQ(m["robot_contacts"], 0);
@@ -59,7 +59,8 @@ TEST(PaperScenariosBullet, FailureLeavesFourPlusOne) {
 TEST(PaperScenariosBullet, MeasuredFeedHexagonIsIrregularAndOffTheGoal) {
   const auto m = bullet("printed_hexagon", "measured");
   // As irregular as before robots at rest turned on the spot toward a command far off their
-  // axis (0.273, "6+0" then): the shape's count of robots apart flips with so large an error.
+  // axis (measured 0.275; 0.273 and "6+0" before that change, at the former defaults, the full
+  // model at 240 Hz): the shape's count of robots apart flips with so large an error.
   EXPECT_EQ(m["shape_final"], "5+1");
   EXPECT_NEAR(num(m, "polygon_error_final"), 0.278, 0.02);
   EXPECT_TRUE(m["formation_time_s"].is_null());
@@ -72,7 +73,7 @@ TEST(PaperResultScenariosBullet, HexagonFormsOnPhysicalRobots) {
     const auto m = bullet("paper_result_hexagon", feed);
     EXPECT_EQ(m["shape_final"], "6+0") << feed;
     EXPECT_LT(num(m, "polygon_error_final"), 0.05) << feed;
-    EXPECT_LT(num(m, "formation_time_s"), 20.0) << feed;  // measured 10.2 s (virtual), 13.5 s (measured)
+    EXPECT_LT(num(m, "formation_time_s"), 20.0) << feed;  // measured 10.2 s (virtual), 11.2 s (measured)
     EXPECT_EQ(m["robot_contacts"], 0) << feed;
   }
 }
@@ -85,7 +86,7 @@ TEST(PaperResultScenariosBullet, ObstaclePassKeepsOutOfTheObstacleButTwoRobotsTo
   // (with the full model at 240 Hz, WorldSpec::full_model(), again at 16.1 s).
   EXPECT_EQ(m["robot_contacts"], 1);
   EXPECT_EQ(m["shape_final"], "6+0");
-  // With the measured feed the same pass has no contact (measured: closest 4.08 m).
+  // With the measured feed the same pass has no contact (measured: closest pair 3.16 m apart).
   const auto measured = bullet("paper_result_obstacle", "measured");
   EXPECT_EQ(measured["robot_contacts"], 0);
   EXPECT_GT(num(measured, "min_obstacle_clearance_m"), 0.0);

@@ -118,16 +118,17 @@ TEST(RingScenarios, AligningFirstKeepsTheHexagonsRobotsNearTheirAgents) {
   const auto aligned = run(doc, "ring-track");
   doc["plan"]["align_time"] = 0;
   const auto unaligned = run(doc, "ring-track-0");
-  EXPECT_LT(aligned["tracking_error_max_m"].get<double>(), 1.0);    // measured 0.47 m
+  EXPECT_LT(aligned["tracking_error_max_m"].get<double>(), 1.0);    // measured 0.41 m
   EXPECT_GT(unaligned["tracking_error_max_m"].get<double>(), 5.0);  // measured 9.3 m
 }
 
 TEST(RingScenarios, UnicycleAgentsKeepTheRobotsNearTheirAgents) {
   // plan.agents: the paper's double-integrator agents reverse on the spot and move sideways as
   // the ring forms around the departing centre point, which a differential-drive robot cannot
-  // follow; unicycle agents move only as it can. The same plan otherwise, on the three seeds of
-  // 1-12 where the point agents' lag was largest. Measured: unicycle 0.25, 0.26, 0.21 m;
-  // point 3.75, 1.76, 2.57 m; both regular without contacts.
+  // follow; unicycle agents move only as it can. The same plan otherwise, on seeds 3, 11 and 12
+  // (where the point agents' lag was largest with the full model at 240 Hz; at the defaults the
+  // largest of 1-12 are seeds 5, 2 and 3, 11.0, 5.1 and 3.8 m). Measured: unicycle 0.26, 0.27,
+  // 0.21 m; point 3.77, 1.78, 2.58 m; both regular without contacts.
   for (unsigned seed : {3U, 11U, 12U}) {
     nlohmann::json doc = with("hexagon", "bullet", seed);
     doc["plan"]["agents"] = "unicycle";

@@ -47,12 +47,12 @@ TEST(SlotsScenarios, SixBulletRobotsFormTheHexagonInFreeSpace) {
   for (unsigned seed = 1; seed <= 2; ++seed) {
     const std::string what = "seed " + std::to_string(seed);
     const auto m = run(slots("hexagon", "bullet", seed), "slots-hex-bullet");
-    expect_regular(m, 6, 1e-5, what);  // measured 3.5e-8, 3.7e-8
+    expect_regular(m, 6, 1e-5, what);  // measured 2.6e-6, 1.1e-6
     EXPECT_EQ(m["robot_contacts"].get<int>(), 0) << what;
     EXPECT_LE(m["formation_time_s"].get<double>(), 15.0) << what;  // 6.6, 7.8 s
     // The measured feed: the law reads the robots themselves.
     const auto measured = run(slots("hexagon", "bullet", seed, "measured"), "slots-hex-measured");
-    expect_regular(measured, 6, 1e-4, what + " measured");  // 1.1e-6, 1.5e-6
+    expect_regular(measured, 6, 1e-4, what + " measured");  // 2.4e-6, 2.3e-6
     EXPECT_EQ(measured["robot_contacts"].get<int>(), 0) << what;
   }
 }
@@ -74,7 +74,7 @@ TEST(SlotsScenarios, AFailureAssignsThePentagonsSlotsAndItForms) {
     EXPECT_LE(m["formation_time_s"].get<double>(), 70.0) << what;  // 47.3, 60.7, 47.2 s (the failure at 40 s)
   }
   const auto bullet = run(slots("failure", "bullet", 1), "slots-fail-bullet");
-  expect_regular(bullet, 5, 1e-5, "bullet");  // measured 4.1e-8
+  expect_regular(bullet, 5, 1e-5, "bullet");  // measured 3.0e-6
   EXPECT_EQ(bullet["robot_contacts"].get<int>(), 0);
 }
 

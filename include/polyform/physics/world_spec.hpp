@@ -70,7 +70,7 @@ struct WorldSpec {
   int threads = 2;
 
   /// Physics steps per control step of `dt` seconds: dt * rate_hz when it is a whole number >= 1
-  /// (to 1e-6 relative, so dt = 0.016666667 s at 240 Hz is 4); the one check the experiment's
+  /// (to 1e-6 relative, so dt = 0.016666667 s at 120 Hz is 2); the one check the experiment's
   /// validation and the Bullet plant both use.
   [[nodiscard]] std::optional<int> substeps(double dt) const;
 
