@@ -15,6 +15,8 @@
 // over repetitions, the spread (min..max), the ratio and the real-time factor.
 // build-*/bench/step_bench --scaling_rounds=K [--scaling_variants=default,full_model]: only the growth
 // from 1000 to 10,000 robots, in K alternating rounds per variant.
+// build-*/bench/step_bench --phases=1000,10000 [--scaling_rounds=K]: only where a physics step goes,
+// per phase, at each size (K rounds, at least 3).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -35,6 +37,7 @@
 #include "polyform/models/bullet_plant.hpp"
 #include "polyform/physics/bullet_world.hpp"
 #include "polyform/physics/diff_drive_body.hpp"
+#include "polyform/physics/island_world.hpp"
 
 namespace polyform {
 namespace {
@@ -203,6 +206,10 @@ class Replay {
     for (int i = 0; i < n; ++i)
       bodies_.push_back(std::make_unique<DiffDriveBody>(world_, robot_model().body, i, start(i, n)));
   }
+  ~Replay() { world_.remove_all_bodies(); }
+  Replay(const Replay&) = delete;
+  Replay& operator=(const Replay&) = delete;
+  [[nodiscard]] BulletWorld& world() { return world_; }
   void control_step(long step) {
     const std::size_t nn = bodies_.size();
     const std::size_t base = static_cast<std::size_t>(step) * 2u * nn;
@@ -276,6 +283,53 @@ void scaling_rounds(int rounds, int setting) {
   const auto [lo, hi] = std::minmax_element(ratios.begin(), ratios.end());
   std::printf("median ratio %.3f (%.3f..%.3f) over %d rounds; N log N %.3f, N %d\n", median(ratios), *lo, *hi, rounds,
               nlogn, kLarge / kSmall);
+}
+
+// Where a physics step of n robots goes at the default physics: IslandWorld's phases, per
+// physics step, over `rounds` fresh replays (physics only, torques replayed).
+void phase_table(int n, int rounds) {
+  const Recording recording = record(n, kDefault, kWarmup + timed_steps(n));
+  struct Row {
+    const char* name;
+    double IslandWorld::Phases::*field;
+  };
+  const Row rows[] = {{"predict (gravity, damping, motion, boxes; shared)", &IslandWorld::Phases::predict},
+                      {"boxes into the broadphase tree", &IslandWorld::Phases::boxes},
+                      {"pairs and narrow phase", &IslandWorld::Phases::pairs},
+                      {"simulation islands", &IslandWorld::Phases::islands},
+                      {"solve: sort, island build, batching", &IslandWorld::Phases::solve_serial},
+                      {"solve: solver groups (shared)", &IslandWorld::Phases::solve_groups},
+                      {"integration (shared)", &IslandWorld::Phases::integrate}};
+  constexpr int kRows = static_cast<int>(std::size(rows));
+  std::vector<std::vector<double>> ms(kRows + 2);  // the rows, the rest of the step, the step
+  for (int r = 0; r < rounds; ++r) {
+    Replay replay(n, kDefault, recording);
+    long step = 0;
+    for (; step < kWarmup; ++step) replay.control_step(step);
+    replay.world().time_phases(true);
+    for (int k = 0; k < timed_steps(n); ++k) replay.control_step(step++);
+    const IslandWorld::Phases& p = *replay.world().phases();
+    const double per_step = 1e3 / static_cast<double>(p.steps);
+    double parts = 0.0;
+    for (int k = 0; k < kRows; ++k) {
+      ms[static_cast<std::size_t>(k)].push_back(p.*rows[k].field * per_step);
+      parts += p.*rows[k].field;
+    }
+    ms[kRows].push_back((p.step - parts) * per_step);
+    ms[kRows + 1].push_back(p.step * per_step);
+  }
+  const double step_ms = median(ms[kRows + 1]);
+  std::printf(
+      "\nphases of a physics step, %d robots, default physics (wall, ms per physics step; median (min..max) of %d "
+      "rounds)\n",
+      n, rounds);
+  const auto line = [&](const char* name, const std::vector<double>& v) {
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    std::printf("  %-52s %8.2f (%.2f..%.2f)  %5.1f %%\n", name, median(v), *lo, *hi, 100.0 * median(v) / step_ms);
+  };
+  for (int k = 0; k < kRows; ++k) line(rows[k].name, ms[static_cast<std::size_t>(k)]);
+  line("the rest (the step's bookkeeping)", ms[kRows]);
+  line("the whole step", ms[kRows + 1]);
 }
 
 // The formation law (u_alpha + u_beta + u_gamma with the grid neighbour search) for the same
@@ -425,12 +479,22 @@ int main(int argc, char** argv) {
   // --scaling_rounds=K [--scaling_variants=a,b,...]: only the alternating-rounds scaling measure,
   // K rounds per variant (default and full_model unless named).
   int rounds = 0;
+  std::vector<int> phase_sizes;
   std::vector<int> variants = {polyform::kDefault, polyform::kFullModel};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const std::string rounds_flag = "--scaling_rounds=";
     const std::string variants_flag = "--scaling_variants=";
+    const std::string phases_flag = "--phases=";
     if (arg.starts_with(rounds_flag)) rounds = std::max(1, std::atoi(arg.c_str() + rounds_flag.size()));
+    if (arg.starts_with(phases_flag)) {
+      for (const char* c = arg.c_str() + phases_flag.size(); *c != '\0';) {
+        char* after = nullptr;
+        phase_sizes.push_back(std::max(1, static_cast<int>(std::strtol(c, &after, 10))));
+        c = *after == ',' ? after + 1 : after;
+        if (after == c && *c != '\0') break;
+      }
+    }
     if (arg.starts_with(variants_flag)) {
       variants.clear();
       std::string list = arg.substr(variants_flag.size());
@@ -447,6 +511,10 @@ int main(int argc, char** argv) {
         from = comma + 1;
       }
     }
+  }
+  if (!phase_sizes.empty()) {
+    for (const int n : phase_sizes) polyform::phase_table(n, std::max(rounds, 3));
+    return 0;
   }
   if (rounds > 0) {
     for (const int k : variants) polyform::scaling_rounds(rounds, k);

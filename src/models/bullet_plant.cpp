@@ -44,7 +44,10 @@ BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model)
   }
 }
 
-BulletPlant::~BulletPlant() { robots_.clear(); }
+BulletPlant::~BulletPlant() {
+  world_->remove_all_bodies();  // at once, not body by body
+  robots_.clear();
+}
 
 void BulletPlant::add_robot(int id, const Pose2& pose) {
   if (id != static_cast<int>(robots_.size())) throw std::invalid_argument("robots must be added in id order");

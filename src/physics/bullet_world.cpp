@@ -59,8 +59,10 @@ BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / 
   } else {
     pool_ = std::make_unique<WorkerPool>(spec.threads);
     dispatcher_ = std::make_unique<IslandDispatcher>(configuration_.get(), *pool_, kMinParallel);
-    world_ = std::make_unique<IslandWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), configuration_.get(),
-                                           *pool_, kMinParallel, make_solver);
+    auto world = std::make_unique<IslandWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                               configuration_.get(), *pool_, kMinParallel, make_solver);
+    island_world_ = world.get();
+    world_ = std::move(world);
   }
   if (spec.ground_contact == WorldSpec::GroundContact::Single) {
     auto& config = *configuration_;
@@ -105,6 +107,40 @@ void BulletWorld::add_obstacle(const CylinderSpec& obstacle, int index) {
   // Obstacles take the ground's friction coefficient.
   static_bodies_.push_back(make_static(shapes_.back().get(), at, spec_.ground_friction, BodyKind::Obstacle, index));
   world_->addRigidBody(static_bodies_.back().get());
+}
+
+namespace {
+
+// Bullet keeps the moving bodies in a protected array, reached through a member pointer formed
+// in a derived class.
+struct WorldAccess : btDiscreteDynamicsWorld {
+  static constexpr auto moving = &WorldAccess::m_nonStaticRigidBodies;
+};
+
+// Every pair, for processAllOverlappingPairs to remove (each releasing its contact algorithm
+// and manifold).
+struct EveryPair final : btOverlapCallback {
+  bool processOverlap(btBroadphasePair& /*pair*/) override { return true; }
+};
+
+}  // namespace
+
+void BulletWorld::remove_all_bodies() {
+  btDiscreteDynamicsWorld& w = *world_;
+  EveryPair every;
+  w.getBroadphase()->getOverlappingPairCache()->processAllOverlappingPairs(&every, w.getDispatcher());
+  // Bullet finds what it removes by a linear search from the front: take the front each time.
+  while (w.getNumConstraints() > 0) w.removeConstraint(w.getConstraint(0));
+  btAlignedObjectArray<btRigidBody*>& moving = w.*WorldAccess::moving;
+  while (moving.size() > 0) w.removeRigidBody(moving[0]);
+}
+
+void BulletWorld::time_phases(bool on) {
+  if (island_world_ != nullptr) island_world_->time_phases(on);
+}
+
+const IslandWorld::Phases* BulletWorld::phases() const {
+  return island_world_ != nullptr ? &island_world_->phases() : nullptr;
 }
 
 void BulletWorld::step() {

@@ -112,6 +112,8 @@ DiffDriveBody::DiffDriveBody(BulletWorld& world, const RobotBody& model, int id,
 }
 
 DiffDriveBody::~DiffDriveBody() {
+  // Out of the world already (BulletWorld::remove_all_bodies): nothing to remove.
+  if (chassis_->getBroadphaseHandle() == nullptr) return;
   auto& dyn = world_.dynamics();
   if (caster_support_) dyn.removeConstraint(caster_support_.get());
   dyn.removeConstraint(hinge_right_.get());

@@ -1,6 +1,7 @@
 #include "polyform/physics/island_world.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 namespace polyform {
 namespace {
@@ -12,18 +13,30 @@ int island_of(const btTypedConstraint* c) {
   return a >= 0 ? a : c->getRigidBodyB().getIslandTag();
 }
 
-struct ByIsland {
-  bool operator()(const btTypedConstraint* lhs, const btTypedConstraint* rhs) const {
-    return island_of(lhs) < island_of(rhs);
+// A contact manifold's island, as Bullet's getIslandId (btSimulationIslandManager.cpp).
+int island_of(const btPersistentManifold* m) {
+  const int a = m->getBody0()->getIslandTag();
+  return a >= 0 ? a : m->getBody1()->getIslandTag();
+}
+
+// Sorting (key, item) pairs on the key with Bullet's quickSort makes the same comparisons, and
+// so the same order (of equal keys too), as Bullet's sort of the items on the key each one reads
+// through its bodies, without those reads.
+struct ByKey {
+  template <typename Keyed>
+  bool operator()(const Keyed& lhs, const Keyed& rhs) const {
+    return lhs.island < rhs.island;
   }
 };
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kNotInIslands = -2;  // a manifold buildIslands leaves out (island ids are >= -1)
 
 template <typename T>
 T* at(btAlignedObjectArray<T>& a, int i) {
   return a.size() > i ? &a[i] : nullptr;
 }
-
-constexpr int kBodyChunk = 64;  // bodies per hand-out in the per-body loops
 
 }  // namespace
 
@@ -35,33 +48,57 @@ IslandWorld::IslandWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadp
 }
 
 void IslandWorld::solveConstraints(btContactSolverInfo& solver_info) {
-  const int n = m_constraints.size();
-  m_sortedConstraints.resize(n);
-  for (int i = 0; i < n; ++i) m_sortedConstraints[i] = m_constraints[i];
-  // The same sort (same algorithm, same order of equal keys) as Bullet's, so the groups match.
-  m_sortedConstraints.quickSort(ByIsland());
-
-  int top = -1;
-  for (int i = 0; i < n; ++i) top = std::max(top, island_of(m_sortedConstraints[i]));
-  first_.assign(static_cast<std::size_t>(top) + 1, -1);
-  count_.assign(static_cast<std::size_t>(top) + 1, 0);
-  for (int i = 0; i < n; ++i) {
-    const int id = island_of(m_sortedConstraints[i]);
-    if (id < 0) continue;
-    const auto k = static_cast<std::size_t>(id);
-    if (first_[k] < 0) first_[k] = i;
-    ++count_[k];
+  const auto start = now();
+  btCollisionWorld* world = getCollisionWorld();
+  btDispatcher* dispatcher = world->getDispatcher();
+  const auto sort_constraints = [&] {
+    // Bullet's sort of the joints by island (same algorithm, same order of equal keys), on keys.
+    const int n = m_constraints.size();
+    keyed_constraints_.resize(n);
+    int top = -1;
+    for (int i = 0; i < n; ++i) {
+      keyed_constraints_[i] = {island_of(m_constraints[i]), m_constraints[i]};
+      top = std::max(top, keyed_constraints_[i].island);
+    }
+    keyed_constraints_.quickSort(ByKey());
+    m_sortedConstraints.resize(n);
+    first_.assign(static_cast<std::size_t>(top) + 1, -1);
+    count_.assign(static_cast<std::size_t>(top) + 1, 0);
+    for (int i = 0; i < n; ++i) {
+      m_sortedConstraints[i] = keyed_constraints_[i].constraint;
+      const int id = keyed_constraints_[i].island;
+      if (id < 0) continue;
+      const auto k = static_cast<std::size_t>(id);
+      if (first_[k] < 0) first_[k] = i;
+      ++count_[k];
+    }
+  };
+  // The sort reads the joints' bodies' island tags, the island build their activation: beside
+  // each other when the world is large enough.
+  const auto build_islands = [&] { m_islandManager->buildIslands(dispatcher, world); };
+  if (world->getNumCollisionObjects() >= min_parallel_) {
+    pool_.for_chunks(2, 1, [&](int begin, int end, int) {
+      for (int task = begin; task < end; ++task) task == 0 ? sort_constraints() : build_islands();
+    });
+  } else {
+    sort_constraints();
+    build_islands();
   }
 
   bodies_.resize(0);
   manifolds_.resize(0);
   constraints_.resize(0);
   groups_.clear();
-  m_constraintSolver->prepareSolve(getCollisionWorld()->getNumCollisionObjects(),
-                                   getCollisionWorld()->getDispatcher()->getNumManifolds());
+  m_constraintSolver->prepareSolve(world->getNumCollisionObjects(), dispatcher->getNumManifolds());
   Batcher batcher(*this, solver_info);
-  m_islandManager->buildAndProcessIslands(getCollisionWorld()->getDispatcher(), getCollisionWorld(), &batcher);
+  if (m_islandManager->getSplitIslands() && !getDispatchInfo().m_deterministicOverlappingPairs && !kinematic_) {
+    process_islands(batcher);
+  } else {
+    m_islandManager->processIslands(dispatcher, world, &batcher);
+  }
   batcher.close();
+  add_phase(phases_.solve_serial, start);
+  const auto groups_start = now();
   // Groups share no body, contact or joint: solved in any order, on any thread.
   const int groups = static_cast<int>(groups_.size());
   const int chunk = bodies_.size() >= min_parallel_ ? 1 : groups;
@@ -69,6 +106,72 @@ void IslandWorld::solveConstraints(btContactSolverInfo& solver_info) {
     for (int g = begin; g < end; ++g) solve(g, thread, solver_info);
   });
   m_constraintSolver->allSolved(solver_info, m_debugDrawer);
+  add_phase(phases_.solve_groups, groups_start);
+}
+
+void IslandWorld::process_islands(btSimulationIslandManager::IslandCallback& callback) {
+  btDispatcher* dispatcher = getDispatcher();
+  btUnionFind& elements = m_islandManager->getUnionFind();
+  btCollisionObjectArray& objects = getCollisionObjectArray();
+  const int num_all = dispatcher->getNumManifolds();
+  btPersistentManifold** all = dispatcher->getInternalManifoldPointer();
+  const int num_elements = elements.getNumElements();
+  // The reads through pointers, once each and on all threads: which manifolds Bullet's
+  // buildIslands keeps for the islands (a body awake and a response wanted; it has just run, and
+  // without kinematic bodies it changes no activation while choosing) and their islands, and
+  // the bodies' activity (the elements are in island order after buildIslands).
+  all_keys_.resize(static_cast<std::size_t>(num_all));
+  active_.resize(static_cast<std::size_t>(num_elements));
+  const int total = num_all + num_elements;
+  pool_.for_chunks(total, total < min_parallel_ ? total : 4 * kBodyChunk, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) {
+      if (i < num_all) {
+        const btPersistentManifold* m = all[i];
+        const btCollisionObject* a = m->getBody0();
+        const btCollisionObject* b = m->getBody1();
+        const bool awake = (a != nullptr && a->getActivationState() != ISLAND_SLEEPING) ||
+                           (b != nullptr && b->getActivationState() != ISLAND_SLEEPING);
+        all_keys_[static_cast<std::size_t>(i)] =
+            awake && dispatcher->needsResponse(a, b) ? island_of(m) : kNotInIslands;
+      } else {
+        const int k = i - num_all;
+        active_[static_cast<std::size_t>(k)] = objects[elements.getElement(k).m_sz]->isActive() ? 1 : 0;
+      }
+    }
+  });
+  keyed_manifolds_.resize(0);
+  for (int i = 0; i < num_all; ++i) {
+    const int key = all_keys_[static_cast<std::size_t>(i)];
+    if (key != kNotInIslands) keyed_manifolds_.push_back({key, all[i]});
+  }
+  const int num_manifolds = keyed_manifolds_.size();
+  keyed_manifolds_.quickSort(ByKey());
+  sorted_manifolds_.resize(num_manifolds);
+  for (int i = 0; i < num_manifolds; ++i) sorted_manifolds_[i] = keyed_manifolds_[i].manifold;
+
+  // Bullet's processIslands from here: each island's bodies and its run of sorted manifolds.
+  int first_manifold = 0;
+  int end_element = 1;
+  for (int first = 0; first < num_elements; first = end_element) {
+    const int island = elements.getElement(first).m_id;
+    bool sleeping = true;
+    for (end_element = first; end_element < num_elements && elements.getElement(end_element).m_id == island;
+         ++end_element) {
+      island_bodies_.push_back(objects[elements.getElement(end_element).m_sz]);
+      if (active_[static_cast<std::size_t>(end_element)] != 0) sleeping = false;
+    }
+    int count = 0;
+    btPersistentManifold** start = nullptr;
+    if (first_manifold < num_manifolds && keyed_manifolds_[first_manifold].island == island) {
+      int end = first_manifold + 1;
+      while (end < num_manifolds && keyed_manifolds_[end].island == island) ++end;
+      start = &sorted_manifolds_[first_manifold];
+      count = end - first_manifold;
+    }
+    if (!sleeping) callback.processIsland(&island_bodies_[0], island_bodies_.size(), start, count, island);
+    first_manifold += count;
+    island_bodies_.resize(0);
+  }
 }
 
 void IslandWorld::solve(int group, int thread, const btContactSolverInfo& info) {
@@ -116,38 +219,134 @@ void IslandWorld::Batcher::close() {
 }
 
 void IslandWorld::internalSingleStepSimulation(btScalar time_step) {
-  body_chunk_ = body_chunk();
+  const auto start = now();
   btDiscreteDynamicsWorld::internalSingleStepSimulation(time_step);
+  add_phase(phases_.step, start);
+  if (timing_) ++phases_.steps;
 }
 
-int IslandWorld::body_chunk() const {
-  const int n = m_nonStaticRigidBodies.size();
-  if (n < min_parallel_) return n;  // one chunk: on the calling thread
-  for (int i = 0; i < n; ++i) {
-    if (m_nonStaticRigidBodies[i]->getCcdSquareMotionThreshold() != 0.0) return n;
+void IslandWorld::applyGravity() {
+  // Bullet adds each body's weight to its force here; nothing reads the force before the
+  // solve, so the prediction pass adds it, on all threads.
+  gravity_due_ = true;
+}
+
+void IslandWorld::predict_body(btRigidBody& body, btScalar time_step, bool gravity, Box* box) const {
+  if (gravity && body.isActive()) body.applyGravity();  // btDiscreteDynamicsWorld::applyGravity
+  // btDiscreteDynamicsWorld::predictUnconstraintMotion
+  if (!body.isStaticOrKinematicObject()) {
+    body.applyDamping(time_step);
+    body.predictIntegratedTransform(time_step, body.getInterpolationWorldTransform());
   }
-  return kBodyChunk;
+  if (box == nullptr) return;
+  // btCollisionWorld::updateSingleAabb up to the broadphase: the box at the pose and at the
+  // predicted pose, widened by the contact breaking threshold.
+  const btCollisionShape& shape = *body.getCollisionShape();
+  btVector3 lo;
+  btVector3 hi;
+  shape.getAabb(body.getWorldTransform(), lo, hi);
+  const btVector3 threshold(gContactBreakingThreshold, gContactBreakingThreshold, gContactBreakingThreshold);
+  lo -= threshold;
+  hi += threshold;
+  if (getDispatchInfo().m_useContinuous && body.getInternalType() == btCollisionObject::CO_RIGID_BODY &&
+      !body.isStaticOrKinematicObject()) {
+    btVector3 lo2;
+    btVector3 hi2;
+    shape.getAabb(body.getInterpolationWorldTransform(), lo2, hi2);
+    lo2 -= threshold;
+    hi2 += threshold;
+    lo.setMin(lo2);
+    hi.setMax(hi2);
+  }
+  box->min = lo;
+  box->max = hi;
+  box->proxy = body.getBroadphaseHandle();
+  box->update = m_forceUpdateAllAabbs || body.isActive();
+  box->fits = body.isStaticObject() || (hi - lo).length2() < btScalar(1e12);
+  box->stamp = stamp_;
 }
 
 void IslandWorld::predictUnconstraintMotion(btScalar time_step) {
-  // Per body and independent: damping, then the predicted transform (what Bullet does).
+  const auto start = now();
+  ++stamp_;
+  const bool gravity = gravity_due_;
+  gravity_due_ = false;
+  const int objects = m_collisionObjects.size();
+  if (boxes_.size() < static_cast<std::size_t>(objects)) boxes_.resize(static_cast<std::size_t>(objects));
+  std::atomic<bool> ccd{false};
+  std::atomic<bool> motion_states{false};
+  std::atomic<bool> kinematic{false};
+  // Per body and independent (so shared out even with continuous collision detection).
   const int n = m_nonStaticRigidBodies.size();
-  pool_.for_chunks(n, body_chunk_, [&](int begin, int end, int) {
+  pool_.for_chunks(n, chunk_for(n), [&](int begin, int end, int) {
+    bool chunk_ccd = false;
+    bool chunk_states = false;
+    bool chunk_kinematic = false;
     for (int i = begin; i < end; ++i) {
       btRigidBody* body = m_nonStaticRigidBodies[i];
-      if (body->isStaticOrKinematicObject()) continue;
-      body->applyDamping(time_step);
-      body->predictIntegratedTransform(time_step, body->getInterpolationWorldTransform());
+      chunk_ccd = chunk_ccd || body->getCcdSquareMotionThreshold() != 0.0;
+      chunk_states = chunk_states || body->getMotionState() != nullptr;
+      chunk_kinematic = chunk_kinematic || body->isKinematicObject();
+      const int k = body->getWorldArrayIndex();
+      predict_body(*body, time_step, gravity, k >= 0 && k < objects ? &boxes_[static_cast<std::size_t>(k)] : nullptr);
     }
+    if (chunk_ccd) ccd.store(true, std::memory_order_relaxed);
+    if (chunk_states) motion_states.store(true, std::memory_order_relaxed);
+    if (chunk_kinematic) kinematic.store(true, std::memory_order_relaxed);
   });
+  kinematic_ = kinematic.load(std::memory_order_relaxed);
+  ccd_ = ccd.load(std::memory_order_relaxed);
+  motion_states_ = motion_states.load(std::memory_order_relaxed);
+  boxes_ready_ = true;
+  add_phase(phases_.predict, start);
 }
 
 void IslandWorld::createPredictiveContacts(btScalar time_step) {
   releasePredictiveContacts();
-  const int n = m_nonStaticRigidBodies.size();
-  pool_.for_chunks(n, body_chunk_, [&](int begin, int end, int) {
-    createPredictiveContactsInternal(&m_nonStaticRigidBodies[begin], end - begin, time_step);
-  });
+  // Without continuous collision detection Bullet's pass only predicts every body's motion
+  // again (into a local) and sets hit fractions to 1, which the integration sets again.
+  if (!ccd_ || m_nonStaticRigidBodies.size() == 0) return;
+  // With it a body sweeps through the world and may add predictive contacts: one thread.
+  createPredictiveContactsInternal(&m_nonStaticRigidBodies[0], m_nonStaticRigidBodies.size(), time_step);
+}
+
+void IslandWorld::updateAabbs() {
+  if (!boxes_ready_) {  // outside a step: Bullet's own
+    btDiscreteDynamicsWorld::updateAabbs();
+    return;
+  }
+  const auto start = now();
+  boxes_ready_ = false;
+  // Into the broadphase in Bullet's order (its tree and pair search depend on it).
+  const int n = m_collisionObjects.size();
+  for (int i = 0; i < n; ++i) {
+    const Box& box = boxes_[static_cast<std::size_t>(i)];
+    if (box.stamp != stamp_) {  // not predicted (a static body): Bullet's own
+      btCollisionObject* object = m_collisionObjects[i];
+      if (m_forceUpdateAllAabbs || object->isActive()) updateSingleAabb(object);
+    } else if (box.update) {
+      if (box.fits) {
+        m_broadphasePairCache->setAabb(box.proxy, box.min, box.max, m_dispatcher1);
+      } else {
+        updateSingleAabb(m_collisionObjects[i]);  // Bullet's own: takes the body out, reports it
+      }
+    }
+  }
+  add_phase(phases_.boxes, start);
+}
+
+void IslandWorld::performDiscreteCollisionDetection() {
+  const auto start = now();
+  const double boxes_before = phases_.boxes;
+  btDiscreteDynamicsWorld::performDiscreteCollisionDetection();
+  if (timing_)
+    phases_.pairs += std::chrono::duration<double>(Clock::now() - start).count() - (phases_.boxes - boxes_before);
+}
+
+void IslandWorld::calculateSimulationIslands() {
+  const auto start = now();
+  btDiscreteDynamicsWorld::calculateSimulationIslands();
+  add_phase(phases_.islands, start);
 }
 
 void IslandWorld::integrateTransforms(btScalar time_step) {
@@ -155,12 +354,38 @@ void IslandWorld::integrateTransforms(btScalar time_step) {
     btDiscreteDynamicsWorld::integrateTransforms(time_step);
     return;
   }
+  const auto start = now();
   // Bullet's per-body integration ("can be called in parallel"); without continuous collision
   // detection no body looks at another.
   const int n = m_nonStaticRigidBodies.size();
-  pool_.for_chunks(n, body_chunk_, [&](int begin, int end, int) {
+  pool_.for_chunks(n, ccd_ ? n : chunk_for(n), [&](int begin, int end, int) {
     integrateTransformsInternal(&m_nonStaticRigidBodies[begin], end - begin, time_step);
   });
+  add_phase(phases_.integrate, start);
+}
+
+void IslandWorld::clearForces() {
+  gravity_due_ = false;  // Bullet's weight, had it not been applied yet, would be cleared here
+  const int n = m_nonStaticRigidBodies.size();
+  pool_.for_chunks(n, chunk_for(n), [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) m_nonStaticRigidBodies[i]->clearForces();
+  });
+}
+
+void IslandWorld::synchronizeMotionStates() {
+  // Only bodies with a motion state are synchronised; the last prediction pass saw none.
+  if (motion_states_ || m_synchronizeAllMotionStates) btDiscreteDynamicsWorld::synchronizeMotionStates();
+}
+
+void IslandWorld::time_phases(bool on) {
+  timing_ = on;
+  phases_ = Phases{};
+}
+
+Clock::time_point IslandWorld::now() const { return timing_ ? Clock::now() : Clock::time_point{}; }
+
+void IslandWorld::add_phase(double& into, Clock::time_point start) const {
+  if (timing_) into += std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 }  // namespace polyform

@@ -5,10 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <btBulletDynamicsCommon.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <memory>
+#include <vector>
 
 #include "support/collision_world.hpp"
+#include "support/robot_grid.hpp"
 
 namespace polyform {
 namespace {
@@ -64,6 +69,54 @@ TEST(IslandWorld, ABroadphaseReachingAheadMovesFewerBoxes) {
     loners = std::max(loners, (with.states[i].q - without.states[i].q).norm());
   std::printf("robots that meet nobody: at most %.3e m apart\n", loners);
   EXPECT_LT(loners, 5e-4);
+}
+
+// What a world of robots lacks, and the shared-out step then skips (the predictive-contact pass,
+// the motion-state sync), runs when a body needs it: a ball with continuous collision detection
+// and a motion state, thrown at the ground through 100 driving robots, steps bit-identically to
+// Bullet's own world, and its motion state follows it.
+struct BallRun {
+  std::vector<DiffDriveState> robots;
+  btTransform ball;
+  btTransform shown;  // the ball's motion state
+};
+
+BallRun run_with_ball(WorldSpec::Islands islands, int threads, WorldSpec::SolverRows rows) {
+  WorldSpec spec;
+  spec.islands = islands;
+  spec.threads = threads;
+  spec.solver_rows = rows;
+  BulletWorld world(spec);
+  auto robots = testing::robot_grid(world, 100, 2.0);
+  btSphereShape shape(0.15);
+  btVector3 inertia(0.0, 0.0, 0.0);
+  shape.calculateLocalInertia(1.0, inertia);
+  btDefaultMotionState shown(btTransform(btQuaternion::getIdentity(), btVector3(-5.0, 9.0, 4.0)));
+  btRigidBody ball(btRigidBody::btRigidBodyConstructionInfo(1.0, &shown, &shape, inertia));
+  ball.setLinearVelocity(btVector3(40.0, 0.0, -25.0));  // 0.33 m per step: more than its radius
+  ball.setCcdMotionThreshold(0.05);
+  ball.setCcdSweptSphereRadius(0.1);
+  world.dynamics().addRigidBody(&ball);
+  testing::drive(world, robots, 90, 1.0, 1.3);
+  BallRun out;
+  for (const auto& r : robots) out.robots.push_back(r->state());
+  out.ball = ball.getWorldTransform();
+  shown.getWorldTransform(out.shown);
+  world.dynamics().removeRigidBody(&ball);
+  return out;
+}
+
+TEST(IslandWorld, PassesSkippedForRobotsRunWhenABodyNeedsThem) {
+  const auto stock = run_with_ball(WorldSpec::Islands::Bullet, 1, WorldSpec::SolverRows::Bullet);
+  const auto shared = run_with_ball(WorldSpec::Islands::Indexed, 2, WorldSpec::SolverRows::Interleaved);
+  SCOPED_TRACE(testing::bullet_note());
+  for (std::size_t i = 0; i < stock.robots.size(); ++i) {
+    EXPECT_EQ(stock.robots[i].q, shared.robots[i].q) << "robot " << i;
+    EXPECT_EQ(stock.robots[i].theta, shared.robots[i].theta) << "robot " << i;
+  }
+  EXPECT_EQ(stock.ball.getOrigin(), shared.ball.getOrigin());
+  EXPECT_GT(shared.ball.getOrigin().z(), 0.0);                   // stopped by the ground, not through it
+  EXPECT_EQ(shared.shown.getOrigin(), shared.ball.getOrigin());  // the motion state was kept up
 }
 
 TEST(IslandWorld, MergedIslandsAreDeterministicToo) {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "polyform/physics/island_world.hpp"
 #include "polyform/physics/worker_pool.hpp"
 #include "polyform/physics/world_spec.hpp"
 
@@ -43,6 +44,17 @@ class BulletWorld {
   [[nodiscard]] const btDiscreteDynamicsWorld& dynamics() const { return *world_; }
   [[nodiscard]] const btCollisionDispatcher& dispatcher() const { return *dispatcher_; }
 
+  /// Takes every joint and moving body out of the world at once, in O(bodies + pairs), for an
+  /// owner about to destroy them all: removed one by one, each body would scan all of the world's
+  /// pairs twice (O(bodies x pairs) in all: seconds at 10,000 robots). The bodies' owners then
+  /// find them out of the world (no broadphase handle) and leave them be. The world stays usable.
+  void remove_all_bodies();
+
+  /// The physics step's phases (IslandWorld::Phases) from now on, or nullptr when the world
+  /// is Bullet's own (WorldSpec::Islands::Bullet), which has none.
+  void time_phases(bool on);
+  [[nodiscard]] const IslandWorld::Phases* phases() const;
+
  private:
   WorldSpec spec_;
   double time_step_;
@@ -56,6 +68,7 @@ class BulletWorld {
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
+  IslandWorld* island_world_ = nullptr;  // world_ when it is one
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies_;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// btDiscreteDynamicsWorld with two changes that keep Bullet's results bit for bit:
+// btDiscreteDynamicsWorld with changes that keep Bullet's results bit for bit:
 // - The constraint solve finds each simulation island's joints through an index built once per
 //   step. Bullet's own island callback scans the whole sorted constraint array for every island,
 //   O(islands x constraints): with one island per robot that touches nobody it was 38 % of a
@@ -8,12 +8,20 @@
 // - With a WorkerPool of more than one thread, the parts of a step that are independent per
 //   item run on all its threads: the solver groups (disjoint bodies, contacts and joints; one
 //   solver per thread, and a group's result does not depend on the solver instance), the
-//   per-body prediction and integration, and (island_dispatcher.hpp) the ground contacts.
-// Everything else (broadphase, the other contacts, islands) stays on the calling thread.
+//   per-body passes (gravity, damping, prediction and the bodies' boxes in one pass; the
+//   integration; clearing the forces), and (island_dispatcher.hpp) the ground contacts. The
+//   constraint sort runs beside Bullet's island build, and the islands' contacts are sorted on
+//   keys read once instead of through two pointers per comparison.
+// - Passes that change nothing without continuous collision detection or motion states are
+//   skipped then: the predictive-contact pass (it predicts every body's motion a second time)
+//   and the motion-state sync.
+// The broadphase (the boxes into its tree, in Bullet's order), the other contacts and the
+// island build stay on the calling thread. Phase times on request (time_phases).
 // Reaches into Bullet's protected members: listed in docs/physics.md, "Reliance on Bullet".
 #include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -32,12 +40,35 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
               btCollisionConfiguration* configuration, WorkerPool& pool, int min_parallel,
               const SolverFactory& make_solver);
   void solveConstraints(btContactSolverInfo& solver_info) override;
+  /// The bodies' boxes into the broadphase, in Bullet's order; within a step, from the boxes
+  /// the prediction pass computed (Bullet's updateSingleAabb, on all threads).
+  void updateAabbs() override;
+  void performDiscreteCollisionDetection() override;
+
+  /// Wall time per phase of the steps since time_phases(true), in seconds (all zero unless on).
+  struct Phases {
+    double predict = 0.0;       ///< gravity, damping, predicted motion, bodies' boxes (shared)
+    double boxes = 0.0;         ///< boxes into the broadphase tree (calling thread)
+    double pairs = 0.0;         ///< new pairs and the narrow phase
+    double islands = 0.0;       ///< simulation islands (union-find; calling thread)
+    double solve_serial = 0.0;  ///< constraint sort, island build and batching (mostly calling thread)
+    double solve_groups = 0.0;  ///< the solver groups (shared)
+    double integrate = 0.0;     ///< integration (shared)
+    double step = 0.0;          ///< whole steps (the rest: the step's bookkeeping)
+    long steps = 0;
+  };
+  void time_phases(bool on);
+  [[nodiscard]] const Phases& phases() const { return phases_; }
 
  protected:
   void internalSingleStepSimulation(btScalar time_step) override;
   void predictUnconstraintMotion(btScalar time_step) override;
   void createPredictiveContacts(btScalar time_step) override;
   void integrateTransforms(btScalar time_step) override;
+  void applyGravity() override;
+  void clearForces() override;
+  void synchronizeMotionStates() override;
+  void calculateSimulationIslands() override;
 
  private:
   // Collects islands into solver groups (ranges of bodies_, manifolds_, constraints_).
@@ -60,14 +91,54 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
     int bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints;
   };
 
+  // A body's box as Bullet's updateSingleAabb makes it, computed in the prediction pass.
+  struct Box {
+    btVector3 min, max;
+    btBroadphaseProxy* proxy = nullptr;
+    long stamp = -1;      // the prediction pass that computed it
+    bool update = false;  // Bullet updates it (m_forceUpdateAllAabbs or active)
+    bool fits = false;    // within Bullet's size limit (otherwise Bullet's own path reports it)
+  };
+
   void solve(int group, int thread, const btContactSolverInfo& info);
-  // Per-body loops are shared out only without continuous collision detection (with it a body
-  // sweeps through the world and may add predictive contacts). Once per step, into body_chunk_.
-  [[nodiscard]] int body_chunk() const;
+  void predict_body(btRigidBody& body, btScalar time_step, bool gravity, Box* box) const;
+  // Bullet's processIslands with the islands' contacts sorted on keys read once.
+  void process_islands(btSimulationIslandManager::IslandCallback& callback);
+  [[nodiscard]] int chunk_for(int n) const { return n < min_parallel_ ? n : kBodyChunk; }
+  // Seconds since `start` added to `into` when phases are timed.
+  void add_phase(double& into, std::chrono::steady_clock::time_point start) const;
+  [[nodiscard]] std::chrono::steady_clock::time_point now() const;
+
+  static constexpr int kBodyChunk = 64;  // bodies per hand-out in the per-body loops
 
   WorkerPool& pool_;
   int min_parallel_;
-  int body_chunk_ = 1;  // this step's chunk of the per-body loops
+  // Found by the last prediction pass: a body with continuous collision detection (the passes
+  // that then sweep through the world stay on the calling thread), a body with a motion state.
+  bool ccd_ = false;
+  bool motion_states_ = false;
+  bool kinematic_ = false;    // a kinematic body (buildIslands may then wake bodies: Bullet's processIslands)
+  bool gravity_due_ = false;  // applyGravity was called: applied in the next prediction pass
+  long stamp_ = 0;            // prediction passes so far
+  bool boxes_ready_ = false;  // boxes_ hold this step's boxes until updateAabbs uses them
+  std::vector<Box> boxes_;    // per world array index
+  bool timing_ = false;
+  Phases phases_;
+  // process_islands' working arrays.
+  struct KeyedManifold {
+    int island;
+    btPersistentManifold* manifold;
+  };
+  btAlignedObjectArray<KeyedManifold> keyed_manifolds_;
+  struct KeyedConstraint {
+    int island;
+    btTypedConstraint* constraint;
+  };
+  btAlignedObjectArray<KeyedConstraint> keyed_constraints_;
+  btAlignedObjectArray<btPersistentManifold*> sorted_manifolds_;
+  std::vector<int> all_keys_;  // per dispatcher manifold: its island, or none
+  std::vector<char> active_;   // per union-find element
+  btAlignedObjectArray<btCollisionObject*> island_bodies_;
   std::vector<std::unique_ptr<btSequentialImpulseConstraintSolver>> thread_solvers_;  // threads 1 ...
   // Per island id: where its joints start in m_sortedConstraints and how many there are.
   std::vector<int> first_;
