@@ -39,14 +39,28 @@ void IslandDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairs, 
   }
   btBroadphasePair* array = pairs->getOverlappingPairArrayPtr();
   const btNearCallback near = getNearCallback();
+  // Each pair's kind, on all threads (reading its bodies is most of the cost): it depends only on
+  // the pair itself, which processing the pairs before it does not change.
+  kinds_.resize(static_cast<std::size_t>(n));
+  pool_.for_chunks(n, kPairChunk, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) {
+      const btBroadphasePair& pair = array[i];
+      Kind kind = Kind::Other;
+      if (own_wheel(pair)) {
+        kind = Kind::Own;
+      } else if (pair.m_algorithm != nullptr && (is_ground(pair.m_pProxy0) || is_ground(pair.m_pProxy1))) {
+        kind = Kind::Ground;
+      }
+      kinds_[static_cast<std::size_t>(i)] = kind;
+    }
+  });
   ground_.clear();
   for (int i = 0; i < n; ++i) {
-    btBroadphasePair& pair = array[i];
-    if (own_wheel(pair)) continue;
-    if (pair.m_algorithm != nullptr && (is_ground(pair.m_pProxy0) || is_ground(pair.m_pProxy1))) {
-      ground_.push_back(&pair);
-    } else {
-      near(pair, *this, info);
+    const Kind kind = kinds_[static_cast<std::size_t>(i)];
+    if (kind == Kind::Ground) {
+      ground_.push_back(&array[i]);
+    } else if (kind == Kind::Other) {
+      near(array[i], *this, info);
     }
   }
   pool_.for_chunks(static_cast<int>(ground_.size()), kPairChunk, [&](int begin, int end, int) {

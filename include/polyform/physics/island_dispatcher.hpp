@@ -5,8 +5,9 @@
 // contain every body, so a compound's child algorithms are never created or freed again), so
 // these pairs are independent. Pairs that may create or free algorithms or manifolds (new
 // pairs, robot-robot, robot-obstacle) are processed first, on the calling thread, in Bullet's
-// order, so the manifolds keep Bullet's order and the results are bit-identical. A wheel and its
-// own chassis (hinged, so Bullet never collides them) are skipped without Bullet's check.
+// order, so the manifolds keep Bullet's order and the results are bit-identical; which pair is
+// which is found on all threads first. A wheel and its own chassis (hinged, so Bullet never
+// collides them) are skipped without Bullet's check.
 #include <btBulletDynamicsCommon.h>
 
 #include <vector>
@@ -25,6 +26,8 @@ class IslandDispatcher final : public btCollisionDispatcher {
  private:
   WorkerPool& pool_;
   int min_parallel_;
+  enum class Kind : unsigned char { Own, Ground, Other };
+  std::vector<Kind> kinds_;                // this step's pairs' kinds (storage kept)
   std::vector<btBroadphasePair*> ground_;  // this step's ground pairs (storage kept)
 };
 
