@@ -25,9 +25,46 @@ constexpr int kPairChunk = 128;  // pairs per hand-out
 
 }  // namespace
 
+IslandDispatcher::Kind IslandDispatcher::kind_of(const btBroadphasePair& pair) {
+  if (own_wheel(pair)) return Kind::Own;
+  if (pair.m_algorithm != nullptr && (is_ground(pair.m_pProxy0) || is_ground(pair.m_pProxy1))) return Kind::Ground;
+  return Kind::Other;
+}
+
+int IslandDispatcher::take_ground_ahead(btOverlappingPairCache* pairs) {
+  const int n = pairs->getNumOverlappingPairs();
+  const btBroadphasePair* array = pairs->getOverlappingPairArrayPtr();
+  kinds_.resize(static_cast<std::size_t>(n));
+  pool_.for_chunks(n, kPairChunk, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) kinds_[static_cast<std::size_t>(i)] = kind_of(array[i]);
+  });
+  ahead_.clear();
+  for (int i = 0; i < n; ++i) {
+    if (kinds_[static_cast<std::size_t>(i)] == Kind::Ground) ahead_.push_back(array[i]);
+  }
+  ground_taken_ = true;
+  return static_cast<int>(ahead_.size());
+}
+
+void IslandDispatcher::dispatch_ground_ahead(int begin, int end, const btDispatcherInfo& info) {
+  const btNearCallback near = getNearCallback();
+  for (int i = begin; i < end; ++i) near(ahead_[static_cast<std::size_t>(i)], *this, info);
+}
+
 void IslandDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairs, const btDispatcherInfo& info,
                                                  btDispatcher* dispatcher) {
   const int n = pairs->getNumOverlappingPairs();
+  btBroadphasePair* array = pairs->getOverlappingPairArrayPtr();
+  const btNearCallback near = getNearCallback();
+  if (ground_taken_) {
+    // The ground pairs with an algorithm went ahead (and are still exactly the pairs of that
+    // kind): the others here, in Bullet's order, on this thread (the pool is busy).
+    ground_taken_ = false;
+    for (int i = 0; i < n; ++i) {
+      if (kind_of(array[i]) == Kind::Other) near(array[i], *this, info);
+    }
+    return;
+  }
   if (n < min_parallel_ || pool_.threads() == 1) {
     btCollisionDispatcher::dispatchAllCollisionPairs(pairs, info, dispatcher);
     return;
@@ -37,22 +74,11 @@ void IslandDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairs, 
     btCollisionDispatcher::dispatchAllCollisionPairs(pairs, info, dispatcher);
     return;
   }
-  btBroadphasePair* array = pairs->getOverlappingPairArrayPtr();
-  const btNearCallback near = getNearCallback();
   // Each pair's kind, on all threads (reading its bodies is most of the cost): it depends only on
   // the pair itself, which processing the pairs before it does not change.
   kinds_.resize(static_cast<std::size_t>(n));
   pool_.for_chunks(n, kPairChunk, [&](int begin, int end, int) {
-    for (int i = begin; i < end; ++i) {
-      const btBroadphasePair& pair = array[i];
-      Kind kind = Kind::Other;
-      if (own_wheel(pair)) {
-        kind = Kind::Own;
-      } else if (pair.m_algorithm != nullptr && (is_ground(pair.m_pProxy0) || is_ground(pair.m_pProxy1))) {
-        kind = Kind::Ground;
-      }
-      kinds_[static_cast<std::size_t>(i)] = kind;
-    }
+    for (int i = begin; i < end; ++i) kinds_[static_cast<std::size_t>(i)] = kind_of(array[i]);
   });
   ground_.clear();
   for (int i = 0; i < n; ++i) {

@@ -1,5 +1,7 @@
 #include "polyform/physics/island_world.hpp"
 
+#include "polyform/physics/island_dispatcher.hpp"
+
 #include <algorithm>
 #include <atomic>
 
@@ -50,7 +52,10 @@ T* at(btAlignedObjectArray<T>& a, int i) {
 IslandWorld::IslandWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btConstraintSolver* solver,
                          btCollisionConfiguration* configuration, WorkerPool& pool, int min_parallel,
                          const SolverFactory& make_solver)
-    : btDiscreteDynamicsWorld(dispatcher, broadphase, solver, configuration), pool_(pool), min_parallel_(min_parallel) {
+    : btDiscreteDynamicsWorld(dispatcher, broadphase, solver, configuration),
+      pool_(pool),
+      min_parallel_(min_parallel),
+      dispatcher_(dynamic_cast<IslandDispatcher*>(dispatcher)) {
   for (int t = 1; t < pool.threads(); ++t) thread_solvers_.push_back(make_solver());
 }
 
@@ -349,12 +354,45 @@ void IslandWorld::updateAabbs() {
 void IslandWorld::performDiscreteCollisionDetection() {
   const auto start = now();
   const double boxes_before = phases_.boxes;
-  btDiscreteDynamicsWorld::performDiscreteCollisionDetection();
-  if (timing_)
-    phases_.pairs += std::chrono::duration<double>(Clock::now() - start).count() - (phases_.boxes - boxes_before);
+  const double islands_before = phases_.islands;
+  btOverlappingPairCache* pairs = m_broadphasePairCache->getOverlappingPairCache();
+  if (dispatcher_ == nullptr || pool_.threads() == 1 || pairs->getNumOverlappingPairs() < min_parallel_ ||
+      getDispatchInfo().m_deterministicOverlappingPairs) {
+    btDiscreteDynamicsWorld::performDiscreteCollisionDetection();
+  } else {
+    // The ground contacts' narrow phase needs neither the new boxes nor the new pairs, and the
+    // islands need only the pairs: while some threads run the first, one thread updates the
+    // broadphase, dispatches the other pairs in Bullet's order and builds the islands (Bullet's
+    // next step, calculateSimulationIslands, then finds them built).
+    const int ahead = dispatcher_->take_ground_ahead(pairs);
+    constexpr int kChunk = 128;  // ground pairs per task
+    const int tasks = 1 + (ahead + kChunk - 1) / kChunk;
+    pool_.for_chunks(tasks, 1, [&](int begin, int end, int) {
+      for (int task = begin; task < end; ++task) {
+        if (task > 0) {
+          const int first = (task - 1) * kChunk;
+          dispatcher_->dispatch_ground_ahead(first, std::min(ahead, first + kChunk), getDispatchInfo());
+          continue;
+        }
+        updateAabbs();
+        computeOverlappingPairs();
+        dispatcher_->dispatchAllCollisionPairs(pairs, getDispatchInfo(), m_dispatcher1);
+        calculateSimulationIslands();
+        islands_built_ = true;
+      }
+    });
+  }
+  if (timing_) {
+    phases_.pairs += std::chrono::duration<double>(Clock::now() - start).count() - (phases_.boxes - boxes_before) -
+                     (phases_.islands - islands_before);
+  }
 }
 
 void IslandWorld::calculateSimulationIslands() {
+  if (islands_built_) {  // during the collision detection, this step
+    islands_built_ = false;
+    return;
+  }
   const auto start = now();
   btDiscreteDynamicsWorld::calculateSimulationIslands();
   add_phase(phases_.islands, start);

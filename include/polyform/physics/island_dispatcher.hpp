@@ -23,12 +23,26 @@ class IslandDispatcher final : public btCollisionDispatcher {
   void dispatchAllCollisionPairs(btOverlappingPairCache* pairs, const btDispatcherInfo& info,
                                  btDispatcher* dispatcher) override;
 
+  /// The ground pairs of `pairs` whose algorithm exists, copied, so that their narrow phase can
+  /// run ahead of the broadphase update (which neither removes such a pair, the plane's box
+  /// holding every body, nor changes what its narrow phase reads); then the number of copies.
+  /// The next dispatchAllCollisionPairs leaves those pairs out. Uses the pool.
+  int take_ground_ahead(btOverlappingPairCache* pairs);
+  /// The narrow phase of copies [begin, end) of take_ground_ahead; any thread, while the calling
+  /// thread updates the broadphase and dispatches the other pairs.
+  void dispatch_ground_ahead(int begin, int end, const btDispatcherInfo& info);
+
  private:
+  enum class Kind : unsigned char { Own, Ground, Other };
+  // The pair's kind; depends only on the pair.
+  static Kind kind_of(const btBroadphasePair& pair);
+
   WorkerPool& pool_;
   int min_parallel_;
-  enum class Kind : unsigned char { Own, Ground, Other };
   std::vector<Kind> kinds_;                // this step's pairs' kinds (storage kept)
   std::vector<btBroadphasePair*> ground_;  // this step's ground pairs (storage kept)
+  std::vector<btBroadphasePair> ahead_;    // copies of the ground pairs taken ahead
+  bool ground_taken_ = false;              // the next dispatch leaves the ground pairs out
 };
 
 }  // namespace polyform

@@ -30,6 +30,8 @@
 
 namespace polyform {
 
+class IslandDispatcher;
+
 class IslandWorld final : public btDiscreteDynamicsWorld {
  public:
   using SolverFactory = std::function<std::unique_ptr<btSequentialImpulseConstraintSolver>()>;
@@ -113,6 +115,8 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
 
   WorkerPool& pool_;
   int min_parallel_;
+  IslandDispatcher* dispatcher_;  // the world's dispatcher when it is one (nullptr otherwise)
+  bool islands_built_ = false;    // by the collision detection, for this step
   // Found by the last prediction pass: a body with continuous collision detection (the passes
   // that then sweep through the world stay on the calling thread), a body with a motion state.
   bool ccd_ = false;
