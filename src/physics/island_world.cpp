@@ -86,12 +86,25 @@ void IslandWorld::solveConstraints(btContactSolverInfo& solver_info) {
     }
   };
   // The sort reads the joints' bodies' island tags, the island build their activation: beside
-  // each other when the world is large enough.
-  const auto build_islands = [&] { m_islandManager->buildIslands(dispatcher, world); };
-  if (world->getNumCollisionObjects() >= min_parallel_) {
+  // each other when the world is large enough. Our own island processing (below) makes its own
+  // list of the islands' manifolds, so without kinematic bodies (which wake what they touch while
+  // Bullet's buildIslands lists them) Bullet's build reduces to sorting the union-find elements
+  // and each island's sleeping state, which is shared out over the islands.
+  const bool large = world->getNumCollisionObjects() >= min_parallel_;
+  const bool own_process =
+      m_islandManager->getSplitIslands() && !getDispatchInfo().m_deterministicOverlappingPairs && !kinematic_;
+  const auto build_islands = [&] {
+    if (own_process && large) {
+      m_islandManager->getUnionFind().sortIslands();
+    } else {
+      m_islandManager->buildIslands(dispatcher, world);
+    }
+  };
+  if (large) {
     pool_.for_chunks(2, 1, [&](int begin, int end, int) {
       for (int task = begin; task < end; ++task) task == 0 ? sort_constraints() : build_islands();
     });
+    if (own_process) update_island_sleep();
   } else {
     sort_constraints();
     build_islands();
@@ -103,7 +116,7 @@ void IslandWorld::solveConstraints(btContactSolverInfo& solver_info) {
   groups_.clear();
   m_constraintSolver->prepareSolve(world->getNumCollisionObjects(), dispatcher->getNumManifolds());
   Batcher batcher(*this, solver_info);
-  if (m_islandManager->getSplitIslands() && !getDispatchInfo().m_deterministicOverlappingPairs && !kinematic_) {
+  if (own_process) {
     process_islands(batcher);
   } else {
     m_islandManager->processIslands(dispatcher, world, &batcher);
@@ -119,6 +132,43 @@ void IslandWorld::solveConstraints(btContactSolverInfo& solver_info) {
   });
   m_constraintSolver->allSolved(solver_info, m_debugDrawer);
   add_phase(phases_.solve_groups, groups_start);
+}
+
+void IslandWorld::update_island_sleep() {
+  btUnionFind& elements = m_islandManager->getUnionFind();
+  btCollisionObjectArray& objects = getCollisionObjectArray();
+  const int n = elements.getNumElements();
+  island_starts_.clear();
+  for (int i = 0; i < n; ++i) {
+    if (i == 0 || elements.getElement(i).m_id != elements.getElement(i - 1).m_id) island_starts_.push_back(i);
+  }
+  island_starts_.push_back(n);
+  const int islands = static_cast<int>(island_starts_.size()) - 1;
+  // Islands share no body: each one's state on any thread, as Bullet's buildIslands sets it.
+  pool_.for_chunks(islands, chunk_for(islands), [&](int begin, int end, int) {
+    for (int k = begin; k < end; ++k) {
+      const int first = island_starts_[static_cast<std::size_t>(k)];
+      const int last = island_starts_[static_cast<std::size_t>(k) + 1];
+      const int island = elements.getElement(first).m_id;
+      bool all_sleeping = true;
+      for (int e = first; e < last && all_sleeping; ++e) {
+        const btCollisionObject* o = objects[elements.getElement(e).m_sz];
+        if (o->getIslandTag() == island &&
+            (o->getActivationState() == ACTIVE_TAG || o->getActivationState() == DISABLE_DEACTIVATION))
+          all_sleeping = false;
+      }
+      for (int e = first; e < last; ++e) {
+        btCollisionObject* o = objects[elements.getElement(e).m_sz];
+        if (o->getIslandTag() != island) continue;
+        if (all_sleeping) {
+          o->setActivationState(ISLAND_SLEEPING);
+        } else if (o->getActivationState() == ISLAND_SLEEPING) {
+          o->setActivationState(WANTS_DEACTIVATION);
+          o->setDeactivationTime(0.0);
+        }
+      }
+    }
+  });
 }
 
 void IslandWorld::process_islands(btSimulationIslandManager::IslandCallback& callback) {

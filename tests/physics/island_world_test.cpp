@@ -74,11 +74,12 @@ TEST(IslandWorld, ABroadphaseReachingAheadMovesFewerBoxes) {
 // What a world of robots lacks, and the shared-out step then skips (the predictive-contact pass,
 // the motion-state sync), runs when a body needs it: a ball with continuous collision detection
 // and a motion state, thrown at the ground through 100 driving robots, steps bit-identically to
-// Bullet's own world, and its motion state follows it.
+// Bullet's own world, and its motion state follows it; a box left at rest falls asleep in both.
 struct BallRun {
   std::vector<DiffDriveState> robots;
   btTransform ball;
   btTransform shown;  // the ball's motion state
+  int box_state = 0;  // the activation state of a box left at rest
 };
 
 BallRun run_with_ball(WorldSpec::Islands islands, int threads, WorldSpec::SolverRows rows) {
@@ -97,11 +98,19 @@ BallRun run_with_ball(WorldSpec::Islands islands, int threads, WorldSpec::Solver
   ball.setCcdMotionThreshold(0.05);
   ball.setCcdSweptSphereRadius(0.1);
   world.dynamics().addRigidBody(&ball);
-  testing::drive(world, robots, 90, 1.0, 1.3);
+  // A box at rest on the ground, away from everything: its island falls asleep after 2 s.
+  btBoxShape box_shape(btVector3(0.3, 0.3, 0.3));
+  box_shape.calculateLocalInertia(2.0, inertia);
+  btRigidBody box(btRigidBody::btRigidBodyConstructionInfo(2.0, nullptr, &box_shape, inertia));
+  box.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(-30.0, -30.0, 0.3)));
+  world.dynamics().addRigidBody(&box);
+  testing::drive(world, robots, 300, 1.0, 1.3);
   BallRun out;
   for (const auto& r : robots) out.robots.push_back(r->state());
   out.ball = ball.getWorldTransform();
   shown.getWorldTransform(out.shown);
+  out.box_state = box.getActivationState();
+  world.dynamics().removeRigidBody(&box);
   world.dynamics().removeRigidBody(&ball);
   return out;
 }
@@ -117,6 +126,8 @@ TEST(IslandWorld, PassesSkippedForRobotsRunWhenABodyNeedsThem) {
   EXPECT_EQ(stock.ball.getOrigin(), shared.ball.getOrigin());
   EXPECT_GT(shared.ball.getOrigin().z(), 0.0);                   // stopped by the ground, not through it
   EXPECT_EQ(shared.shown.getOrigin(), shared.ball.getOrigin());  // the motion state was kept up
+  EXPECT_EQ(stock.box_state, ISLAND_SLEEPING);                   // islands fall asleep as in Bullet's world
+  EXPECT_EQ(shared.box_state, ISLAND_SLEEPING);
 }
 
 TEST(IslandWorld, MergedIslandsAreDeterministicToo) {

@@ -104,6 +104,9 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
 
   void solve(int group, int thread, const btContactSolverInfo& info);
   void predict_body(btRigidBody& body, btScalar time_step, bool gravity, Box* box) const;
+  // The part of Bullet's buildIslands after sorting the elements (islands all asleep put to
+  // sleep, sleeping bodies of awake ones woken), over the islands on all threads.
+  void update_island_sleep();
   // Bullet's processIslands with the islands' contacts sorted on keys read once.
   void process_islands(btSimulationIslandManager::IslandCallback& callback);
   [[nodiscard]] int chunk_for(int n) const { return n < min_parallel_ ? n : kBodyChunk; }
@@ -140,8 +143,9 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
   };
   btAlignedObjectArray<KeyedConstraint> keyed_constraints_;
   btAlignedObjectArray<btPersistentManifold*> sorted_manifolds_;
-  std::vector<int> all_keys_;  // per dispatcher manifold: its island, or none
-  std::vector<char> active_;   // per union-find element
+  std::vector<int> all_keys_;       // per dispatcher manifold: its island, or none
+  std::vector<int> island_starts_;  // per island, its first union-find element (and the end)
+  std::vector<char> active_;        // per union-find element
   btAlignedObjectArray<btCollisionObject*> island_bodies_;
   std::vector<std::unique_ptr<btSequentialImpulseConstraintSolver>> thread_solvers_;  // threads 1 ...
   // Per island id: where its joints start in m_sortedConstraints and how many there are.
