@@ -31,6 +31,11 @@ struct ByKey {
   }
 };
 
+// The body-by-body passes fetch the body this many ahead while they work on one: a body is
+// some 20 cache lines reached through a pointer, which the processor does not fetch ahead by
+// itself (at 10,000 robots the prediction and integration passes took 1.9x as long without).
+constexpr int kBodiesAhead = 2;
+
 // Asks for every cache line of a T at `object`.
 template <typename T>
 void prefetch_whole(const void* object) {
@@ -349,6 +354,7 @@ void IslandWorld::predictUnconstraintMotion(btScalar time_step) {
     bool chunk_states = false;
     bool chunk_kinematic = false;
     for (int i = begin; i < end; ++i) {
+      if (i + kBodiesAhead < end) prefetch_whole<btRigidBody>(m_nonStaticRigidBodies[i + kBodiesAhead]);
       btRigidBody* body = m_nonStaticRigidBodies[i];
       chunk_ccd = chunk_ccd || body->getCcdSquareMotionThreshold() != 0.0;
       chunk_states = chunk_states || body->getMotionState() != nullptr;
@@ -458,7 +464,10 @@ void IslandWorld::integrateTransforms(btScalar time_step) {
   // detection no body looks at another.
   const int n = m_nonStaticRigidBodies.size();
   pool_.for_chunks(n, ccd_ ? n : chunk_for(n), [&](int begin, int end, int) {
-    integrateTransformsInternal(&m_nonStaticRigidBodies[begin], end - begin, time_step);
+    for (int i = begin; i < end; ++i) {
+      if (i + kBodiesAhead < end) prefetch_whole<btRigidBody>(m_nonStaticRigidBodies[i + kBodiesAhead]);
+      integrateTransformsInternal(&m_nonStaticRigidBodies[i], 1, time_step);
+    }
   });
   add_phase(phases_.integrate, start);
 }
