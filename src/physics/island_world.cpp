@@ -5,6 +5,11 @@
 #include <algorithm>
 #include <atomic>
 
+// build_union_find repeats Bullet's island numbering as Bullet builds it by default.
+#ifndef STATIC_SIMULATION_ISLAND_OPTIMIZATION
+#error "IslandWorld::build_union_find expects Bullet's STATIC_SIMULATION_ISLAND_OPTIMIZATION (btUnionFind.h)"
+#endif
+
 namespace polyform {
 namespace {
 
@@ -450,8 +455,83 @@ void IslandWorld::calculateSimulationIslands() {
     return;
   }
   const auto start = now();
-  btDiscreteDynamicsWorld::calculateSimulationIslands();
+  build_union_find();
   add_phase(phases_.islands, start);
+}
+
+void IslandWorld::build_union_find() {
+  // btDiscreteDynamicsWorld::calculateSimulationIslands (with Bullet's default
+  // STATIC_SIMULATION_ISLAND_OPTIMIZATION), operation for operation, in its order, with what each
+  // loop reads through pointers fetched a few items ahead.
+  const int n = m_collisionObjects.size();
+  const auto fetch_object = [&](int i) {
+    if (i < n) prefetch_whole<btCollisionObject>(m_collisionObjects[i]);
+  };
+  // btSimulationIslandManager::updateActivationState: the moving bodies numbered in order.
+  int index = 0;
+  for (int i = 0; i < n; ++i) {
+    fetch_object(i + kBodiesAhead);
+    btCollisionObject* object = m_collisionObjects[i];
+    if (!object->isStaticOrKinematicObject()) object->setIslandTag(index++);
+    object->setCompanionId(-1);
+    object->setHitFraction(btScalar(1.));
+  }
+  m_islandManager->initUnionFind(index);
+  btUnionFind& elements = m_islandManager->getUnionFind();
+  // btSimulationIslandManager::findUnions: every overlapping pair of two bodies that merge islands.
+  btOverlappingPairCache* cache = m_broadphasePairCache->getOverlappingPairCache();
+  const btBroadphasePair* pairs = cache->getOverlappingPairArrayPtr();
+  const int num_pairs = cache->getNumOverlappingPairs();
+  for (int i = 0; i < num_pairs; ++i) {
+    if (i + 4 < num_pairs) {
+      __builtin_prefetch(pairs[i + 4].m_pProxy0);
+      __builtin_prefetch(pairs[i + 4].m_pProxy1);
+    }
+    if (i + 2 < num_pairs) {
+      prefetch_whole<btCollisionObject>(pairs[i + 2].m_pProxy0->m_clientObject);
+      prefetch_whole<btCollisionObject>(pairs[i + 2].m_pProxy1->m_clientObject);
+    }
+    const auto* a = static_cast<const btCollisionObject*>(pairs[i].m_pProxy0->m_clientObject);
+    const auto* b = static_cast<const btCollisionObject*>(pairs[i].m_pProxy1->m_clientObject);
+    if (a != nullptr && a->mergesSimulationIslands() && b != nullptr && b->mergesSimulationIslands())
+      elements.unite(a->getIslandTag(), b->getIslandTag());
+  }
+  // The predictive manifolds, then the joints.
+  for (int i = 0; i < m_predictiveManifolds.size(); ++i) {
+    const btCollisionObject* a = m_predictiveManifolds[i]->getBody0();
+    const btCollisionObject* b = m_predictiveManifolds[i]->getBody1();
+    if (a != nullptr && !a->isStaticOrKinematicObject() && b != nullptr && !b->isStaticOrKinematicObject())
+      elements.unite(a->getIslandTag(), b->getIslandTag());
+  }
+  const int num_joints = m_constraints.size();
+  for (int i = 0; i < num_joints; ++i) {
+    if (i + 4 < num_joints) prefetch_whole<btTypedConstraint>(m_constraints[i + 4]);
+    if (i + 2 < num_joints) {
+      prefetch_whole<btCollisionObject>(&m_constraints[i + 2]->getRigidBodyA());
+      prefetch_whole<btCollisionObject>(&m_constraints[i + 2]->getRigidBodyB());
+    }
+    const btTypedConstraint* c = m_constraints[i];
+    if (!c->isEnabled()) continue;
+    const btRigidBody& a = c->getRigidBodyA();
+    const btRigidBody& b = c->getRigidBodyB();
+    if (!a.isStaticOrKinematicObject() && !b.isStaticOrKinematicObject())
+      elements.unite(a.getIslandTag(), b.getIslandTag());
+  }
+  // btSimulationIslandManager::storeIslandActivationState.
+  index = 0;
+  for (int i = 0; i < n; ++i) {
+    fetch_object(i + kBodiesAhead);
+    btCollisionObject* object = m_collisionObjects[i];
+    if (!object->isStaticOrKinematicObject()) {
+      object->setIslandTag(elements.find(index));
+      elements.getElement(index).m_sz = i;
+      object->setCompanionId(-1);
+      ++index;
+    } else {
+      object->setIslandTag(-1);
+      object->setCompanionId(-2);
+    }
+  }
 }
 
 void IslandWorld::integrateTransforms(btScalar time_step) {

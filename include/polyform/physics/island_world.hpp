@@ -104,6 +104,8 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
 
   void solve(int group, int thread, const btContactSolverInfo& info);
   void predict_body(btRigidBody& body, btScalar time_step, bool gravity, Box* box) const;
+  // Bullet's calculateSimulationIslands, its reads through pointers fetched ahead.
+  void build_union_find();
   // The part of Bullet's buildIslands after sorting the elements (islands all asleep put to
   // sleep, sleeping bodies of awake ones woken), over the islands on all threads.
   void update_island_sleep();
