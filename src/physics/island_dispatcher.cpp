@@ -1,6 +1,7 @@
 #include "polyform/physics/island_dispatcher.hpp"
 
 #include "polyform/physics/body_tag.hpp"
+#include "polyform/physics/prefetch.hpp"
 
 namespace polyform {
 namespace {
@@ -23,27 +24,6 @@ bool own_wheel(const btBroadphasePair& pair) {
 
 constexpr int kPairChunk = 128;  // pairs per hand-out
 
-// A pair's narrow phase starts three pointers deep (pair, proxies, bodies and algorithm), which
-// the processor does not fetch ahead by itself: the loops over ground pairs ask for the proxies
-// and the algorithm of the pair four ahead, and for the bodies of the pair two ahead (whose
-// proxies have arrived by then). At 10,000 robots this halves the ground contacts' time.
-template <typename At>
-void fetch_ahead(int i, int end, const At& pair_at) {
-  if (i + 4 < end) {
-    const btBroadphasePair& p = pair_at(i + 4);
-    __builtin_prefetch(p.m_pProxy0);
-    __builtin_prefetch(p.m_pProxy1);
-    __builtin_prefetch(p.m_algorithm);
-  }
-  if (i + 2 < end) {
-    const btBroadphasePair& p = pair_at(i + 2);
-    for (const btBroadphaseProxy* proxy : {p.m_pProxy0, p.m_pProxy1}) {
-      const char* body = static_cast<const char*>(proxy->m_clientObject);
-      for (std::size_t k = 0; k < sizeof(btCollisionObject); k += 64) __builtin_prefetch(body + k);
-    }
-  }
-}
-
 }  // namespace
 
 IslandDispatcher::Kind IslandDispatcher::kind_of(const btBroadphasePair& pair) {
@@ -52,18 +32,22 @@ IslandDispatcher::Kind IslandDispatcher::kind_of(const btBroadphasePair& pair) {
   return Kind::Other;
 }
 
-int IslandDispatcher::take_ground_ahead(btOverlappingPairCache* pairs) {
-  const int n = pairs->getNumOverlappingPairs();
-  const btBroadphasePair* array = pairs->getOverlappingPairArrayPtr();
+void IslandDispatcher::classify(const btBroadphasePair* array, int n) {
+  // Each pair's kind depends only on the pair itself, which processing others does not change.
   kinds_.resize(static_cast<std::size_t>(n));
   pool_.for_chunks(n, kPairChunk, [&](int begin, int end, int) {
     for (int i = begin; i < end; ++i) kinds_[static_cast<std::size_t>(i)] = kind_of(array[i]);
   });
+}
+
+int IslandDispatcher::take_ground_ahead(btOverlappingPairCache* pairs) {
+  const int n = pairs->getNumOverlappingPairs();
+  const btBroadphasePair* array = pairs->getOverlappingPairArrayPtr();
+  classify(array, n);
   ahead_.clear();
   for (int i = 0; i < n; ++i) {
     if (kinds_[static_cast<std::size_t>(i)] == Kind::Ground) ahead_.push_back(array[i]);
   }
-  ground_taken_ = true;
   return static_cast<int>(ahead_.size());
 }
 
@@ -71,25 +55,23 @@ void IslandDispatcher::dispatch_ground_ahead(int begin, int end, const btDispatc
   const btNearCallback near = getNearCallback();
   const auto at = [this](int k) -> const btBroadphasePair& { return ahead_[static_cast<std::size_t>(k)]; };
   for (int i = begin; i < end; ++i) {
-    fetch_ahead(i, end, at);
+    prefetch_pairs_ahead<true>(i, end, at);
     near(ahead_[static_cast<std::size_t>(i)], *this, info);
+  }
+}
+
+void IslandDispatcher::dispatch_other_pairs(btOverlappingPairCache* pairs, const btDispatcherInfo& info) {
+  const int n = pairs->getNumOverlappingPairs();
+  btBroadphasePair* array = pairs->getOverlappingPairArrayPtr();
+  const btNearCallback near = getNearCallback();
+  for (int i = 0; i < n; ++i) {
+    if (kind_of(array[i]) == Kind::Other) near(array[i], *this, info);
   }
 }
 
 void IslandDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairs, const btDispatcherInfo& info,
                                                  btDispatcher* dispatcher) {
   const int n = pairs->getNumOverlappingPairs();
-  btBroadphasePair* array = pairs->getOverlappingPairArrayPtr();
-  const btNearCallback near = getNearCallback();
-  if (ground_taken_) {
-    // The ground pairs with an algorithm went ahead (and are still exactly the pairs of that
-    // kind): the others here, in Bullet's order, on this thread (the pool is busy).
-    ground_taken_ = false;
-    for (int i = 0; i < n; ++i) {
-      if (kind_of(array[i]) == Kind::Other) near(array[i], *this, info);
-    }
-    return;
-  }
   if (n < min_parallel_ || pool_.threads() == 1) {
     btCollisionDispatcher::dispatchAllCollisionPairs(pairs, info, dispatcher);
     return;
@@ -99,12 +81,9 @@ void IslandDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairs, 
     btCollisionDispatcher::dispatchAllCollisionPairs(pairs, info, dispatcher);
     return;
   }
-  // Each pair's kind, on all threads (reading its bodies is most of the cost): it depends only on
-  // the pair itself, which processing the pairs before it does not change.
-  kinds_.resize(static_cast<std::size_t>(n));
-  pool_.for_chunks(n, kPairChunk, [&](int begin, int end, int) {
-    for (int i = begin; i < end; ++i) kinds_[static_cast<std::size_t>(i)] = kind_of(array[i]);
-  });
+  btBroadphasePair* array = pairs->getOverlappingPairArrayPtr();
+  const btNearCallback near = getNearCallback();
+  classify(array, n);  // on all threads: reading the pairs' bodies is most of the cost
   ground_.clear();
   for (int i = 0; i < n; ++i) {
     const Kind kind = kinds_[static_cast<std::size_t>(i)];
@@ -117,7 +96,7 @@ void IslandDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairs, 
   pool_.for_chunks(static_cast<int>(ground_.size()), kPairChunk, [&](int begin, int end, int) {
     const auto at = [this](int k) -> const btBroadphasePair& { return *ground_[static_cast<std::size_t>(k)]; };
     for (int i = begin; i < end; ++i) {
-      fetch_ahead(i, end, at);
+      prefetch_pairs_ahead<true>(i, end, at);
       near(*ground_[static_cast<std::size_t>(i)], *this, info);
     }
   });

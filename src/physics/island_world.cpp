@@ -1,6 +1,7 @@
 #include "polyform/physics/island_world.hpp"
 
 #include "polyform/physics/island_dispatcher.hpp"
+#include "polyform/physics/prefetch.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -40,13 +41,6 @@ struct ByKey {
 // some 20 cache lines reached through a pointer, which the processor does not fetch ahead by
 // itself (at 10,000 robots the prediction and integration passes took 1.9x as long without).
 constexpr int kBodiesAhead = 2;
-
-// Asks for every cache line of a T at `object`.
-template <typename T>
-void prefetch_whole(const void* object) {
-  const char* at = static_cast<const char*>(object);
-  for (std::size_t k = 0; k < sizeof(T); k += 64) __builtin_prefetch(at + k);
-}
 
 using Clock = std::chrono::steady_clock;
 
@@ -437,7 +431,7 @@ void IslandWorld::performDiscreteCollisionDetection() {
         }
         updateAabbs();
         computeOverlappingPairs();
-        dispatcher_->dispatchAllCollisionPairs(pairs, getDispatchInfo(), m_dispatcher1);
+        dispatcher_->dispatch_other_pairs(pairs, getDispatchInfo());
         calculateSimulationIslands();
         islands_built_ = true;
       }
@@ -482,15 +476,9 @@ void IslandWorld::build_union_find() {
   btOverlappingPairCache* cache = m_broadphasePairCache->getOverlappingPairCache();
   const btBroadphasePair* pairs = cache->getOverlappingPairArrayPtr();
   const int num_pairs = cache->getNumOverlappingPairs();
+  const auto pair_at = [pairs](int k) -> const btBroadphasePair& { return pairs[k]; };
   for (int i = 0; i < num_pairs; ++i) {
-    if (i + 4 < num_pairs) {
-      __builtin_prefetch(pairs[i + 4].m_pProxy0);
-      __builtin_prefetch(pairs[i + 4].m_pProxy1);
-    }
-    if (i + 2 < num_pairs) {
-      prefetch_whole<btCollisionObject>(pairs[i + 2].m_pProxy0->m_clientObject);
-      prefetch_whole<btCollisionObject>(pairs[i + 2].m_pProxy1->m_clientObject);
-    }
+    prefetch_pairs_ahead<false>(i, num_pairs, pair_at);
     const auto* a = static_cast<const btCollisionObject*>(pairs[i].m_pProxy0->m_clientObject);
     const auto* b = static_cast<const btCollisionObject*>(pairs[i].m_pProxy1->m_clientObject);
     if (a != nullptr && a->mergesSimulationIslands() && b != nullptr && b->mergesSimulationIslands())

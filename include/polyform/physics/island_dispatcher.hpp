@@ -26,23 +26,27 @@ class IslandDispatcher final : public btCollisionDispatcher {
   /// The ground pairs of `pairs` whose algorithm exists, copied, so that their narrow phase can
   /// run ahead of the broadphase update (which neither removes such a pair, the plane's box
   /// holding every body, nor changes what its narrow phase reads); then the number of copies.
-  /// The next dispatchAllCollisionPairs leaves those pairs out. Uses the pool.
+  /// Uses the pool.
   int take_ground_ahead(btOverlappingPairCache* pairs);
   /// The narrow phase of copies [begin, end) of take_ground_ahead; any thread, while the calling
   /// thread updates the broadphase and dispatches the other pairs.
   void dispatch_ground_ahead(int begin, int end, const btDispatcherInfo& info);
+  /// The narrow phase of every pair but a robot's own parts and the ground pairs taken ahead (the
+  /// pairs of that kind still), in Bullet's order, on the calling thread only.
+  void dispatch_other_pairs(btOverlappingPairCache* pairs, const btDispatcherInfo& info);
 
  private:
   enum class Kind : unsigned char { Own, Ground, Other };
   // The pair's kind; depends only on the pair.
   static Kind kind_of(const btBroadphasePair& pair);
+  // kinds_ for the n pairs of `array`, on all threads.
+  void classify(const btBroadphasePair* array, int n);
 
   WorkerPool& pool_;
   int min_parallel_;
   std::vector<Kind> kinds_;                // this step's pairs' kinds (storage kept)
   std::vector<btBroadphasePair*> ground_;  // this step's ground pairs (storage kept)
   std::vector<btBroadphasePair> ahead_;    // copies of the ground pairs taken ahead
-  bool ground_taken_ = false;              // the next dispatch leaves the ground pairs out
 };
 
 }  // namespace polyform

@@ -9,14 +9,17 @@
 //   item run on all its threads: the solver groups (disjoint bodies, contacts and joints; one
 //   solver per thread, and a group's result does not depend on the solver instance), the
 //   per-body passes (gravity, damping, prediction and the bodies' boxes in one pass; the
-//   integration; clearing the forces), and (island_dispatcher.hpp) the ground contacts. The
-//   constraint sort runs beside Bullet's island build, and the islands' contacts are sorted on
-//   keys read once instead of through two pointers per comparison.
-// - Passes that change nothing without continuous collision detection or motion states are
-//   skipped then: the predictive-contact pass (it predicts every body's motion a second time)
-//   and the motion-state sync.
-// The broadphase (the boxes into its tree, in Bullet's order), the other contacts and the
-// island build stay on the calling thread. Phase times on request (time_phases).
+//   integration; clearing the forces), the islands' sleeping state, and (island_dispatcher.hpp)
+//   the ground contacts. Beside each other: the constraint sort and the sort of the islands'
+//   elements; the ground contacts and, on one thread, the broadphase, the other pairs and the
+//   island build (which need nothing the ground contacts change). The islands' contacts and
+//   joints are sorted on keys read once, with Bullet's quickSort (so in Bullet's order).
+// - Passes that change nothing without continuous collision detection, motion states or
+//   kinematic bodies are skipped then: the predictive-contact pass (it predicts every body's
+//   motion a second time), the motion-state sync, the manifold loop of Bullet's island build.
+// - The passes over bodies and pairs fetch what a few items ahead will read (prefetch.hpp).
+// What only one thread can do stays there, in Bullet's order: the broadphase tree, new pairs and
+// their algorithms, the union-find, the batching. Phase times on request (time_phases).
 // Reaches into Bullet's protected members: listed in docs/physics.md, "Reliance on Bullet".
 #include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 #include <btBulletDynamicsCommon.h>
