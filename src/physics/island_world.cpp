@@ -2,6 +2,7 @@
 
 #include "polyform/physics/island_dispatcher.hpp"
 #include "polyform/physics/prefetch.hpp"
+#include "polyform/physics/wheel_hinge.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -130,9 +131,15 @@ void IslandWorld::solveConstraints(btContactSolverInfo& solver_info) {
   const auto groups_start = now();
   // Groups share no body, contact or joint: solved in any order, on any thread.
   const int groups = static_cast<int>(groups_.size());
-  const int chunk = bodies_.size() >= min_parallel_ ? 1 : groups;
+  // Handed out a few at a time (about 64 hand-outs a step), so that each thread knows the group
+  // it takes next and asks for its memory while it solves the one before.
+  const int chunk = bodies_.size() >= min_parallel_ ? std::max(1, groups / 64) : groups;
   pool_.for_chunks(groups, chunk, [&](int begin, int end, int thread) {
-    for (int g = begin; g < end; ++g) solve(g, thread, solver_info);
+    prefetch_group(begin);
+    for (int g = begin; g < end; ++g) {
+      if (g + 1 < end) prefetch_group(g + 1);
+      solve(g, thread, solver_info);
+    }
   });
   m_constraintSolver->allSolved(solver_info, m_debugDrawer);
   add_phase(phases_.solve_groups, groups_start);
@@ -240,12 +247,19 @@ void IslandWorld::process_islands(btSimulationIslandManager::IslandCallback& cal
   }
 }
 
+void IslandWorld::prefetch_group(int group) const {
+  // The setup reaches each body, contact manifold and joint where one pointer leads to the next:
+  // fetched all at once, their misses overlap.
+  const Group& g = groups_[static_cast<std::size_t>(group)];
+  for (int i = 0; i < g.num_bodies; ++i) prefetch_whole<btRigidBody>(bodies_[g.bodies + i]);
+  for (int i = 0; i < g.num_manifolds; ++i) prefetch_manifold(manifolds_[g.manifolds + i]);
+  // As much of each joint as a wheel hinge, the largest a robot has (past a smaller joint's end
+  // the hint asks for memory nobody reads, nothing more).
+  for (int i = 0; i < g.num_constraints; ++i) prefetch_whole<WheelHinge>(constraints_[g.constraints + i]);
+}
+
 void IslandWorld::solve(int group, int thread, const btContactSolverInfo& info) {
   const Group& g = groups_[static_cast<std::size_t>(group)];
-  // The setup first touches each body and contact manifold where one pointer leads to the next:
-  // fetched all at once, their misses overlap (3-5 % of the solve at 10,000 robots).
-  for (int i = 0; i < g.num_bodies; ++i) prefetch_whole<btRigidBody>(bodies_[g.bodies + i]);
-  for (int i = 0; i < g.num_manifolds; ++i) prefetch_whole<btPersistentManifold>(manifolds_[g.manifolds + i]);
   btConstraintSolver* solver =
       thread == 0 ? m_constraintSolver : thread_solvers_[static_cast<std::size_t>(thread - 1)].get();
   solver->solveGroup(at(bodies_, g.bodies), g.num_bodies, at(manifolds_, g.manifolds), g.num_manifolds,

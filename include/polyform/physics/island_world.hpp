@@ -106,6 +106,8 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
   };
 
   void solve(int group, int thread, const btContactSolverInfo& info);
+  // Asks for the memory of a group's bodies, contacts and joints.
+  void prefetch_group(int group) const;
   void predict_body(btRigidBody& body, btScalar time_step, bool gravity, Box* box) const;
   // Bullet's calculateSimulationIslands, its reads through pointers fetched ahead.
   void build_union_find();
