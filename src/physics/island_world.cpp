@@ -120,7 +120,7 @@ void IslandWorld::solveConstraints(btContactSolverInfo& solver_info) {
   constraints_.resize(0);
   groups_.clear();
   m_constraintSolver->prepareSolve(world->getNumCollisionObjects(), dispatcher->getNumManifolds());
-  Batcher batcher(*this, solver_info);
+  Batcher batcher(*this);
   if (own_process) {
     process_islands(batcher);
   } else {
@@ -286,10 +286,10 @@ void IslandWorld::Batcher::processIsland(btCollisionObject** bodies, int num_bod
   for (int i = 0; i < num_bodies; ++i) w.bodies_.push_back(bodies[i]);
   for (int i = 0; i < num_manifolds; ++i) w.manifolds_.push_back(manifolds[i]);
   for (int i = 0; i < num_joints; ++i) w.constraints_.push_back(joints[i]);
-  // Bullet solves an island on its own below a batch size of 2, and otherwise once the
-  // collected joints and contacts exceed the batch size.
+  // A group closes once its joints and contacts exceed kGroupSize, as Bullet's closes at its
+  // batch size.
   const int collected = (w.constraints_.size() - open_constraints_) + (w.manifolds_.size() - open_manifolds_);
-  if (island_id < 0 || info_.m_minimumSolverBatchSize <= 1 || collected > info_.m_minimumSolverBatchSize) close();
+  if (island_id < 0 || collected > kGroupSize) close();
 }
 
 void IslandWorld::Batcher::close() {

@@ -3,8 +3,9 @@
 // - The constraint solve finds each simulation island's joints through an index built once per
 //   step. Bullet's own island callback scans the whole sorted constraint array for every island,
 //   O(islands x constraints): with one island per robot that touches nobody it was 38 % of a
-//   1000-robot step and 72 % at 4000. The islands are batched into solver groups exactly as
-//   Bullet batches them (m_minimumSolverBatchSize), so the solver sees the same groups.
+//   1000-robot step and 72 % at 4000. The islands are batched into solver groups as Bullet
+//   batches them, in groups of its own size (kGroupSize; Bullet's m_minimumSolverBatchSize is
+//   not read), which changes no result: see kGroupSize.
 // - With a WorkerPool of more than one thread, the parts of a step that are independent per
 //   item run on all its threads: the solver groups (disjoint bodies, contacts and joints; one
 //   solver per thread, and a group's result does not depend on the solver instance), the
@@ -79,7 +80,7 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
   // Collects islands into solver groups (ranges of bodies_, manifolds_, constraints_).
   class Batcher final : public btSimulationIslandManager::IslandCallback {
    public:
-    Batcher(IslandWorld& world, const btContactSolverInfo& info) : world_(world), info_(info) {}
+    explicit Batcher(IslandWorld& world) : world_(world) {}
     void processIsland(btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
                        int island_id) override;
     /// Closes the group being collected (also when empty, as Bullet solves its last group).
@@ -87,7 +88,6 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
 
    private:
     IslandWorld& world_;
-    const btContactSolverInfo& info_;
     int open_bodies_ = 0;  // where the open group starts
     int open_manifolds_ = 0;
     int open_constraints_ = 0;
@@ -122,6 +122,13 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
   [[nodiscard]] std::chrono::steady_clock::time_point now() const;
 
   static constexpr int kBodyChunk = 64;  // bodies per hand-out in the per-body loops
+  // Joints and contact manifolds a solver group collects before it closes: about three robots
+  // (six each). Bullet's batch of 128 (some 25 robots) makes a group's rows and bodies (~150 kB)
+  // outgrow the first-level cache they are swept through ten times; at 16, 10,000 robots solve
+  // 8 % faster (docs/physics.md, "Measured"). The size changes no result: groups share no body,
+  // and the one thing a group's rows share is its early exit when a sweep changes no row
+  // (Bullet's residual at most its threshold, 0), after which a sweep would change nothing.
+  static constexpr int kGroupSize = 16;
 
   WorkerPool& pool_;
   int min_parallel_;
