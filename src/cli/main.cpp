@@ -77,8 +77,9 @@ Options for run:
                     default 1; 0: every frame; the video has every frame)
   --quiet           no progress and no summary on the terminal
 
-Outputs in DIR: trajectory.csv, timeseries.csv, contacts.csv, metrics.json,
-config.resolved.json, agents.csv on the virtual feed (docs/outputs.md describes
+Outputs in DIR: trajectory.csv, timeseries.csv, contacts.csv, events.csv (each
+event as it took effect), metrics.json, config.resolved.json, agents.csv on the
+virtual feed (docs/outputs.md describes
 every column and field), view.html unless --no-view (the replay: open it in a
 browser), and unless --no-render: frames/frame_NNNNNN.png (one per simulated
 second by default, named by video frame), video.mp4, trajectories.png, plots.png

@@ -20,6 +20,7 @@ Recorder::Recorder(const std::filesystem::path& dir, const Simulation& sim)
     : trajectory_(dir / "trajectory.csv"),
       timeseries_(dir / "timeseries.csv"),
       contacts_(dir / "contacts.csv"),
+      events_(dir / "events.csv"),
       extra_columns_(sim.plant().extra_columns()) {
   if (sim.virtual_feed()) {
     agents_.emplace(dir / "agents.csv");
@@ -32,9 +33,24 @@ Recorder::Recorder(const std::filesystem::path& dir, const Simulation& sim)
       "t,polygon_error,min_robot_distance,min_obstacle_clearance,energy,centre_x,centre_y,goal_x,goal_y,"
       "centroid_x,centroid_y,active,shape,tracking_error_max\n");
   contacts_.write("t,robot,with,other\n");
+  events_.write("t,robot,kind,scheduled\n");
+}
+
+void Recorder::record_events(const Simulation& sim) {
+  const std::vector<FiredEvent>& fired = sim.state().fired;
+  for (; events_written_ < fired.size(); ++events_written_) {
+    const FiredEvent& e = fired[events_written_];
+    line_.clear();
+    append_number(line_, e.t);
+    line_ += ',' + std::to_string(e.robot) + (e.kind == Event::Kind::Join ? ",join," : ",fail,");
+    append_number(line_, e.scheduled);
+    line_ += '\n';
+    events_.write(line_);
+  }
 }
 
 void Recorder::record(const Simulation& sim, const Sample& s) {
+  record_events(sim);
   const SimState& st = sim.state();
   for (std::size_t id = 0; id < st.robots.size(); ++id) {
     const RobotState& r = st.robots[id];
@@ -179,6 +195,7 @@ void Recorder::close() {
   trajectory_.close();
   timeseries_.close();
   contacts_.close();
+  events_.close();
   if (agents_) agents_->close();
 }
 

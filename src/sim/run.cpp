@@ -159,6 +159,7 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
     contacts.clear();
     sim.plant().drain_contacts(contacts);
     recorder.record_contacts(contacts);
+    recorder.record_events(sim);
     const bool just_sampled = sample_due() || sim.done();
     if (just_sampled) {
       polygon_error = take_sample();

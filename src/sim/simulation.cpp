@@ -88,6 +88,7 @@ void Simulation::apply_events() {
     // their order: a later event may name the robot that joins).
     if (e.kind == Event::Kind::Join && !place_clear(e.pose.position)) break;
     ++state_.next_event;
+    state_.fired.push_back({state_.t, e.time, e.robot, e.kind});
     if (e.kind == Event::Kind::Fail) {
       plant_->fail_robot(e.robot);
       if (reference_) reference_->fail_robot(e.robot);
@@ -113,6 +114,7 @@ void Simulation::fail(int id) {
   }
   plant_->fail_robot(id);
   if (reference_) reference_->fail_robot(id);
+  state_.fired.push_back({state_.t, state_.t, id, Event::Kind::Fail});
   sense();  // as after a fail event: the state shows it inactive at once
 }
 

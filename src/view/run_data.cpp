@@ -158,9 +158,31 @@ nlohmann::json run_data(const fs::path& dir, const RunDataLimits& limits) {
   d["obstacles"] = nlohmann::json::array();
   for (const auto& o : e.obstacles) d["obstacles"].push_back({o.centre.x(), o.centre.y(), o.radius});
   d["events"] = nlohmann::json::array();
-  for (const auto& ev : e.events) {
-    d["events"].push_back(
-        {{"t", ev.time}, {"robot", ev.robot}, {"kind", ev.kind == Event::Kind::Join ? "join" : "failure"}});
+  if (fs::is_regular_file(dir / "events.csv")) {
+    // When each took effect: a join waits for its place, so it may be later than set.
+    CsvRows csv(dir / "events.csv");
+    const auto c_t = static_cast<std::size_t>(csv.require("t"));
+    const auto c_robot = static_cast<std::size_t>(csv.require("robot"));
+    const auto c_kind = static_cast<std::size_t>(csv.require("kind"));
+    const auto c_scheduled = static_cast<std::size_t>(csv.require("scheduled"));
+    csv.each([&](const std::vector<std::string_view>& f) {
+      if (f[c_kind] != "join" && f[c_kind] != "fail") {
+        throw ViewError((dir / "events.csv").string() + ": kind \"" + std::string(f[c_kind]) +
+                        "\" is neither \"fail\" nor \"join\"");
+      }
+      d["events"].push_back({{"t", number(f[c_t])},
+                             {"robot", number(f[c_robot])},
+                             {"kind", f[c_kind] == "join" ? "join" : "failure"},
+                             {"scheduled", number(f[c_scheduled])}});
+    });
+  } else {
+    // A run written before events.csv existed: the times the events were set for.
+    for (const auto& ev : e.events) {
+      d["events"].push_back({{"t", ev.time},
+                             {"robot", ev.robot},
+                             {"kind", ev.kind == Event::Kind::Join ? "join" : "failure"},
+                             {"scheduled", ev.time}});
+    }
   }
 
   const std::size_t series_stride = std::max<std::size_t>(1, (t.size() + limits.series - 1) / limits.series);

@@ -82,7 +82,7 @@ def test_run_writes_the_same_folder_as_the_cli(tmp_path):
     path.write_text(json.dumps(doc))
     assert cli("run", str(path), "--no-render", "--out", str(tmp_path / "cli"), "--quiet").returncode == 0
     metrics = polyform.run(polyform.load(str(path)), out=str(tmp_path / "py"))
-    for name in ("trajectory.csv", "timeseries.csv", "contacts.csv", "config.resolved.json"):
+    for name in ("trajectory.csv", "timeseries.csv", "contacts.csv", "events.csv", "config.resolved.json"):
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
     cli_metrics = json.loads((tmp_path / "cli" / "metrics.json").read_text())
     for m in (metrics, cli_metrics):

@@ -112,6 +112,36 @@ TEST_F(RunDataTest, ASmallBudgetKeepsEveryStrideThSampleAndTheLast) {
   EXPECT_NEAR(d["series"]["t"].back().get<double>(), 3.0, 1e-12);
 }
 
+TEST_F(RunDataTest, EventsAreMarkedWhenTheyTookEffect) {
+  // A run with a failure set for 1 s: events.csv says when it took effect, and the page marks
+  // that time (a waited join enters later than set; here the file is edited to show it).
+  const fs::path run = dir_ / "events";
+  std::ofstream(dir_ / "events.json") << R"({"sim": {"model": "point-mass", "duration": 3},
+    "render": {"enabled": false}, "events": [{"time": 1, "type": "fail", "robot": 2}]})";
+  const auto r = testing::run_polyform("run events.json --no-render --no-view --quiet --out events", dir_);
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json d = run_data(run);
+  ASSERT_EQ(d["events"].size(), 1U);
+  EXPECT_NEAR(d["events"][0]["t"].get<double>(), 1.0, 1e-9);
+  EXPECT_EQ(d["events"][0]["robot"], 2);
+  EXPECT_EQ(d["events"][0]["kind"], "failure");
+
+  std::ofstream(run / "events.csv") << "t,robot,kind,scheduled\n1.5,2,fail,1\n";
+  d = run_data(run);
+  ASSERT_EQ(d["events"].size(), 1U);
+  EXPECT_EQ(d["events"][0]["t"], 1.5);
+  EXPECT_EQ(d["events"][0]["scheduled"], 1.0);
+
+  // A run folder from before events.csv: the times the events were set for.
+  fs::remove(run / "events.csv");
+  d = run_data(run);
+  ASSERT_EQ(d["events"].size(), 1U);
+  EXPECT_EQ(d["events"][0]["t"], 1.0);
+
+  std::ofstream(run / "events.csv") << "t,robot,kind,scheduled\n1.5,2,explode,1\n";
+  EXPECT_THROW((void)run_data(run), ViewError);
+}
+
 TEST_F(RunDataTest, FilesOfDifferentRunsAreRefused) {
   const fs::path other = dir_ / "mixed";
   fs::create_directories(other);

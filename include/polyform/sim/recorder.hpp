@@ -1,6 +1,6 @@
 #pragma once
-// Writes the run's outputs (trajectory.csv, timeseries.csv, contacts.csv, agents.csv on the
-// virtual feed, metrics.json) and
+// Writes the run's outputs (trajectory.csv, timeseries.csv, contacts.csv, events.csv, agents.csv
+// on the virtual feed, metrics.json) and
 // keeps the summary figures. The file formats are a contract: docs/outputs.md.
 #include <nlohmann/json.hpp>
 
@@ -32,6 +32,8 @@ class Recorder {
   /// One output sample: a row per present robot in trajectory.csv (and, on the virtual feed, its
   /// ideal agent's position in agents.csv), one row in timeseries.csv.
   void record(const Simulation& sim, const Sample& sample);
+  /// The events that have taken effect since the last call (record calls it too).
+  void record_events(const Simulation& sim);
   /// Contacts reported by the plant since the last call.
   void record_contacts(const std::vector<Contact>& contacts);
   /// Summary figures (metrics.json content) of everything recorded.
@@ -45,6 +47,8 @@ class Recorder {
   OutputFile trajectory_;
   OutputFile timeseries_;
   OutputFile contacts_;
+  OutputFile events_;
+  std::size_t events_written_ = 0;
   std::optional<OutputFile> agents_;
   std::vector<std::string> extra_columns_;
   std::vector<Sample> samples_;

@@ -4,10 +4,20 @@
 
 #include <vector>
 
+#include "polyform/experiment/experiment.hpp"
 #include "polyform/formation/agents.hpp"
 #include "polyform/models/plant.hpp"
 
 namespace polyform {
+
+/// An event as it took effect: a join waits for its place to be clear, and the events after it
+/// wait with it, so `t` may be later than the time it was set for.
+struct FiredEvent {
+  double t = 0.0;          ///< s, the time it took effect
+  double scheduled = 0.0;  ///< s, the time it was set for (a fail asked for between steps: t)
+  int robot = 0;           ///< the robot that failed or joined
+  Event::Kind kind = Event::Kind::Fail;
+};
 
 struct SimState {
   long step = 0;                                   ///< control steps taken
@@ -20,6 +30,7 @@ struct SimState {
   std::vector<RobotState> agents;  ///< what the law reads: = robots, or the virtual agents
   std::vector<Eigen::Vector2d> u;  ///< last law output, by robot id (zero if inactive)
   std::size_t next_event = 0;      ///< index into Experiment::events
+  std::vector<FiredEvent> fired;   ///< the events that have taken effect, in order
 };
 
 }  // namespace polyform
