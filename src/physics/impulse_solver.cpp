@@ -3,6 +3,10 @@
 #include <immintrin.h>
 
 #include <cstddef>
+#include <typeinfo>
+
+#include "polyform/physics/caster_support.hpp"
+#include "polyform/physics/wheel_hinge.hpp"
 
 namespace polyform {
 namespace {
@@ -100,12 +104,81 @@ btScalar ImpulseSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies,
     setConstraintRowSolverLowerLimit(row<false>);
   }
   // A random order is Bullet's to draw; interleaved contacts and friction pair each contact with
-  // its friction rows by position (c * 2): both keep Bullet's order.
-  if ((info.m_solverMode & (SOLVER_RANDMIZE_ORDER | SOLVER_INTERLEAVE_CONTACT_AND_FRICTION_CONSTRAINTS)) != 0) return r;
+  // its friction rows by position (c * 2): both keep Bullet's order, and its sweep.
+  own_sweep_ =
+      (info.m_solverMode & (SOLVER_RANDMIZE_ORDER | SOLVER_INTERLEAVE_CONTACT_AND_FRICTION_CONSTRAINTS)) == 0 &&
+      m_tmpSolverContactRollingFrictionConstraintPool.size() == 0;
+  if (!own_sweep_) return r;
+  // Bullet's sweep asks every joint to solve itself (btTypedConstraint::solveConstraintObsolete,
+  // a no-op unless a joint type overrides it); ours never do.
+  self_solving_.clear();
+  for (int i = 0; i < num_constraints; ++i) {
+    btTypedConstraint* c = constraints[i];
+    if (typeid(*c) != typeid(WheelHinge) && typeid(*c) != typeid(CasterSupport)) self_solving_.push_back(c);
+  }
   interleave(m_tmpSolverNonContactConstraintPool, m_orderNonContactConstraintPool);
   interleave(m_tmpSolverContactConstraintPool, m_orderTmpConstraintPool);
   interleave(m_tmpSolverContactFrictionConstraintPool, m_orderFrictionConstraintPool);
   return r;
+}
+
+btScalar ImpulseSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
+                                             btPersistentManifold** manifolds, int num_manifolds,
+                                             btTypedConstraint** constraints, int num_constraints,
+                                             const btContactSolverInfo& info, btIDebugDraw* debug_drawer) {
+  if (!own_sweep_) {
+    return btSequentialImpulseConstraintSolver::solveSingleIteration(
+        iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_drawer);
+  }
+  return avx_rows_ ? sweep<true>(iteration, info) : sweep<false>(iteration, info);
+}
+
+template <bool kAvx>
+btScalar ImpulseSolver::sweep(int iteration, const btContactSolverInfo& info) {
+  const auto generic = [this](btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
+    if constexpr (kAvx) return row<true>(a, b, c);
+    return m_resolveSingleConstraintRowGeneric(a, b, c);
+  };
+  const auto lower_limit = [this](btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
+    if constexpr (kAvx) return row<false>(a, b, c);
+    return m_resolveSingleConstraintRowLowerLimit(a, b, c);
+  };
+  // Bullet's residual: the largest squared row residual of the sweep.
+  btScalar residual = 0.0;
+  const int num_joint_rows = m_tmpSolverNonContactConstraintPool.size();
+  for (int j = 0; j < num_joint_rows; ++j) {
+    btSolverConstraint& c = m_tmpSolverNonContactConstraintPool[m_orderNonContactConstraintPool[j]];
+    if (iteration < c.m_overrideNumSolverIterations) {
+      const btScalar r = generic(m_tmpSolverBodyPool[c.m_solverBodyIdA], m_tmpSolverBodyPool[c.m_solverBodyIdB], c);
+      residual = btMax(residual, r * r);
+    }
+  }
+  if (iteration >= info.m_numIterations) return residual;
+  for (btTypedConstraint* c : self_solving_) {
+    if (!c->isEnabled()) continue;
+    const int a = getOrInitSolverBody(c->getRigidBodyA(), info.m_timeStep);
+    const int b = getOrInitSolverBody(c->getRigidBodyB(), info.m_timeStep);
+    c->solveConstraintObsolete(m_tmpSolverBodyPool[a], m_tmpSolverBodyPool[b], info.m_timeStep);
+  }
+  const int num_contacts = m_tmpSolverContactConstraintPool.size();
+  for (int j = 0; j < num_contacts; ++j) {
+    const btSolverConstraint& c = m_tmpSolverContactConstraintPool[m_orderTmpConstraintPool[j]];
+    const btScalar r = lower_limit(m_tmpSolverBodyPool[c.m_solverBodyIdA], m_tmpSolverBodyPool[c.m_solverBodyIdB], c);
+    residual = btMax(residual, r * r);
+  }
+  // Friction within the cone of the contact's impulse as this sweep left it.
+  const int num_friction = m_tmpSolverContactFrictionConstraintPool.size();
+  for (int j = 0; j < num_friction; ++j) {
+    btSolverConstraint& c = m_tmpSolverContactFrictionConstraintPool[m_orderFrictionConstraintPool[j]];
+    const btScalar total = m_tmpSolverContactConstraintPool[c.m_frictionIndex].m_appliedImpulse;
+    if (total > btScalar(0)) {
+      c.m_lowerLimit = -(c.m_friction * total);
+      c.m_upperLimit = c.m_friction * total;
+      const btScalar r = generic(m_tmpSolverBodyPool[c.m_solverBodyIdA], m_tmpSolverBodyPool[c.m_solverBodyIdB], c);
+      residual = btMax(residual, r * r);
+    }
+  }
+  return residual;
 }
 
 int ImpulseSolver::root(int body) {

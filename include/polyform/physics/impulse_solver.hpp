@@ -13,7 +13,13 @@
 //   with the waits of one set overlapping the work of the next.
 // - AVX rows (when the processor has AVX): Bullet's scalar row, operation for operation in its
 //   order (each dot product summed as (x + y) + z, no fused multiply-add), in 256-bit registers.
-// Bullet's own random order and its interleaved contact-and-friction mode keep Bullet's order.
+// - Its own sweep (solveSingleIteration): Bullet's sweep, row for row in its order, with the rows
+//   called directly, and without Bullet's per-sweep pass over the group's joints for the ones
+//   that solve themselves (an obsolete interface: two solver-body lookups and a test per joint
+//   per sweep), which none of polyform's joints does (WheelHinge, CasterSupport); other joints
+//   are still asked.
+// Bullet's own random order and its interleaved contact-and-friction mode keep Bullet's order
+// and its sweep, as do rolling-friction rows.
 // Reaches into Bullet's protected members: listed in docs/physics.md, "Reliance on Bullet".
 #include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
 
@@ -35,14 +41,24 @@ class ImpulseSolver final : public btSequentialImpulseConstraintSolver {
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
                                         int num_manifolds, btTypedConstraint** constraints, int num_constraints,
                                         const btContactSolverInfo& info, btIDebugDraw* debug_drawer) override;
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
+                                btPersistentManifold** manifolds, int num_manifolds, btTypedConstraint** constraints,
+                                int num_constraints, const btContactSolverInfo& info,
+                                btIDebugDraw* debug_drawer) override;
 
  private:
+  /// Bullet's sweep over the group's rows (joints, contacts, friction) in its order; kAvx: the
+  /// AVX rows, inlined, otherwise the rows Bullet's setup chose.
+  template <bool kAvx>
+  btScalar sweep(int iteration, const btContactSolverInfo& info);
   /// Rewrites the first pool.size() entries of `order` (Bullet's identity order).
   void interleave(const btConstraintArray& pool, btAlignedObjectArray<int>& order);
   [[nodiscard]] int root(int body);
 
   bool avx_rows_;
   long rows_moved_ = 0;
+  bool own_sweep_ = false;                        // this group is swept by sweep()
+  std::vector<btTypedConstraint*> self_solving_;  // this group's joints that may solve themselves
   // Storage kept between groups.
   std::vector<int> parent_;  // per solver body: union-find over the bodies that rows join
   std::vector<int> count_;   // per set (its root): rows of the set seen so far
