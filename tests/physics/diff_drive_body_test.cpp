@@ -43,6 +43,66 @@ TEST(DiffDriveBody, StartsAtRestWhereItWasPut) {
   EXPECT_LT(s.p.norm(), 1e-3);
 }
 
+// A known limit (docs/physics.md, "Known limits"): a robot left standing does not stay at rest.
+// With its motors at zero torque, or braked as a failed robot is, the solve of its hinges and
+// two friction rows per wheel does not settle at 120 Hz and 10 iterations: the axles sit 1.4 mm
+// out of their bearings (0.21 mm for the first seconds), and the robot creeps. It is the
+// default physics' step and iterations: at the fidelity reference (3840 Hz, 160 iterations) a
+// braked robot moves 1 mm in 30 s and the hinge error is 0.000 mm. These tests pin what happens,
+// so that a change to it is seen; the figures are printed.
+struct Standing {
+  double hinge_2s = 0.0;  // m, hinge error after 2 s
+  double hinge = 0.0;     // m, at the end
+  double drift = 0.0;     // m, distance from where it stood
+  double speed = 0.0;     // m/s, at the end
+};
+
+Standing stand(const WorldSpec& spec, bool braked, double seconds) {
+  BulletWorld world(spec);
+  DiffDriveBody body(world, model().body, 0, pose(0.0, 0.0, 0.3));
+  if (braked) body.engage_brake();
+  Standing out;
+  run(world, {&body}, 2.0);
+  out.hinge_2s = body.joint_error();
+  run(world, {&body}, seconds - 2.0);
+  out.hinge = body.joint_error();
+  out.drift = body.state().q.norm();
+  out.speed = body.state().p.norm();
+  std::printf(
+      "%.0f Hz, %d friction directions, %s, %.0f s: hinge %.3f mm (2 s: %.3f mm), %.4f m from its place, %.2e m/s\n",
+      spec.rate_hz, spec.friction_directions, braked ? "braked" : "zero torque", seconds, 1e3 * out.hinge,
+      1e3 * out.hinge_2s, out.drift, out.speed);
+  return out;
+}
+
+TEST(DiffDriveBody, KnownLimitARobotLeftStandingCreeps) {
+  // Measured at the defaults, zero torque, 30 s: hinge 0.21 mm after 2 s, 1.45 mm from about 6 s
+  // on; 5.6 mm from its place, moving at 3.6e-4 m/s and speeding up.
+  const Standing free = stand(WorldSpec{}, false, 30.0);
+  EXPECT_NEAR(free.hinge_2s, 2.1e-4, 0.2e-4);
+  EXPECT_NEAR(free.hinge, 1.45e-3, 0.1e-3);
+  EXPECT_GT(free.drift, 2e-3);
+  EXPECT_LT(free.drift, 1e-2);
+  // With one friction direction per contact the hinges stay at 0.22 mm (it creeps all the same:
+  // 10 mm in 30 s).
+  WorldSpec one = WorldSpec{};
+  one.friction_directions = 1;
+  EXPECT_LT(stand(one, false, 30.0).hinge, 0.25e-3);
+}
+
+TEST(DiffDriveBody, KnownLimitABrakedRobotSlides) {
+  // Measured, braked from rest, 180 s: at the defaults the hinge error reaches 1.37 mm and the
+  // robot slides 2.2 m (2.1 cm/s at the end); at the full model 0.51 mm and 1.35 m (1.1 cm/s).
+  const Standing d = stand(WorldSpec{}, true, 180.0);
+  EXPECT_NEAR(d.hinge, 1.37e-3, 0.1e-3);
+  EXPECT_GT(d.drift, 1.5);
+  EXPECT_LT(d.drift, 3.0);
+  const Standing f = stand(WorldSpec::full_model(), true, 180.0);
+  EXPECT_NEAR(f.hinge, 0.51e-3, 0.05e-3);
+  EXPECT_GT(f.drift, 0.9);
+  EXPECT_LT(f.drift, 1.8);
+}
+
 // Equal torques tau on both wheels: the model (drive_model) predicts
 //   a = 2 tau / (r M_e)  (omega = 0, so no coupling terms).
 // Tolerance: the only modelling differences are the wheels' penetration into the ground
