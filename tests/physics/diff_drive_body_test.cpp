@@ -43,18 +43,19 @@ TEST(DiffDriveBody, StartsAtRestWhereItWasPut) {
   EXPECT_LT(s.p.norm(), 1e-3);
 }
 
-// A known limit (docs/physics.md, "Known limits"): a robot left standing does not stay at rest.
-// With its motors at zero torque, or braked as a failed robot is, the solve of its hinges and
-// two friction rows per wheel does not settle at 120 Hz and 10 iterations: the axles sit 1.4 mm
-// out of their bearings (0.21 mm for the first seconds), and the robot creeps. It is the
-// default physics' step and iterations: at the fidelity reference (3840 Hz, 160 iterations) a
-// braked robot moves 1 mm in 30 s and the hinge error is 0.000 mm. These tests pin what happens,
-// so that a change to it is seen; the figures are printed.
+// A known limit (docs/physics.md, "Known limits"): a robot left standing at zero torque does not
+// stay at rest. The solve of its hinges and two friction rows per wheel does not settle at 120 Hz
+// and 10 iterations: the axles sit 1.4 mm out of their bearings (0.21 mm for the first
+// seconds), and the robot creeps. It is the default physics' step and iterations: at the
+// fidelity reference (3840 Hz, 160 iterations) the hinge error is 0.000 mm and the robot does
+// not move. A braked robot (a failed one) would slide the same way, 2.2 m in 180 s, had it not
+// fallen asleep (engage_brake). These tests pin what happens; the figures are printed.
 struct Standing {
   double hinge_2s = 0.0;  // m, hinge error after 2 s
   double hinge = 0.0;     // m, at the end
   double drift = 0.0;     // m, distance from where it stood
   double speed = 0.0;     // m/s, at the end
+  bool asleep = false;
 };
 
 Standing stand(const WorldSpec& spec, bool braked, double seconds) {
@@ -68,10 +69,11 @@ Standing stand(const WorldSpec& spec, bool braked, double seconds) {
   out.hinge = body.joint_error();
   out.drift = body.state().q.norm();
   out.speed = body.state().p.norm();
+  out.asleep = body.chassis().getActivationState() == ISLAND_SLEEPING;
   std::printf(
-      "%.0f Hz, %d friction directions, %s, %.0f s: hinge %.3f mm (2 s: %.3f mm), %.4f m from its place, %.2e m/s\n",
+      "%.0f Hz, %d friction directions, %s, %.0f s: hinge %.3f mm (2 s: %.3f mm), %.4f m from its place, %.2e m/s%s\n",
       spec.rate_hz, spec.friction_directions, braked ? "braked" : "zero torque", seconds, 1e3 * out.hinge,
-      1e3 * out.hinge_2s, out.drift, out.speed);
+      1e3 * out.hinge_2s, out.drift, out.speed, out.asleep ? ", asleep" : "");
   return out;
 }
 
@@ -83,6 +85,7 @@ TEST(DiffDriveBody, KnownLimitARobotLeftStandingCreeps) {
   EXPECT_NEAR(free.hinge, 1.45e-3, 0.1e-3);
   EXPECT_GT(free.drift, 2e-3);
   EXPECT_LT(free.drift, 1e-2);
+  EXPECT_FALSE(free.asleep);
   // With one friction direction per contact the hinges stay at 0.22 mm (it creeps all the same:
   // 10 mm in 30 s).
   WorldSpec one = WorldSpec{};
@@ -90,17 +93,29 @@ TEST(DiffDriveBody, KnownLimitARobotLeftStandingCreeps) {
   EXPECT_LT(stand(one, false, 30.0).hinge, 0.25e-3);
 }
 
-TEST(DiffDriveBody, KnownLimitABrakedRobotSlides) {
-  // Measured, braked from rest, 180 s: at the defaults the hinge error reaches 1.37 mm and the
-  // robot slides 2.2 m (2.1 cm/s at the end); at the full model 0.51 mm and 1.35 m (1.1 cm/s).
-  const Standing d = stand(WorldSpec{}, true, 180.0);
-  EXPECT_NEAR(d.hinge, 1.37e-3, 0.1e-3);
-  EXPECT_GT(d.drift, 1.5);
-  EXPECT_LT(d.drift, 3.0);
-  const Standing f = stand(WorldSpec::full_model(), true, 180.0);
-  EXPECT_NEAR(f.hinge, 0.51e-3, 0.05e-3);
-  EXPECT_GT(f.drift, 0.9);
-  EXPECT_LT(f.drift, 1.8);
+TEST(DiffDriveBody, ABrakedRobotFallsAsleepWhereItStopped) {
+  // Measured, braked from rest, 180 s: asleep, 0.07 mm from its place at the defaults (awake it
+  // would have slid 2.2 m), 0.00 mm at the full model (1.35 m).
+  for (const WorldSpec& spec : {WorldSpec{}, WorldSpec::full_model()}) {
+    const Standing s = stand(spec, true, 180.0);
+    EXPECT_TRUE(s.asleep);
+    EXPECT_LT(s.drift, 1e-3);
+    EXPECT_EQ(s.speed, 0.0);
+    EXPECT_LT(s.hinge, 0.25e-3);
+  }
+}
+
+TEST(DiffDriveBody, ASleepingBrakedRobotIsPushedWhenHit) {
+  BulletWorld world(WorldSpec{});
+  DiffDriveBody failed(world, model().body, 0, pose(0.0, 0.0, 0.5 * std::numbers::pi));
+  DiffDriveBody other(world, model().body, 1, pose(-12.0, 0.0, 0.0));
+  failed.engage_brake();
+  run(world, {&failed, &other}, 5.0);
+  ASSERT_EQ(failed.chassis().getActivationState(), ISLAND_SLEEPING);
+  other.set_wheel_torques(60.0, 60.0);  // drives into its side at a few m/s
+  run(world, {&failed, &other}, 6.0);
+  EXPECT_GT(failed.state().q.norm(), 0.2) << "it was not pushed";
+  EXPECT_GT(other.state().q.x(), -2.0);
 }
 
 // Equal torques tau on both wheels: the model (drive_model) predicts

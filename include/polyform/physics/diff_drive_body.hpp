@@ -44,6 +44,9 @@ class DiffDriveBody {
   void set_wheel_torques(double left, double right);
   /// Motors off for good; from then on the holding brake acts on the wheels.
   void engage_brake();
+  /// Below these (each of its bodies, for 2 s) a braked robot falls asleep (engage_brake).
+  static constexpr double kSleepSpeed = 0.01;     ///< m/s
+  static constexpr double kSleepTurnRate = 0.05;  ///< rad/s
   /// Applies this physics step's torque impulses (motor or brake); call before every step
   /// (it also records the velocities the sensing at the sampling instant extrapolates from).
   void apply_torques(double dt);
