@@ -124,10 +124,11 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
   static constexpr int kBodyChunk = 64;  // bodies per hand-out in the per-body loops
   // Joints and contact manifolds a solver group collects before it closes: about three robots
   // (six each). Bullet's batch of 128 (some 25 robots) makes a group's rows and bodies (~150 kB)
-  // outgrow the first-level cache they are swept through ten times; at 16, 10,000 robots solve
-  // 8 % faster (docs/physics.md, "Measured"). The size changes no result: groups share no body,
-  // and the one thing a group's rows share is its early exit when a sweep changes no row
-  // (Bullet's residual at most its threshold, 0), after which a sweep would change nothing.
+  // outgrow the first-level cache they are swept through ten times; at 16 the solver groups of
+  // 10,000 robots took 8 % less time (step_bench --phases=10000). The size changes no result:
+  // groups share no body, and the one thing a group's rows share is its early exit when a sweep
+  // changes no row (Bullet's residual at most its threshold, 0), after which a sweep would change
+  // nothing.
   static constexpr int kGroupSize = 16;
 
   WorkerPool& pool_;
