@@ -3,7 +3,8 @@
 // --reference=K for another factor),
 // and the difference measured in physical terms: the largest distance between the robot's
 // positions in the two runs over the stated part of the manoeuvre (mm), the largest hinge error (mm) and the
-// delay of the first contacts (ms). The convergence of the reference itself is shown by the
+// delay of the first contacts (ms), and the same position and hinge measures for a failed robot
+// braked from rest and left standing. The convergence of the reference itself is shown by the
 // same measures for the reference at half its step and twice its iterations.
 // Manoeuvres are "chosen" (the ones the settings were chosen on) or "held back" (reported, never
 // used to choose). Prints a markdown table; docs/physics.md ("Fidelity") holds its output.
@@ -168,6 +169,32 @@ Trace run(const Manoeuvre& m, const WorldSpec& physics) {
   return out;
 }
 
+// A failed robot: braked from rest at t = 0 and left standing (it falls asleep once at rest).
+constexpr double kStandingSeconds = 60.0;
+
+Trace run_standing(const WorldSpec& physics) {
+  Experiment e;
+  e.physics = physics;
+  BulletPlant plant(e, robot());
+  plant.add_robot(0, pose(0.0, 0.0, 0.3));
+  plant.fail_robot(0);
+  std::vector<RobotState> states;
+  const std::vector<Command> commands(1);  // a failed robot takes none
+  Trace out;
+  const int steps = static_cast<int>(std::lround(kStandingSeconds / kDt));
+  for (int k = 0;; ++k) {
+    plant.sense(states);
+    out.q.push_back(states[0].q);
+    if (!states[0].q.allFinite()) {
+      out.finite = false;
+      return out;
+    }
+    if (k == steps) return out;
+    plant.advance(commands, kDt);
+    out.hinge_max = std::max(out.hinge_max, plant.body(0).joint_error());
+  }
+}
+
 std::size_t first_step(const Manoeuvre& m) { return static_cast<std::size_t>(std::lround(m.settle / kDt)); }
 
 // The contact scene of BulletPlant.RecordsRobotAndObstacleContacts (two robots head-on, one into
@@ -308,11 +335,13 @@ int main_impl(int argc, char** argv) {
   // Every (column, manoeuvre) run is independent: `jobs` at a time.
   std::vector<std::vector<Trace>> traces(columns.size(), std::vector<Trace>(ms.size()));
   std::vector<Onsets> onsets(columns.size());
+  std::vector<Trace> standing(columns.size());
   std::vector<std::function<void()>> work;
   for (std::size_t c = 0; c < columns.size(); ++c) {
     for (std::size_t k = 0; k < ms.size(); ++k)
       work.emplace_back([&, c, k] { traces[c][k] = run(ms[k], columns[c].physics); });
     work.emplace_back([&, c] { onsets[c] = run_contacts(columns[c].physics); });
+    work.emplace_back([&, c] { standing[c] = run_standing(columns[c].physics); });
   }
   // The references first: they take longest.
   std::size_t next = 0;
@@ -344,6 +373,16 @@ int main_impl(int argc, char** argv) {
     for (std::size_t c = 1; c < columns.size(); ++c) std::printf(" %.2f |", rms_error_mm(traces[c][k], from));
     std::printf("\n");
   }
+  std::printf(
+      "| a failed robot braked from rest and left standing, 0-%.0f s: largest position difference (mm) | %.0f |",
+      kStandingSeconds, kPositionBoundMm);
+  for (std::size_t c = 1; c < columns.size(); ++c)
+    std::printf(" %s |", cell(max_deviation_mm(standing[c], standing[0], 0), kPositionBoundMm).c_str());
+  std::printf("\n| &nbsp; its largest hinge error (mm; reference %.3f) | %.0f |", 1000.0 * standing[0].hinge_max,
+              kHingeBoundMm);
+  for (std::size_t c = 1; c < columns.size(); ++c)
+    std::printf(" %s |", cell(1000.0 * standing[c].hinge_max, kHingeBoundMm).c_str());
+  std::printf("\n");
   std::printf("| largest hinge error over the manoeuvres (mm; reference %.3f) | %.0f |",
               1000.0 * std::max_element(traces[0].begin(), traces[0].end(),
                                         [](const Trace& a, const Trace& b) { return a.hinge_max < b.hinge_max; })
