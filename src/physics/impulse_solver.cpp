@@ -135,23 +135,23 @@ btScalar ImpulseSolver::solveSingleIteration(int iteration, btCollisionObject** 
 
 template <bool kAvx>
 btScalar ImpulseSolver::sweep(int iteration, const btContactSolverInfo& info) {
-  const auto generic = [this](btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
-    if constexpr (kAvx) return row<true>(a, b, c);
-    return m_resolveSingleConstraintRowGeneric(a, b, c);
-  };
-  const auto lower_limit = [this](btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
-    if constexpr (kAvx) return row<false>(a, b, c);
-    return m_resolveSingleConstraintRowLowerLimit(a, b, c);
-  };
   // Bullet's residual: the largest squared row residual of the sweep.
   btScalar residual = 0.0;
+  const auto solve = [&](const btSolverConstraint& c, bool upper_limit) {
+    btSolverBody& a = m_tmpSolverBodyPool[c.m_solverBodyIdA];
+    btSolverBody& b = m_tmpSolverBodyPool[c.m_solverBodyIdB];
+    btScalar r = 0.0;
+    if constexpr (kAvx) {
+      r = upper_limit ? row<true>(a, b, c) : row<false>(a, b, c);
+    } else {
+      r = upper_limit ? m_resolveSingleConstraintRowGeneric(a, b, c) : m_resolveSingleConstraintRowLowerLimit(a, b, c);
+    }
+    residual = btMax(residual, r * r);
+  };
   const int num_joint_rows = m_tmpSolverNonContactConstraintPool.size();
   for (int j = 0; j < num_joint_rows; ++j) {
-    btSolverConstraint& c = m_tmpSolverNonContactConstraintPool[m_orderNonContactConstraintPool[j]];
-    if (iteration < c.m_overrideNumSolverIterations) {
-      const btScalar r = generic(m_tmpSolverBodyPool[c.m_solverBodyIdA], m_tmpSolverBodyPool[c.m_solverBodyIdB], c);
-      residual = btMax(residual, r * r);
-    }
+    const btSolverConstraint& c = m_tmpSolverNonContactConstraintPool[m_orderNonContactConstraintPool[j]];
+    if (iteration < c.m_overrideNumSolverIterations) solve(c, true);
   }
   if (iteration >= info.m_numIterations) return residual;
   for (btTypedConstraint* c : self_solving_) {
@@ -161,12 +161,8 @@ btScalar ImpulseSolver::sweep(int iteration, const btContactSolverInfo& info) {
     c->solveConstraintObsolete(m_tmpSolverBodyPool[a], m_tmpSolverBodyPool[b], info.m_timeStep);
   }
   const int num_contacts = m_tmpSolverContactConstraintPool.size();
-  for (int j = 0; j < num_contacts; ++j) {
-    const btSolverConstraint& c = m_tmpSolverContactConstraintPool[m_orderTmpConstraintPool[j]];
-    const btScalar r = lower_limit(m_tmpSolverBodyPool[c.m_solverBodyIdA], m_tmpSolverBodyPool[c.m_solverBodyIdB], c);
-    residual = btMax(residual, r * r);
-  }
-  // Friction within the cone of the contact's impulse as this sweep left it.
+  for (int j = 0; j < num_contacts; ++j) solve(m_tmpSolverContactConstraintPool[m_orderTmpConstraintPool[j]], false);
+  // Friction limited to +-friction times the contact's impulse as this sweep left it.
   const int num_friction = m_tmpSolverContactFrictionConstraintPool.size();
   for (int j = 0; j < num_friction; ++j) {
     btSolverConstraint& c = m_tmpSolverContactFrictionConstraintPool[m_orderFrictionConstraintPool[j]];
@@ -174,8 +170,7 @@ btScalar ImpulseSolver::sweep(int iteration, const btContactSolverInfo& info) {
     if (total > btScalar(0)) {
       c.m_lowerLimit = -(c.m_friction * total);
       c.m_upperLimit = c.m_friction * total;
-      const btScalar r = generic(m_tmpSolverBodyPool[c.m_solverBodyIdA], m_tmpSolverBodyPool[c.m_solverBodyIdB], c);
-      residual = btMax(residual, r * r);
+      solve(c, true);
     }
   }
   return residual;

@@ -48,7 +48,7 @@ class ImpulseSolver final : public btSequentialImpulseConstraintSolver {
 
  private:
   /// Bullet's sweep over the group's rows (joints, contacts, friction) in its order; kAvx: the
-  /// AVX rows, inlined, otherwise the rows Bullet's setup chose.
+  /// AVX rows called directly, otherwise the rows Bullet's setup chose.
   template <bool kAvx>
   btScalar sweep(int iteration, const btContactSolverInfo& info);
   /// Rewrites the first pool.size() entries of `order` (Bullet's identity order).
