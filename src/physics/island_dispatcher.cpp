@@ -1,5 +1,8 @@
 #include "polyform/physics/island_dispatcher.hpp"
 
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+
 #include "polyform/physics/body_tag.hpp"
 #include "polyform/physics/prefetch.hpp"
 
@@ -23,6 +26,7 @@ bool own_wheel(const btBroadphasePair& pair) {
 }
 
 constexpr int kPairChunk = 128;  // pairs per hand-out
+constexpr int kGroundAhead = 6;  // ground pairs whose bodies are fetched ahead of the one in hand
 
 }  // namespace
 
@@ -35,8 +39,14 @@ IslandDispatcher::Kind IslandDispatcher::kind_of(const btBroadphasePair& pair) {
 void IslandDispatcher::classify(const btBroadphasePair* array, int n) {
   // Each pair's kind depends only on the pair itself, which processing others does not change.
   kinds_.resize(static_cast<std::size_t>(n));
+  bodies_.resize(2 * static_cast<std::size_t>(n));
   pool_.for_chunks(n, kPairChunk, [&](int begin, int end, int) {
-    for (int i = begin; i < end; ++i) kinds_[static_cast<std::size_t>(i)] = kind_of(array[i]);
+    for (int i = begin; i < end; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      kinds_[k] = kind_of(array[i]);
+      bodies_[2 * k] = static_cast<const btCollisionObject*>(array[i].m_pProxy0->m_clientObject);
+      bodies_[2 * k + 1] = static_cast<const btCollisionObject*>(array[i].m_pProxy1->m_clientObject);
+    }
   });
 }
 
@@ -46,17 +56,56 @@ int IslandDispatcher::take_ground_ahead(btOverlappingPairCache* pairs) {
   classify(array, n);
   ahead_.clear();
   for (int i = 0; i < n; ++i) {
-    if (kinds_[static_cast<std::size_t>(i)] == Kind::Ground) ahead_.push_back(array[i]);
+    const auto k = static_cast<std::size_t>(i);
+    if (kinds_[k] == Kind::Ground) ahead_.push_back({array[i], bodies_[2 * k], bodies_[2 * k + 1]});
   }
   return static_cast<int>(ahead_.size());
 }
 
+bool IslandDispatcher::needs_ground_collision(const btCollisionObject* first, const btCollisionObject* second) {
+  const bool ground_first = first->getUserIndex() == static_cast<int>(BodyKind::Ground);
+  const btCollisionObject* ground = ground_first ? first : second;
+  const btCollisionObject* body = ground_first ? second : first;
+  // Bullet's needsCollision, without searching the body's list of bodies it does not collide
+  // with for the ground (a cache miss per pair): a constraint that disables collisions between
+  // its bodies puts each in the other's list, so if the ground's list is empty no body's list
+  // holds the ground. polyform calls setIgnoreCollisionCheck nowhere, and its bodies keep
+  // Bullet's checkCollideWithOverride.
+  if (ground->getNumObjectsWithoutCollision() != 0) return needsCollision(first, second);
+  return ground->isActive() || body->isActive();
+}
+
+void IslandDispatcher::near_ground(const Ahead& ahead, const btDispatcherInfo& info) {
+  // btCollisionDispatcher::defaultNearCallback for a pair whose algorithm exists, discrete, with
+  // the bodies it would read through the pair's proxies.
+  if (!needs_ground_collision(ahead.first, ahead.second)) return;
+  const btCollisionObjectWrapper first(nullptr, ahead.first->getCollisionShape(), ahead.first,
+                                       ahead.first->getWorldTransform(), -1, -1);
+  const btCollisionObjectWrapper second(nullptr, ahead.second->getCollisionShape(), ahead.second,
+                                        ahead.second->getWorldTransform(), -1, -1);
+  btManifoldResult result(&first, &second);
+  ahead.pair.m_algorithm->processCollision(&first, &second, info, &result);
+}
+
 void IslandDispatcher::dispatch_ground_ahead(int begin, int end, const btDispatcherInfo& info) {
   const btNearCallback near = getNearCallback();
-  const auto at = [this](int k) -> const btBroadphasePair& { return ahead_[static_cast<std::size_t>(k)]; };
+  if (near != &btCollisionDispatcher::defaultNearCallback ||
+      info.m_dispatchFunc != btDispatcherInfo::DISPATCH_DISCRETE) {
+    const auto at = [this](int k) -> const btBroadphasePair& { return ahead_[static_cast<std::size_t>(k)].pair; };
+    for (int i = begin; i < end; ++i) {
+      prefetch_pairs_ahead<true>(i, end, at);
+      near(ahead_[static_cast<std::size_t>(i)].pair, *this, info);
+    }
+    return;
+  }
   for (int i = begin; i < end; ++i) {
-    prefetch_pairs_ahead<true>(i, end, at);
-    near(ahead_[static_cast<std::size_t>(i)], *this, info);
+    if (const int k = i + kGroundAhead; k < end) {
+      const Ahead& later = ahead_[static_cast<std::size_t>(k)];
+      prefetch_whole<btCollisionObject>(later.first);
+      prefetch_whole<btCollisionObject>(later.second);
+      __builtin_prefetch(later.pair.m_algorithm);
+    }
+    near_ground(ahead_[static_cast<std::size_t>(i)], info);
   }
 }
 

@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "polyform/physics/body_tag.hpp"
 #include "support/collision_world.hpp"
 #include "support/robot_grid.hpp"
 
@@ -128,6 +129,59 @@ TEST(IslandWorld, PassesSkippedForRobotsRunWhenABodyNeedsThem) {
   EXPECT_EQ(shared.shown.getOrigin(), shared.ball.getOrigin());  // the motion state was kept up
   EXPECT_EQ(stock.box_state, ISLAND_SLEEPING);                   // islands fall asleep as in Bullet's world
   EXPECT_EQ(shared.box_state, ISLAND_SLEEPING);
+}
+
+// A ball resting on the ground among 100 driving robots, then tied to the ground by a joint that
+// disables collisions between the two: the ground then has a list of bodies it does not collide
+// with, and the shared-out narrow phase asks Bullet's needsCollision again, which now skips the
+// pair. The ball stays on the ground in both worlds, bit-identically: Bullet no longer refreshes
+// the pair's manifold, and the contact it last found still holds the ball up. (Answering without
+// the lists would refresh it, and the two worlds part.)
+struct TiedRun {
+  std::vector<DiffDriveState> robots;
+  btVector3 ball;
+};
+
+TiedRun run_with_tied_ball(WorldSpec::Islands islands, int threads, WorldSpec::SolverRows rows) {
+  WorldSpec spec;
+  spec.islands = islands;
+  spec.threads = threads;
+  spec.solver_rows = rows;
+  BulletWorld world(spec);
+  auto robots = testing::robot_grid(world, 100, 2.0);
+  btRigidBody* ground = nullptr;
+  const auto& objects = world.dynamics().getCollisionObjectArray();
+  for (int i = 0; i < objects.size(); ++i) {
+    if (objects[i]->getUserIndex() == static_cast<int>(BodyKind::Ground)) ground = btRigidBody::upcast(objects[i]);
+  }
+  EXPECT_NE(ground, nullptr);
+  btSphereShape shape(0.15);
+  btVector3 inertia(0.0, 0.0, 0.0);
+  shape.calculateLocalInertia(1.0, inertia);
+  btRigidBody ball(btRigidBody::btRigidBodyConstructionInfo(1.0, nullptr, &shape, inertia));
+  ball.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(-20.0, -20.0, 0.15)));
+  world.dynamics().addRigidBody(&ball);
+  testing::drive(world, robots, 20, 1.0, 1.3);  // resting on the ground: the pair's algorithm exists
+  // Then hung from a point 0.5 m below the ground's surface, under its centre.
+  btPoint2PointConstraint tie(ball, *ground, btVector3(0.0, 0.0, 0.0), btVector3(-20.0, -20.0, -0.5));
+  world.dynamics().addConstraint(&tie, true);
+  testing::drive(world, robots, 220, 1.0, 1.3);
+  TiedRun out;
+  for (const auto& r : robots) out.robots.push_back(r->state());
+  out.ball = ball.getWorldTransform().getOrigin();
+  world.dynamics().removeConstraint(&tie);
+  world.dynamics().removeRigidBody(&ball);
+  return out;
+}
+
+TEST(IslandWorld, ABodyTiedToTheGroundWithoutCollisionsStepsAsInBulletsWorld) {
+  const auto stock = run_with_tied_ball(WorldSpec::Islands::Bullet, 1, WorldSpec::SolverRows::Bullet);
+  const auto shared = run_with_tied_ball(WorldSpec::Islands::Indexed, 2, WorldSpec::SolverRows::Interleaved);
+  SCOPED_TRACE(testing::bullet_note());
+  for (std::size_t i = 0; i < stock.robots.size(); ++i)
+    EXPECT_EQ(stock.robots[i].q, shared.robots[i].q) << "robot " << i;
+  EXPECT_EQ(stock.ball, shared.ball);
+  EXPECT_GT(stock.ball.z(), 0.1);  // held up by the contact found before the tie
 }
 
 TEST(IslandWorld, MergedIslandsAreDeterministicToo) {

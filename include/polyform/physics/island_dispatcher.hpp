@@ -39,14 +39,27 @@ class IslandDispatcher final : public btCollisionDispatcher {
   enum class Kind : unsigned char { Own, Ground, Other };
   // The pair's kind; depends only on the pair.
   static Kind kind_of(const btBroadphasePair& pair);
-  // kinds_ for the n pairs of `array`, on all threads.
+  // kinds_ and bodies_ for the n pairs of `array`, on all threads.
   void classify(const btBroadphasePair* array, int n);
+  struct Ahead;
+  // Bullet's needsCollision for a ground pair: whether its narrow phase runs.
+  bool needs_ground_collision(const btCollisionObject* first, const btCollisionObject* second);
+  // Bullet's near callback for a ground pair taken ahead.
+  void near_ground(const Ahead& ahead, const btDispatcherInfo& info);
 
   WorkerPool& pool_;
   int min_parallel_;
   std::vector<Kind> kinds_;                // this step's pairs' kinds (storage kept)
   std::vector<btBroadphasePair*> ground_;  // this step's ground pairs (storage kept)
-  std::vector<btBroadphasePair> ahead_;    // copies of the ground pairs taken ahead
+  // A ground pair taken ahead: a copy of the pair (the array may move while it is dispatched) and
+  // its two bodies, read once in classify, so that the narrow phase can fetch them further ahead.
+  struct Ahead {
+    btBroadphasePair pair;
+    const btCollisionObject* first;
+    const btCollisionObject* second;
+  };
+  std::vector<Ahead> ahead_;                      // the ground pairs taken ahead
+  std::vector<const btCollisionObject*> bodies_;  // this step's pairs' two bodies (storage kept)
 };
 
 }  // namespace polyform
