@@ -63,13 +63,15 @@ void BulletPlant::fail_robot(int id) {
 
 void BulletPlant::sense(std::vector<RobotState>& out) const {
   out.resize(robots_.size());
-  for (std::size_t i = 0; i < robots_.size(); ++i) {
-    const auto s = robots_[i].body->state();
-    out[i].q = s.q;
-    out[i].p = s.p;
-    out[i].theta = s.theta;
-    out[i].active = !robots_[i].failed;
-  }
+  world_->for_each_chunk(static_cast<int>(robots_.size()), [&](int begin, int end) {
+    for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
+      const auto s = robots_[i].body->state();
+      out[i].q = s.q;
+      out[i].p = s.p;
+      out[i].theta = s.theta;
+      out[i].active = !robots_[i].failed;
+    }
+  });
 }
 
 int BulletPlant::substeps(double dt) const {
@@ -79,35 +81,42 @@ int BulletPlant::substeps(double dt) const {
                               std::to_string(dt * physics_.rate_hz));
 }
 
+void BulletPlant::control(Robot& robot, const Command& cmd, double dt) const {
+  if (robot.failed) return;
+  const auto s = robot.body->state();
+  if (cmd.align) {
+    const auto tau = wheel_torques(drive_, gains_, align_command(cmd.align_to, s.theta), s.v, s.omega);
+    robot.body->set_wheel_torques(tau.left, tau.right);
+    return;
+  }
+  Eigen::Vector2d u;
+  if (cmd.has_reference) {
+    const Eigen::Vector2d full = tracking_acceleration(cmd.u, cmd.q_d, cmd.p_d, s.q, s.p, tracking_.k_p, tracking_.k_d);
+    u = cap_tracking_acceleration(cmd.u, full - cmd.u, limits_.cap);
+  } else {
+    u = cap_acceleration(cmd.u, limits_.cap);
+  }
+  const auto unicycle = robot.dfl.command(u, s.theta);
+  const auto tau = wheel_torques(drive_, gains_, unicycle, s.v, s.omega);
+  robot.body->set_wheel_torques(tau.left, tau.right);
+  robot.dfl.advance(unicycle.v_dot / tau.scale, s.v, dt);
+}
+
 void BulletPlant::advance(const std::vector<Command>& commands, double dt) {
   const int n = substeps(dt);
   if (commands.size() != robots_.size()) throw std::invalid_argument("one command per robot expected");
-  for (std::size_t i = 0; i < robots_.size(); ++i) {
-    auto& robot = robots_[i];
-    if (robot.failed) continue;
-    const auto s = robot.body->state();
-    const auto& cmd = commands[i];
-    if (cmd.align) {
-      const auto tau = wheel_torques(drive_, gains_, align_command(cmd.align_to, s.theta), s.v, s.omega);
-      robot.body->set_wheel_torques(tau.left, tau.right);
-      continue;
-    }
-    Eigen::Vector2d u;
-    if (cmd.has_reference) {
-      const Eigen::Vector2d full =
-          tracking_acceleration(cmd.u, cmd.q_d, cmd.p_d, s.q, s.p, tracking_.k_p, tracking_.k_d);
-      u = cap_tracking_acceleration(cmd.u, full - cmd.u, limits_.cap);
-    } else {
-      u = cap_acceleration(cmd.u, limits_.cap);
-    }
-    const auto unicycle = robot.dfl.command(u, s.theta);
-    const auto tau = wheel_torques(drive_, gains_, unicycle, s.v, s.omega);
-    robot.body->set_wheel_torques(tau.left, tau.right);
-    robot.dfl.advance(unicycle.v_dot / tau.scale, s.v, dt);
-  }
+  const int count = static_cast<int>(robots_.size());
+  // Each robot's control reads its own bodies and writes its own torques and controller state.
+  world_->for_each_chunk(count, [&](int begin, int end) {
+    for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i)
+      control(robots_[i], commands[i], dt);
+  });
   const double h = world_->time_step();
   for (int k = 0; k < n; ++k) {
-    for (auto& robot : robots_) robot.body->apply_torques(h);
+    world_->for_each_chunk(count, [&](int begin, int end) {
+      for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i)
+        robots_[i].body->apply_torques(h);
+    });
     world_->step();
     contacts_.update(world_->dispatcher(), world_->time());
   }

@@ -15,6 +15,10 @@
 namespace polyform {
 namespace {
 
+// Fewer items than this run on one thread: handing them out would cost more than it saves.
+constexpr int kMinParallel = 256;
+constexpr int kRobotChunk = 64;  // items per hand-out in for_each_chunk
+
 std::unique_ptr<btRigidBody> make_static(btCollisionShape* shape, const btTransform& where, double friction,
                                          BodyKind kind, int id) {
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
@@ -39,7 +43,6 @@ BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / 
     throw std::invalid_argument("physics AABB prediction must be >= 0");
   // Below this many bodies (or pairs) a step is too short to share out: 256 bodies take about
   // 0.5 ms, a hand-over to the other threads some 10 to 50 us.
-  constexpr int kMinParallel = 256;
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   auto broadphase = std::make_unique<btDbvtBroadphase>();
   // A moved body's tree box reaches this many half-extents ahead (Bullet's m_prediction), so the
@@ -146,6 +149,14 @@ const IslandWorld::Phases* BulletWorld::phases() const {
 void BulletWorld::step() {
   world_->stepSimulation(time_step_, 0, time_step_);
   ++steps_;
+}
+
+void BulletWorld::for_each_chunk(int count, const std::function<void(int, int)>& body) {
+  if (pool_ == nullptr || pool_->threads() == 1 || count < kMinParallel) {
+    if (count > 0) body(0, count);
+    return;
+  }
+  pool_->for_chunks(count, kRobotChunk, [&body](int begin, int end, int) { body(begin, end); });
 }
 
 }  // namespace polyform

@@ -38,6 +38,42 @@ struct ByKey {
   }
 };
 
+// btAlignedObjectArray::quickSort on the pool, to the same order (of equal keys too): its first
+// two levels of partitions as quickSortInternal makes them (the same operations), then the
+// ranges they leave, which the rest of its recursion sorts independently, by quickSortInternal
+// itself on the threads.
+template <typename T, typename Compare>
+void shared_quick_sort(btAlignedObjectArray<T>& array, const Compare& compare, WorkerPool& pool) {
+  constexpr int kLevels = 2;  // up to four ranges for two threads
+  struct Range {
+    int lo, hi;
+  };
+  std::vector<Range> ranges;
+  if (array.size() > 1) ranges.push_back({0, array.size() - 1});
+  for (int level = 0; level < kLevels; ++level) {
+    std::vector<Range> next;
+    for (const Range r : ranges) {
+      int i = r.lo;
+      int j = r.hi;
+      const T x = array[(r.lo + r.hi) / 2];
+      do {
+        while (compare(array[i], x)) ++i;
+        while (compare(x, array[j])) --j;
+        if (i <= j) array.swap(i++, j--);
+      } while (i <= j);
+      if (r.lo < j) next.push_back({r.lo, j});
+      if (i < r.hi) next.push_back({i, r.hi});
+    }
+    ranges = std::move(next);
+  }
+  pool.for_chunks(static_cast<int>(ranges.size()), 1, [&](int begin, int end, int) {
+    for (int k = begin; k < end; ++k) {
+      const Range r = ranges[static_cast<std::size_t>(k)];
+      array.quickSortInternal(compare, r.lo, r.hi);
+    }
+  });
+}
+
 // The body-by-body passes fetch the body this many ahead while they work on one: a body is
 // some 20 cache lines reached through a pointer, which the processor does not fetch ahead by
 // itself (at 10,000 robots the prediction and integration passes took 1.9x as long without).
@@ -218,7 +254,11 @@ void IslandWorld::process_islands(btSimulationIslandManager::IslandCallback& cal
     if (key != kNotInIslands) keyed_manifolds_.push_back({key, all[i]});
   }
   const int num_manifolds = keyed_manifolds_.size();
-  keyed_manifolds_.quickSort(ByKey());
+  if (num_manifolds >= min_parallel_) {
+    shared_quick_sort(keyed_manifolds_, ByKey(), pool_);
+  } else {
+    keyed_manifolds_.quickSort(ByKey());
+  }
   sorted_manifolds_.resize(num_manifolds);
   for (int i = 0; i < num_manifolds; ++i) sorted_manifolds_[i] = keyed_manifolds_[i].manifold;
 

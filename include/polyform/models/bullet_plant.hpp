@@ -60,6 +60,8 @@ class BulletPlant final : public Plant {
     bool failed = false;
   };
   int substeps(double dt) const;
+  // One robot's wheel torques for the control step from its command (nothing for a failed robot).
+  void control(Robot& robot, const Command& cmd, double dt) const;
 
   RobotModel model_;
   WorldSpec physics_;

@@ -2,6 +2,7 @@
 // A Bullet dynamics world (double precision, z up): a ground plane, gravity, static cylinder
 // obstacles and a fixed step. Deterministic on any number of threads (WorldSpec::threads):
 // stepSimulation(dt, 0), one solver per thread, no sleeping bodies, no random solver order.
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -43,6 +44,12 @@ class BulletWorld {
   [[nodiscard]] btDiscreteDynamicsWorld& dynamics() { return *world_; }
   [[nodiscard]] const btDiscreteDynamicsWorld& dynamics() const { return *world_; }
   [[nodiscard]] const btCollisionDispatcher& dispatcher() const { return *dispatcher_; }
+
+  /// Calls body(begin, end) over [0, count) in chunks: on the world's threads when it has several
+  /// (physics.threads) and count is large (from 256 items), else on the caller in one call. For
+  /// work between steps over independent items (one robot's control), which must touch nothing
+  /// shared but what they only read.
+  void for_each_chunk(int count, const std::function<void(int, int)>& body);
 
   /// Takes every joint and moving body out of the world at once, in O(bodies + pairs), for an
   /// owner about to destroy them all: removed one by one, each body would scan all of the world's
