@@ -35,6 +35,22 @@ Outcome run(WorldSpec::Islands islands, int threads, double aabb_prediction = 0.
 
 using testing::expect_identical;
 
+// WorldSpec's defaults with the island options, threads and solver rows to compare.
+WorldSpec spec_of(WorldSpec::Islands islands, int threads, WorldSpec::SolverRows rows) {
+  WorldSpec spec;
+  spec.islands = islands;
+  spec.threads = threads;
+  spec.solver_rows = rows;
+  return spec;
+}
+
+std::vector<DiffDriveState> states_of(const std::vector<std::unique_ptr<DiffDriveBody>>& robots) {
+  std::vector<DiffDriveState> out;
+  out.reserve(robots.size());
+  for (const auto& r : robots) out.push_back(r->state());
+  return out;
+}
+
 TEST(IslandWorld, BitIdenticalToBulletsOwnIslandCallbackOnAnyNumberOfThreads) {
   const auto stock = run(WorldSpec::Islands::Bullet, 1, 0.0, WorldSpec::SolverRows::Bullet);
   const auto indexed = run(WorldSpec::Islands::Indexed, 1);
@@ -84,11 +100,7 @@ struct BallRun {
 };
 
 BallRun run_with_ball(WorldSpec::Islands islands, int threads, WorldSpec::SolverRows rows) {
-  WorldSpec spec;
-  spec.islands = islands;
-  spec.threads = threads;
-  spec.solver_rows = rows;
-  BulletWorld world(spec);
+  BulletWorld world(spec_of(islands, threads, rows));
   auto robots = testing::robot_grid(world, 100, 2.0);
   btSphereShape shape(0.15);
   btVector3 inertia(0.0, 0.0, 0.0);
@@ -107,7 +119,7 @@ BallRun run_with_ball(WorldSpec::Islands islands, int threads, WorldSpec::Solver
   world.dynamics().addRigidBody(&box);
   testing::drive(world, robots, 300, 1.0, 1.3);
   BallRun out;
-  for (const auto& r : robots) out.robots.push_back(r->state());
+  out.robots = states_of(robots);
   out.ball = ball.getWorldTransform();
   shown.getWorldTransform(out.shown);
   out.box_state = box.getActivationState();
@@ -143,11 +155,7 @@ struct TiedRun {
 };
 
 TiedRun run_with_tied_ball(WorldSpec::Islands islands, int threads, WorldSpec::SolverRows rows) {
-  WorldSpec spec;
-  spec.islands = islands;
-  spec.threads = threads;
-  spec.solver_rows = rows;
-  BulletWorld world(spec);
+  BulletWorld world(spec_of(islands, threads, rows));
   auto robots = testing::robot_grid(world, 100, 2.0);
   btRigidBody* ground = nullptr;
   const auto& objects = world.dynamics().getCollisionObjectArray();
@@ -166,9 +174,7 @@ TiedRun run_with_tied_ball(WorldSpec::Islands islands, int threads, WorldSpec::S
   btPoint2PointConstraint tie(ball, *ground, btVector3(0.0, 0.0, 0.0), btVector3(-20.0, -20.0, -0.5));
   world.dynamics().addConstraint(&tie, true);
   testing::drive(world, robots, 220, 1.0, 1.3);
-  TiedRun out;
-  for (const auto& r : robots) out.robots.push_back(r->state());
-  out.ball = ball.getWorldTransform().getOrigin();
+  TiedRun out{states_of(robots), ball.getWorldTransform().getOrigin()};
   world.dynamics().removeConstraint(&tie);
   world.dynamics().removeRigidBody(&ball);
   return out;
