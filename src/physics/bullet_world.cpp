@@ -15,7 +15,8 @@
 namespace polyform {
 namespace {
 
-// Fewer items than this run on one thread: handing them out would cost more than it saves.
+// Below this many bodies (or pairs, or robots) a step or a loop is too short to share out: 256
+// bodies take about 0.5 ms, a hand-over to the other threads some 10 to 50 us.
 constexpr int kMinParallel = 256;
 constexpr int kRobotChunk = 64;  // items per hand-out in for_each_chunk
 
@@ -41,8 +42,6 @@ BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / 
     throw std::invalid_argument("physics joint ERP must be in (0, 1]");
   if (!(spec.aabb_prediction >= 0.0 && std::isfinite(spec.aabb_prediction)))
     throw std::invalid_argument("physics AABB prediction must be >= 0");
-  // Below this many bodies (or pairs) a step is too short to share out: 256 bodies take about
-  // 0.5 ms, a hand-over to the other threads some 10 to 50 us.
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   auto broadphase = std::make_unique<btDbvtBroadphase>();
   // A moved body's tree box reaches this many half-extents ahead (Bullet's m_prediction), so the
