@@ -76,6 +76,9 @@ Options for run:
   --png-every S     a PNG frame every S simulated seconds (render.png_every,
                     default 1; 0: every frame; the video has every frame)
   --quiet           no progress and no summary on the terminal
+  --profile         where the run's wall time went: the loop's parts (law,
+                    robots, outputs) and the physics step's phases, printed and
+                    written to DIR/profile.json (the timing changes no result)
 
 Outputs in DIR: trajectory.csv, timeseries.csv, contacts.csv, events.csv (each
 event as it took effect), metrics.json, config.resolved.json, agents.csv on the
@@ -106,6 +109,7 @@ struct Args {
   bool no_render = false;
   bool no_view = false;
   bool quiet = false;
+  bool profile = false;
 };
 
 using polyform::cli::UsageError;
@@ -163,6 +167,8 @@ Args parse_args(const std::vector<std::string>& argv) {
       a.no_view = true;
     } else if (run && s == "--quiet") {
       a.quiet = true;
+    } else if (run && s == "--profile") {
+      a.profile = true;
     } else if (!s.empty() && s[0] == '-') {
       throw UsageError("unknown option " + s + " for " + a.command + "; see polyform --help");
     } else if (!a.config) {
@@ -262,9 +268,12 @@ int run(const Args& a) {
     // in with the rest or not at all.
     options.before_commit = [](const fs::path& staging) { (void)polyform::view::write_run_view(staging); };
   }
+  polyform::RunProfile profile;
+  if (a.profile) options.profile = &profile;
   const nlohmann::json metrics = polyform::run_experiment(experiment, options);
   if (!a.quiet && tty) std::fprintf(stderr, "\n");
   if (!a.quiet) std::cout << polyform::cli::run_summary(metrics, options.out_dir.string());
+  if (!a.quiet && a.profile) std::cout << polyform::format_profile(profile);
   return kExitOk;
 }
 

@@ -30,10 +30,10 @@ bool is_output_folder(const fs::path& dir) {
 // What a run writes into its folder: anything else in a previous run's folder is the user's.
 bool written_by_a_run(const std::string& name) {
   static const std::set<std::string> kNames = {
-      "config.resolved.json", "metrics.json",     "timeseries.csv", "trajectory.csv",
-      "contacts.csv",         "trajectories.png", "plots.png",      "video.mp4",
-      "ffmpeg.log",           "frames",           "failed.json",    "interrupted.json",
-      "failure.json",         "agents.csv",       "view.html",      "events.csv"};
+      "config.resolved.json", "metrics.json",     "timeseries.csv", "trajectory.csv", "contacts.csv",
+      "trajectories.png",     "plots.png",        "video.mp4",      "ffmpeg.log",     "frames",
+      "failed.json",          "interrupted.json", "failure.json",   "agents.csv",     "view.html",
+      "events.csv",           "profile.json"};
   return kNames.contains(name) || name.starts_with(".polyform");
 }
 

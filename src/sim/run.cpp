@@ -88,6 +88,17 @@ void preflight(const Experiment& experiment) {
 }
 
 nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point run_start = Clock::now();
+  RunProfile* const profile = options.profile;
+  Clock::time_point lap = run_start;
+  const auto add_lap = [&](double RunProfile::*part) {  // the time since the last lap, when profiled
+    if (profile == nullptr) return;
+    const Clock::time_point now = Clock::now();
+    profile->*part += std::chrono::duration<double>(now - lap).count();
+    lap = now;
+  };
+  if (profile != nullptr) *profile = RunProfile{};
   preflight(experiment);
   OutputDir out(options.out_dir, options.notice);  // removed again unless committed or interrupted
   check_free_space(experiment, out.staging());
@@ -98,7 +109,14 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
 
+  if (profile != nullptr) {
+    if (auto* bullet = dynamic_cast<BulletPlant*>(plant.get())) {
+      bullet->time_phases(true);
+      profile->threads = experiment.physics.threads;
+    }
+  }
   Simulation sim(experiment, std::move(plant), options.law ? options.law() : nullptr);
+  sim.time_parts(profile != nullptr);
   Recorder recorder(staging, sim);
   double last_progress = -1.0;
   auto report = [&](const char* stage, bool force) {
@@ -139,16 +157,26 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   auto sample_due = [&] { return sim.state().t >= static_cast<double>(next_sample) * sample_period - 1e-9; };
   auto take_sample = [&] {  // returns the polygon error, which the frames' HUD shows
     const Sample s = sim.sample();
+    add_lap(&RunProfile::sampling);
     recorder.record(sim, s);
+    add_lap(&RunProfile::recording);
     visuals.on_sample(sim);
+    add_lap(&RunProfile::visuals);
     return s.polygon_error;
   };
+  add_lap(&RunProfile::setup);
   double polygon_error = take_sample();
   ++next_sample;
   visuals.on_state(sim, polygon_error);
+  add_lap(&RunProfile::visuals);
+  // The control steps' own time is in sim.part_times(); laps are taken around them.
+  const auto skip_lap = [&] {
+    if (profile != nullptr) lap = Clock::now();
+  };
   while (!sim.done()) {
     try {
       sim.step();
+      skip_lap();
     } catch (const RunError& e) {
       // Keep what was recorded up to the failure: it is what explains it.
       recorder.close();
@@ -160,21 +188,26 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
     sim.plant().drain_contacts(contacts);
     recorder.record_contacts(contacts);
     recorder.record_events(sim);
+    add_lap(&RunProfile::recording);
     const bool just_sampled = sample_due() || sim.done();
     if (just_sampled) {
       polygon_error = take_sample();
       while (sample_due()) ++next_sample;
     }
     visuals.on_state(sim, polygon_error);
+    add_lap(&RunProfile::visuals);
     report(visuals.frames() > 0 ? "simulating + rendering" : "simulating", false);
     if (options.stop_signal != nullptr && options.stop_signal->load() != 0 && just_sampled) {
       interrupt(options.stop_signal->load());
     }
   }
+  skip_lap();  // progress reports and stop checks count as the rest
   recorder.close();
+  add_lap(&RunProfile::recording);
   visuals.finish_frames();
   report("figures", true);
   visuals.write_figures(staging, recorder.samples());
+  add_lap(&RunProfile::visuals);
 
   nlohmann::json metrics = recorder.metrics(sim, wall());
   metrics["frames"] = visuals.frames();
@@ -183,6 +216,16 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   if (options.before_commit) {
     report("view", true);
     options.before_commit(staging);
+  }
+  if (profile != nullptr) {
+    profile->step = sim.part_times();
+    if (const auto* bullet = dynamic_cast<const BulletPlant*>(&sim.plant())) {
+      if (const IslandWorld::Phases* phases = bullet->world().phases()) profile->physics = *phases;
+    }
+    add_lap(&RunProfile::output);
+    profile->wall = std::chrono::duration<double>(Clock::now() - run_start).count();
+    // Its own file and the swap into place below are not in it (about a millisecond).
+    write_json(staging / "profile.json", to_json(*profile));
   }
 
   out.commit();  // the earlier run is replaced only now that every new file is written and closed

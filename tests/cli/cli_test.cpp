@@ -77,6 +77,19 @@ TEST(Cli, BadInputExitsWithTwoAndLeavesTheOutputFolderAlone) {
   EXPECT_EQ(run_cli("frobnicate", dir).code, 2);
 }
 
+TEST(Cli, ProfilePrintsWhereTheTimeWentAndWritesItToo) {
+  const auto dir = testing::temp_dir("cli-profile");
+  const Result r = run_cli("run --no-render --no-view --duration 1 --out out --profile", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("where the time went"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("physics: 120 steps on"), std::string::npos) << r.output;  // 1 s at 120 Hz
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "profile.json"));
+  const Result quiet = run_cli("run --no-render --no-view --duration 1 --out out --profile --quiet", dir);
+  ASSERT_EQ(quiet.code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output, "");
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "profile.json"));
+}
+
 TEST(Cli, RefusesToReplaceAFolderThatIsNotAnOutput) {
   const auto dir = testing::temp_dir("cli-foreign");
   std::filesystem::create_directories(dir / "mine");

@@ -51,6 +51,8 @@ class BulletPlant final : public Plant {
   [[nodiscard]] const DiffDriveBody& body(int id) const { return *robots_.at(static_cast<std::size_t>(id)).body; }
   [[nodiscard]] const FeedbackLinearization& dfl(int id) const { return robots_.at(static_cast<std::size_t>(id)).dfl; }
   [[nodiscard]] const BulletWorld& world() const { return *world_; }
+  /// The physics step's phase clocks (BulletWorld::time_phases) from now on.
+  void time_phases(bool on) { world_->time_phases(on); }
   [[nodiscard]] double time() const { return world_->time(); }
 
  private:

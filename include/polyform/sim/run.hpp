@@ -13,6 +13,7 @@
 #include "polyform/experiment/experiment.hpp"
 #include "polyform/formation/law.hpp"
 #include "polyform/models/plant.hpp"
+#include "polyform/sim/run_profile.hpp"
 
 namespace polyform {
 
@@ -52,6 +53,8 @@ struct RunOptions {
   /// Called with the staging folder once every output is written, before it replaces out_dir
   /// (the CLI writes view.html there); may be empty. What it throws fails the run like a write.
   std::function<void(const std::filesystem::path&)> before_commit;
+  /// When set: where the run's wall time went is timed into it and written to profile.json.
+  RunProfile* profile = nullptr;
 };
 
 /// Runs the experiment and writes the outputs into options.out_dir (via the locked staging

@@ -63,6 +63,17 @@ class Simulation {
   [[nodiscard]] const PlanLimits& plan_limits() const { return plan_limits_; }
   [[nodiscard]] Law& law() { return *law_; }
 
+  /// Wall time of the steps' parts since time_parts(true), in seconds (all zero unless on).
+  struct PartTimes {
+    double law = 0.0;        ///< the formation law, its inputs gathered and its u limited
+    double plant = 0.0;      ///< the robots: their control and physics (Plant::advance)
+    double reference = 0.0;  ///< the ideal agents the robots track (virtual feed)
+    double rest = 0.0;       ///< commands, the centre point, events, sensing, checks
+    long steps = 0;
+  };
+  void time_parts(bool on) { timing_ = on; }
+  [[nodiscard]] const PartTimes& part_times() const { return part_times_; }
+
  private:
   void apply_events();
   /// No robot within robots.min_spacing of `x`, now or (at its velocity) over the next 2 s.
@@ -86,6 +97,8 @@ class Simulation {
   PlanLimits plan_limits_;
   SimState state_;
   long total_steps_ = 0;
+  bool timing_ = false;
+  PartTimes part_times_;
 
   // Scratch reused every step (no allocation in the loop once warm).
   std::vector<Agent> law_agents_;
