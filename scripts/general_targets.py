@@ -217,7 +217,7 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
                                   for f, t in made.items()),
                         ft_runs, seeds["formation"],
                         ", ".join("%d/%d %s" % (r["regular"], r["runs"], r["feed"]) for r in ft_rows),
-                        "; `configs/hexagon.json` (its own law: k_f1 %.4g, the centre point's k_g1 %.4g, k_g2 %.4g): %s"
+                        "; `configs/hexagon.json` (the same law and plan, k_f1 %.4g, the centre point's k_g1 %.4g, k_g2 %.4g, on the virtual feed unless asked; its own starts): %s"
                         % (hexagon_law["k_f1"], hexagon_law["k_g1"], hexagon_law["k_g2"],
                            ", ".join("%.1f s (%s feed)" % (t, f) for f, t in shipped.items()))
                         if shipped else ""),

@@ -157,10 +157,10 @@ TEST(Cli, TheSummaryReadsWell) {
   const auto dir = testing::temp_dir("cli-summary");
   const Result r = run_cli("run --model point-mass --no-render --out out", dir);
   ASSERT_EQ(r.code, 0) << r.output;
-  // The default hexagon on point masses (seed 1): formed at 14.7 s, no obstacles.
+  // The default hexagon on point masses (seed 1): formed at 16.0 s, no obstacles.
   EXPECT_NE(r.output.find("  shape 6+0, polygon error "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(", formed at 14.7 s, side 20.00 m\n"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("  closest robots 6.75 m apart at 0.0 s, no obstacles, goal error 0.19 m\n"),
+  EXPECT_NE(r.output.find(", formed at 16.0 s, side 20.00 m\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  closest robots 6.75 m apart at 0.0 s, no obstacles, goal error 0.00 m\n"),
             std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find("none"), std::string::npos) << r.output;

@@ -135,7 +135,7 @@ def test_sample_is_a_dict_of_metrics():
 
 def test_set_goal_and_fail_between_steps():
     sim = polyform.Simulation(polyform.load(config_doc("hexagon", sim={"duration": 200.0})), model="point-mass")
-    sim.step(60 * 60)  # 60 s: on the way to the goal (80, 80), centroid near (54, 54)
+    sim.step(60 * 60)  # 60 s: on the way to the goal (80, 80), centroid near (61, 61)
     sim.set_goal(-90.0, -90.0)
     assert tuple(sim.goal) == (-90.0, -90.0)
     sim.fail(3)
@@ -149,7 +149,7 @@ def test_set_goal_and_fail_between_steps():
         sim.step(600)
     s = sim.sample()
     # The five survivors went back to the new goal (about 200 m away) and form a regular pentagon
-    # around it (measured at 200 s: centroid 0.23 m from it, polygon error 1e-4, closest pair 20.0 m).
+    # around it (measured at 200 s: centroid 2e-5 m from it, polygon error 2e-7, closest pair 20.0 m).
     assert np.linalg.norm(s["centroid"] - np.array([-90.0, -90.0])) < 0.5
     assert s["active"] == 5 and s["shape"] == "5+0"
     assert s["polygon_error"] < 0.01

@@ -1,4 +1,4 @@
-// The ring option with the gain rule's gains and the plan limits (configs/hexagon.json,
+// The ring option with the gain rule's law and plan (configs/hexagon.json,
 // fifteen.json, obstacle.json, failure.json; not the paper's printed law, which
 // scenarios_point_mass_test.cpp and scenarios_bullet_test.cpp keep asserting) on a fixed set of
 // seeds: a regular polygon of the requested side, no robots closer than their 3 m start, clear
@@ -47,7 +47,7 @@ TEST(RingScenarios, HexagonFormsFromTenStarts) {
     EXPECT_GE(m["min_robot_distance_m"].get<double>(), 3.0) << what;
     times.push_back(m["formation_time_s"].get<double>());
   }
-  EXPECT_LE(median(times), 30.0);  // the paper's figure; measured 20.4 s for seeds 1-10
+  EXPECT_LE(median(times), 30.0);  // the paper's figure; measured 20.7 s for seeds 1-10
 }
 
 TEST(RingScenarios, FifteenRobotsFormOneRegular15Gon) {
@@ -118,8 +118,8 @@ TEST(RingScenarios, AligningFirstKeepsTheHexagonsRobotsNearTheirAgents) {
   const auto aligned = run(doc, "ring-track");
   doc["plan"]["align_time"] = 0;
   const auto unaligned = run(doc, "ring-track-0");
-  EXPECT_LT(aligned["tracking_error_max_m"].get<double>(), 1.0);    // measured 0.41 m
-  EXPECT_GT(unaligned["tracking_error_max_m"].get<double>(), 5.0);  // measured 9.3 m
+  EXPECT_LT(aligned["tracking_error_max_m"].get<double>(), 1.0);    // measured 0.43 m
+  EXPECT_GT(unaligned["tracking_error_max_m"].get<double>(), 5.0);  // measured 9.8 m
 }
 
 TEST(RingScenarios, UnicycleAgentsKeepTheRobotsNearTheirAgents) {
@@ -127,8 +127,8 @@ TEST(RingScenarios, UnicycleAgentsKeepTheRobotsNearTheirAgents) {
   // the ring forms around the departing centre point, which a differential-drive robot cannot
   // follow; unicycle agents move only as it can. The same plan otherwise, on seeds 3, 11 and 12
   // (where the point agents' lag was largest with the full model at 240 Hz; at the defaults the
-  // largest of 1-12 are seeds 5, 2 and 3, 11.0, 5.1 and 3.8 m). Measured: unicycle 0.26, 0.27,
-  // 0.21 m; point 3.77, 1.78, 2.58 m; both regular without contacts.
+  // largest of 1-12 are seeds 5, 12 and 3, 8.7, 5.6 and 3.6 m). Measured: unicycle 0.26, 0.27,
+  // 0.22 m; point 3.63, 2.25, 5.63 m; both regular without contacts.
   for (unsigned seed : {3U, 11U, 12U}) {
     nlohmann::json doc = with("hexagon", "bullet", seed);
     doc["plan"]["agents"] = "unicycle";
