@@ -74,15 +74,16 @@ Manoeuvre figure_eight(double A, double w, bool held_back) {
 }
 
 // A smooth (quintic) move of `length` m toward `angle_deg` from the heading, from rest to rest
-// in T s, then held for 8 s.
-Manoeuvre rest_to_rest(double length, double angle_deg, double T, bool held_back) {
+// in T s, then held at rest for `hold` s (the controller's stop zone).
+Manoeuvre rest_to_rest(double length, double angle_deg, double T, bool held_back, double hold = 8.0) {
   const double a = angle_deg * std::numbers::pi / 180.0;
   const Eigen::Vector2d dir(std::cos(a), std::sin(a));
   std::ostringstream name;
-  name << "rest to rest " << length << " m, goal " << angle_deg << " deg from the heading, in " << T << " s, 0-"
-       << T + 8.0 << " s";
+  name << "rest to rest " << length << " m, goal " << angle_deg << " deg from the heading, in " << T << " s, ";
+  if (hold > 8.0) name << "then held at rest, ";
+  name << "0-" << T + hold << " s";
   return {name.str(),          held_back, testing::rest_to_rest_path({0.0, 0.0}, dir, length, T),
-          pose(0.0, 0.0, 0.0), T + 8.0,   0.0};
+          pose(0.0, 0.0, 0.0), T + hold,  0.0};
 }
 
 // Constant acceleration along the heading from rest.
@@ -124,6 +125,8 @@ std::vector<Manoeuvre> manoeuvres() {
       rest_to_rest(30.0, 180.0, 12.0, true),
       rest_to_rest(60.0, -45.0, 12.0, true),
       slalom(5.0, 2.0, 40.0, true),
+      // A robot held where it stopped, as at a formed polygon.
+      rest_to_rest(40.0, 30.0, 10.0, true, 120.0),
   };
 }
 

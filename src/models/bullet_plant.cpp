@@ -85,6 +85,7 @@ void BulletPlant::control(Robot& robot, const Command& cmd, double dt) const {
   if (robot.failed) return;
   const auto s = robot.body->state();
   if (cmd.align) {
+    robot.body->allow_sleep(false);
     const auto tau = wheel_torques(drive_, gains_, align_command(cmd.align_to, s.theta), s.v, s.omega);
     robot.body->set_wheel_torques(tau.left, tau.right);
     return;
@@ -97,6 +98,10 @@ void BulletPlant::control(Robot& robot, const Command& cmd, double dt) const {
     u = cap_acceleration(cmd.u, limits_.cap);
   }
   const auto unicycle = robot.dfl.command(u, s.theta);
+  // Held in the stop zone, the robot may sleep as a braked one does, and stays where it stopped
+  // (standing awake it wanders by centimetres: docs/physics.md, "Known limits"); it wakes when the
+  // command leaves the stop zone.
+  robot.body->allow_sleep(robot.dfl.holding());
   const auto tau = wheel_torques(drive_, gains_, unicycle, s.v, s.omega);
   robot.body->set_wheel_torques(tau.left, tau.right);
   robot.dfl.advance(unicycle.v_dot / tau.scale, s.v, dt);

@@ -133,14 +133,17 @@ void DiffDriveBody::engage_brake() {
   braking_ = true;
   tau_left_ = 0.0;
   tau_right_ = 0.0;
-  // Once braked to rest the robot may sleep, as Bullet's bodies at rest do: standing, the solve of
-  // its hinges and wheel friction does not settle at the default step and lets it slide
-  // (docs/physics.md, "Known limits"); asleep it stays where it stopped until something touches
-  // it. Its three bodies must each stay below the thresholds for Bullet's deactivation time (2 s).
+  allow_sleep(true);
+}
+
+void DiffDriveBody::allow_sleep(bool on) {
+  if (on == sleep_allowed_ || (braking_ && !on)) return;  // a braked robot may sleep for good
+  sleep_allowed_ = on;
+  // Asleep: its three bodies must each stay below the thresholds for Bullet's deactivation time.
   for (btRigidBody* body : {chassis_.get(), wheel_left_.get(), wheel_right_.get()}) {
     body->setSleepingThresholds(kSleepSpeed, kSleepTurnRate);
     body->setDeactivationTime(0.0);
-    body->forceActivationState(ACTIVE_TAG);
+    body->forceActivationState(on ? ACTIVE_TAG : DISABLE_DEACTIVATION);
   }
 }
 

@@ -395,6 +395,59 @@ TEST(BulletPlant, MeasuredFeedComesToRestAtTheGoal) {
   EXPECT_LE(max_omega_slow, 0.55);
 }
 
+// A robot the controller holds (its stop zone) at rest falls asleep, as a braked one does, and
+// stays exactly where it stopped: awake, the solve of its hinges and wheel friction does not
+// settle at the default physics and it wanders (docs/physics.md, "Known limits"). Brought to rest
+// at a goal on the measured feed, then told to stay (u = 0) for three minutes, then sent on.
+void check_holding(const WorldSpec& physics) {
+  Experiment e;
+  e.physics = physics;
+  BulletPlant plant(e, model());
+  plant.add_robot(0, pose(0.0, 0.0, 0.0));
+  std::vector<RobotState> states;
+  std::vector<Command> commands(1);
+  const auto drive_to = [&](const Eigen::Vector2d& goal, double seconds) {
+    for (int k = 0; k < static_cast<int>(60 * seconds); ++k) {
+      plant.sense(states);
+      commands[0].u = 0.2302 * (goal - states[0].q) - 4.0155 * states[0].p;
+      plant.advance(commands, kDt);
+    }
+    plant.sense(states);
+  };
+  drive_to({30.0, 30.0}, 90.0);
+  ASSERT_TRUE(plant.dfl(0).holding());
+  const Eigen::Vector2d stopped = states[0].q;
+  const double heading = plant.body(0).state().theta;
+  double drift = 0.0;
+  double turn = 0.0;
+  double hinge = 0.0;
+  bool held = true;
+  for (int k = 0; k < 60 * 180; ++k) {
+    plant.sense(states);
+    commands[0].u.setZero();  // stay
+    plant.advance(commands, kDt);
+    drift = std::max(drift, (states[0].q - stopped).norm());
+    turn = std::max(turn, std::abs(plant.body(0).state().theta - heading));
+    hinge = std::max(hinge, plant.body(0).joint_error());
+    held = held && plant.dfl(0).holding();
+  }
+  std::printf("held 180 s: moved %.4f mm, turned %.4f mrad, hinge error %.3f mm\n", 1e3 * drift, 1e3 * turn,
+              1e3 * hinge);
+  EXPECT_TRUE(held);
+  EXPECT_LT(drift, 1e-6);  // measured 0 (awake: 13.9 mm at the defaults, 11.8 mm at the full model)
+  EXPECT_LT(turn, 1e-6);
+  EXPECT_LT(hinge, 1e-3);  // 0.21 mm, 0.08 mm (awake: 1.87 mm, 0.71 mm)
+  // Asleep it still answers a command: sent 5 m on, it wakes and drives there (this overdamped
+  // law's time constant is 17 s: 0.46 m to go after 40 s).
+  const Eigen::Vector2d next = stopped + Eigen::Vector2d(5.0, 0.0);
+  drive_to(next, 40.0);
+  std::printf("then sent 5 m on: %.3f m from the point after 40 s\n", (states[0].q - next).norm());
+  EXPECT_LT((states[0].q - next).norm(), 0.6);
+}
+
+TEST(BulletPlant, AHoldingRobotStaysWhereItStopped) { check_holding(WorldSpec{}); }
+TEST(BulletPlant, AHoldingRobotStaysWhereItStoppedFullModel) { check_holding(full()); }
+
 // A robot that joins later enters at rest and is driven like the others.
 TEST(BulletPlant, JoiningRobotEntersAtRestAndMoves) {
   Experiment e;

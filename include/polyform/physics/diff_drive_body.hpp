@@ -42,9 +42,15 @@ class DiffDriveBody {
 
   /// Motor torques (N m, positive drives forward), held until changed; not clamped here.
   void set_wheel_torques(double left, double right);
-  /// Motors off for good; from then on the holding brake acts on the wheels.
+  /// Motors off for good; from then on the holding brake acts on the wheels, and the robot may
+  /// sleep (allow_sleep) for good.
   void engage_brake();
-  /// Below these (each of its bodies, for 2 s) a braked robot falls asleep (engage_brake).
+  /// While on, the robot falls asleep once at rest, as Bullet's bodies at rest do (each of its
+  /// bodies below kSleepSpeed and kSleepTurnRate for 2 s), and then stays exactly where it
+  /// stopped until another body's box reaches it; off (the default), it is awake and stays so.
+  /// Standing, the solve of its hinges and wheel friction does not settle at the default physics
+  /// and lets it wander (docs/physics.md, "Known limits").
+  void allow_sleep(bool on);
   static constexpr double kSleepSpeed = 0.01;     ///< m/s
   static constexpr double kSleepTurnRate = 0.05;  ///< rad/s
   /// Applies this physics step's torque impulses (motor or brake); call before every step
@@ -79,6 +85,7 @@ class DiffDriveBody {
   double tau_left_ = 0.0;
   double tau_right_ = 0.0;
   bool braking_ = false;
+  bool sleep_allowed_ = false;
   std::unique_ptr<btBoxShape> box_;
   std::unique_ptr<btSphereShape> caster_;
   std::unique_ptr<btCompoundShape> chassis_shape_;
