@@ -21,6 +21,7 @@
 #include "polyform/sim/output_error.hpp"
 #include "polyform/sim/output_size.hpp"
 #include "polyform/sim/run.hpp"
+#include "polyform/sim/run_profile.hpp"
 #include "polyform/sim/simulation.hpp"
 #include "polyform/view/run_view.hpp"
 #include "run_summary.hpp"

@@ -11,11 +11,13 @@
 #include "polyform/models/point_mass_plant.hpp"
 #include "polyform/models/robot_model.hpp"
 #include "polyform/render/video_encoder.hpp"
+#include "polyform/sim/lap_clock.hpp"
 #include "polyform/sim/output_dir.hpp"
 #include "polyform/sim/output_error.hpp"
 #include "polyform/sim/output_file.hpp"
 #include "polyform/sim/output_size.hpp"
 #include "polyform/sim/recorder.hpp"
+#include "polyform/sim/run_profile.hpp"
 #include "polyform/sim/simulation.hpp"
 #include "polyform/sim/visual_output.hpp"
 
@@ -88,17 +90,10 @@ void preflight(const Experiment& experiment) {
 }
 
 nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point run_start = Clock::now();
+  const auto run_start = std::chrono::steady_clock::now();
   RunProfile* const profile = options.profile;
-  Clock::time_point lap = run_start;
-  const auto add_lap = [&](double RunProfile::*part) {  // the time since the last lap, when profiled
-    if (profile == nullptr) return;
-    const Clock::time_point now = Clock::now();
-    profile->*part += std::chrono::duration<double>(now - lap).count();
-    lap = now;
-  };
-  if (profile != nullptr) *profile = RunProfile{};
+  RunProfile timed;  // what the clock adds up, copied into *profile at the end
+  LapClock clock(profile != nullptr);
   preflight(experiment);
   OutputDir out(options.out_dir, options.notice);  // removed again unless committed or interrupted
   check_free_space(experiment, out.staging());
@@ -112,7 +107,7 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   if (profile != nullptr) {
     if (auto* bullet = dynamic_cast<BulletPlant*>(plant.get())) {
       bullet->time_phases(true);
-      profile->threads = experiment.physics.threads;
+      timed.threads = experiment.physics.threads;
     }
   }
   Simulation sim(experiment, std::move(plant), options.law ? options.law() : nullptr);
@@ -157,26 +152,23 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   auto sample_due = [&] { return sim.state().t >= static_cast<double>(next_sample) * sample_period - 1e-9; };
   auto take_sample = [&] {  // returns the polygon error, which the frames' HUD shows
     const Sample s = sim.sample();
-    add_lap(&RunProfile::sampling);
+    clock.lap(timed.sampling);
     recorder.record(sim, s);
-    add_lap(&RunProfile::recording);
+    clock.lap(timed.recording);
     visuals.on_sample(sim);
-    add_lap(&RunProfile::visuals);
+    clock.lap(timed.visuals);
     return s.polygon_error;
   };
-  add_lap(&RunProfile::setup);
+  clock.lap(timed.setup);
   double polygon_error = take_sample();
   ++next_sample;
   visuals.on_state(sim, polygon_error);
-  add_lap(&RunProfile::visuals);
-  // The control steps' own time is in sim.part_times(); laps are taken around them.
-  const auto skip_lap = [&] {
-    if (profile != nullptr) lap = Clock::now();
-  };
+  clock.lap(timed.visuals);
+  // The control steps' own time is in sim.part_times(): the clock skips it.
   while (!sim.done()) {
     try {
       sim.step();
-      skip_lap();
+      clock.skip();
     } catch (const RunError& e) {
       // Keep what was recorded up to the failure: it is what explains it.
       recorder.close();
@@ -188,26 +180,26 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
     sim.plant().drain_contacts(contacts);
     recorder.record_contacts(contacts);
     recorder.record_events(sim);
-    add_lap(&RunProfile::recording);
+    clock.lap(timed.recording);
     const bool just_sampled = sample_due() || sim.done();
     if (just_sampled) {
       polygon_error = take_sample();
       while (sample_due()) ++next_sample;
     }
     visuals.on_state(sim, polygon_error);
-    add_lap(&RunProfile::visuals);
+    clock.lap(timed.visuals);
     report(visuals.frames() > 0 ? "simulating + rendering" : "simulating", false);
     if (options.stop_signal != nullptr && options.stop_signal->load() != 0 && just_sampled) {
       interrupt(options.stop_signal->load());
     }
   }
-  skip_lap();  // progress reports and stop checks count as the rest
+  clock.skip();  // progress reports and stop checks count as the rest
   recorder.close();
-  add_lap(&RunProfile::recording);
+  clock.lap(timed.recording);
   visuals.finish_frames();
   report("figures", true);
   visuals.write_figures(staging, recorder.samples());
-  add_lap(&RunProfile::visuals);
+  clock.lap(timed.visuals);
 
   nlohmann::json metrics = recorder.metrics(sim, wall());
   metrics["frames"] = visuals.frames();
@@ -218,14 +210,15 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
     options.before_commit(staging);
   }
   if (profile != nullptr) {
-    profile->step = sim.part_times();
+    timed.step = sim.part_times();
     if (const auto* bullet = dynamic_cast<const BulletPlant*>(&sim.plant())) {
-      if (const IslandWorld::Phases* phases = bullet->world().phases()) profile->physics = *phases;
+      if (const IslandWorld::Phases* phases = bullet->world().phases()) timed.physics = *phases;
     }
-    add_lap(&RunProfile::output);
-    profile->wall = std::chrono::duration<double>(Clock::now() - run_start).count();
+    clock.lap(timed.output);
+    timed.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
     // Its own file and the swap into place below are not in it (about a millisecond).
-    write_json(staging / "profile.json", to_json(*profile));
+    write_json(staging / "profile.json", to_json(timed));
+    *profile = timed;
   }
 
   out.commit();  // the earlier run is replaced only now that every new file is written and closed

@@ -1,7 +1,6 @@
 #include "polyform/sim/simulation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -13,6 +12,7 @@
 #include "polyform/metrics/polygon.hpp"
 #include "polyform/models/point_mass_plant.hpp"
 #include "polyform/models/unicycle_plant.hpp"
+#include "polyform/sim/lap_clock.hpp"
 
 namespace polyform {
 
@@ -209,14 +209,7 @@ void Simulation::turn_toward(int id, const Eigen::Vector2d& a, double below_spee
 }
 
 void Simulation::step() {
-  using Clock = std::chrono::steady_clock;
-  Clock::time_point lap = timing_ ? Clock::now() : Clock::time_point{};
-  const auto add_lap = [&](double& into) {  // the time since the last lap, when timed
-    if (!timing_) return;
-    const Clock::time_point now = Clock::now();
-    into += std::chrono::duration<double>(now - lap).count();
-    lap = now;
-  };
+  LapClock clock(timing_);
   const double dt = experiment_.sim.dt;
   collect_law_inputs();
   law_->compute(law_agents_, state_.centre, circles_, u_law_);
@@ -226,7 +219,7 @@ void Simulation::step() {
   // The plan's acceleration and speed limits (none by default).
   for (std::size_t k = 0; k < law_ids_.size(); ++k)
     state_.u[law_ids_[k]] = limit_agent(u_law_[k], law_agents_[k].p, state_.t, dt, plan_limits_);
-  add_lap(part_times_.law);
+  clock.lap(part_times_.law);
   commands_.assign(n, Command{});
   turning_.resize(n, 0);
   const bool aligning = plan_limits_.aligning(state_.t);
@@ -246,14 +239,14 @@ void Simulation::step() {
       turn_toward(static_cast<int>(id), commands_[id].u);
     }
   }
-  add_lap(part_times_.rest);
+  clock.lap(part_times_.rest);
   plant_->advance(commands_, dt);
-  add_lap(part_times_.plant);
+  clock.lap(part_times_.plant);
   if (reference_) {
     reference_commands_.assign(n, Command{});
     for (std::size_t id = 0; id < n; ++id) reference_commands_[id].u = state_.u[id];
     reference_->advance(reference_commands_, dt);
-    add_lap(part_times_.reference);
+    clock.lap(part_times_.reference);
   }
 
   // Centre point, paper (10), with the same semi-implicit Euler step and the plan's limits;
@@ -268,7 +261,7 @@ void Simulation::step() {
   apply_events();
   sense();
   check_finite();
-  add_lap(part_times_.rest);
+  clock.lap(part_times_.rest);
   if (timing_) ++part_times_.steps;
 }
 

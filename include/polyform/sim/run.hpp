@@ -13,9 +13,10 @@
 #include "polyform/experiment/experiment.hpp"
 #include "polyform/formation/law.hpp"
 #include "polyform/models/plant.hpp"
-#include "polyform/sim/run_profile.hpp"
 
 namespace polyform {
+
+struct RunProfile;  // polyform/sim/run_profile.hpp
 
 /// The plant the experiment asks for (sim.model); loads and checks the robot model file.
 /// Throws ConfigError on bad input (model file, robots overlapping given their footprint).
