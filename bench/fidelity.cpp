@@ -164,7 +164,7 @@ Trace run(const Manoeuvre& m, const WorldSpec& physics) {
     commands[0].q_d = r.q;
     commands[0].p_d = r.p;
     plant.advance(commands, kDt);
-    out.hinge_max = std::max(out.hinge_max, plant.body(0).joint_error());
+    out.hinge_max = std::max(out.hinge_max, plant.diff_drive(0).joint_error());
   }
   plant.sense(states);
   out.q.push_back(states[0].q);
@@ -194,7 +194,7 @@ Trace run_standing(const WorldSpec& physics) {
     }
     if (k == steps) return out;
     plant.advance(commands, kDt);
-    out.hinge_max = std::max(out.hinge_max, plant.body(0).joint_error());
+    out.hinge_max = std::max(out.hinge_max, plant.diff_drive(0).joint_error());
   }
 }
 

@@ -54,7 +54,7 @@ Eigen::Vector2d parse_point(const std::string& flag, const std::string& text) {
   throw UsageError(flag + " expects X,Y (m), got \"" + text + "\"");
 }
 
-Obstacle parse_obstacle(const std::string& text) {
+Cylinder parse_obstacle(const std::string& text) {
   std::vector<double> v;
   std::stringstream in(text);
   std::string part;
@@ -65,7 +65,7 @@ Obstacle parse_obstacle(const std::string& text) {
   }
   if (v.size() != 3 || !(v[2] > 0.0) || text.empty() || text.back() == ',')
     throw UsageError("--obstacle expects X,Y,R (m, R > 0), got \"" + text + "\"");
-  Obstacle o;
+  Cylinder o;
   o.centre = {v[0], v[1]};
   o.radius = v[2];
   return o;
@@ -73,7 +73,7 @@ Obstacle parse_obstacle(const std::string& text) {
 
 struct NewArgs {
   PolygonArgs polygon;
-  std::vector<Obstacle> obstacles;
+  std::vector<Cylinder> obstacles;
   Eigen::Vector2d goal{80.0, 80.0};
   Eigen::Vector2d start{-90.0, -90.0};
   std::optional<double> spread;

@@ -348,7 +348,7 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
       v.vec2({"velocity", "m/s", "explicit: `p_c` at t = 0"}, e.centre.velocity);
     }
   });
-  v.list<Obstacle>({"obstacles", "", "static vertical cylinders"}, e.obstacles, [&](Obstacle& o) {
+  v.list<Cylinder>({"obstacles", "", "static vertical cylinders"}, e.obstacles, [&](Cylinder& o) {
     v.vec2({"centre", "m", "centre on the ground"}, o.centre);
     v.number({"radius", "m", "radius"}, o.radius, kPositive);
     v.number({"height", "m", "drawn and, on the bullet model, collided with"}, o.height, kPositive);

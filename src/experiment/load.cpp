@@ -28,7 +28,7 @@ std::string two(double a, double b) {
 // The first pair of poses closer than `min_distance` (or coincident), if any.
 // The first obstacle that a disc of radius `radius` at `x` overlaps, if any.
 std::optional<std::size_t> first_obstacle_hit(const Eigen::Vector2d& x, double radius,
-                                              const std::vector<Obstacle>& obstacles) {
+                                              const std::vector<Cylinder>& obstacles) {
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     if ((x - obstacles[k].centre).norm() < obstacles[k].radius + radius) return k;
   }

@@ -5,9 +5,9 @@
 #include <numbers>
 #include <random>
 
+#include "polyform/experiment/spacing_grid.hpp"
 #include "polyform/json/config_error.hpp"
 #include "polyform/json/json_reader.hpp"
-#include "polyform/experiment/spacing_grid.hpp"
 
 namespace polyform {
 namespace {
@@ -15,7 +15,7 @@ namespace {
 // mt19937_64 is specified bit-exactly by the standard; std::uniform_real_distribution is not.
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-bool clear_of_obstacles(const Eigen::Vector2d& x, const std::vector<Obstacle>& obstacles) {
+bool clear_of_obstacles(const Eigen::Vector2d& x, const std::vector<Cylinder>& obstacles) {
   for (const auto& o : obstacles) {
     if ((x - o.centre).norm() < o.radius) return false;
   }
@@ -24,7 +24,7 @@ bool clear_of_obstacles(const Eigen::Vector2d& x, const std::vector<Obstacle>& o
 
 }  // namespace
 
-std::vector<Pose2> place_robots(const RobotsSpec& robots, const GoalSpec& goal, const std::vector<Obstacle>& obstacles,
+std::vector<Pose2> place_robots(const RobotsSpec& robots, const GoalSpec& goal, const std::vector<Cylinder>& obstacles,
                                 const std::string& file) {
   const Placement& pl = robots.placement;
   std::vector<Pose2> poses;

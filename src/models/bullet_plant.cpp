@@ -27,8 +27,6 @@ UnicycleCommand align_command(const Eigen::Vector2d& to, double theta) {
 
 }  // namespace
 
-CylinderSpec cylinder_spec(const Obstacle& obstacle) { return {obstacle.centre, obstacle.radius, obstacle.height}; }
-
 BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model)
     : model_(model),
       physics_(experiment.physics),
@@ -40,7 +38,7 @@ BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model)
       footprint_radius_(polyform::footprint_radius(model.body)),
       world_(std::make_unique<BulletWorld>(physics_)) {
   for (std::size_t k = 0; k < experiment.obstacles.size(); ++k) {
-    world_->add_obstacle(cylinder_spec(experiment.obstacles[k]), static_cast<int>(k));
+    world_->add_obstacle(experiment.obstacles[k], static_cast<int>(k));
   }
 }
 
@@ -126,21 +124,6 @@ void BulletPlant::advance(const std::vector<Command>& commands, double dt) {
     contacts_.update(world_->dispatcher(), world_->time());
   }
 }
-
-RobotGeometry robot_geometry(const RobotModel& model) {
-  RobotGeometry g;
-  const RobotBody& b = model.body;
-  g.chassis_length = b.chassis.length;
-  g.chassis_width = b.chassis.width;
-  g.chassis_height = b.chassis.height;
-  g.chassis_offset = b.chassis.offset;
-  g.wheel_radius = b.wheels.radius;
-  g.wheel_width = b.wheels.width;
-  g.track_width = b.wheels.track_width;
-  return g;
-}
-
-RobotGeometry BulletPlant::geometry() const { return robot_geometry(model_); }
 
 std::vector<std::string> BulletPlant::extra_columns() const { return {"tau_left", "tau_right", "xi"}; }
 

@@ -99,7 +99,7 @@ BulletWorld::~BulletWorld() {
   for (auto it = static_bodies_.rbegin(); it != static_bodies_.rend(); ++it) world_->removeRigidBody(it->get());
 }
 
-void BulletWorld::add_obstacle(const CylinderSpec& obstacle, int index) {
+void BulletWorld::add_obstacle(const Cylinder& obstacle, int index) {
   const double r = obstacle.radius;
   const double half_h = 0.5 * obstacle.height;
   shapes_.push_back(std::make_unique<btCylinderShapeZ>(btVector3(r, r, half_h)));

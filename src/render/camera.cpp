@@ -84,7 +84,7 @@ Box2 follow_region(const SceneFrame& frame, const CameraOptions& options) {
   double radius = 0.0;
   for (const RobotView& r : frame.robots) {
     if (r.active || n == 0) {
-      const double reach = 0.5 * std::hypot(r.body.chassis_length, r.body.track_width + r.body.wheel_width);
+      const double reach = 0.5 * std::hypot(r.body.chassis.length, r.body.wheels.track_width + r.body.wheels.width);
       radius = std::max(radius, (Eigen::Vector2d(r.x, r.y) - c).norm() + reach);
     }
   }
@@ -96,10 +96,10 @@ Box2 content_bounds(const SceneFrame& frame) {
   Box2 box;
   bool empty = true;
   for (const RobotView& r : frame.robots) {
-    grow(box, empty, {r.x, r.y}, 0.5 * std::max(r.body.chassis_length, r.body.track_width) + 1.0);
+    grow(box, empty, {r.x, r.y}, 0.5 * std::max(r.body.chassis.length, r.body.wheels.track_width) + 1.0);
   }
-  for (const ObstacleView& o : frame.obstacles) {
-    grow(box, empty, {o.x, o.y}, o.radius);
+  for (const Cylinder& o : frame.obstacles) {
+    grow(box, empty, {o.centre.x(), o.centre.y()}, o.radius);
   }
   if (frame.goal) {
     grow(box, empty, *frame.goal, 2.0);

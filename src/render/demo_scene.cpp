@@ -5,6 +5,15 @@
 
 namespace polyform::render {
 
+RobotBody demo_robot_body() {
+  RobotBody b = nominal_point_mass_body();
+  b.chassis.length = 1.2;
+  b.chassis.width = 0.8;
+  b.wheels.width = 0.12;
+  b.wheels.track_width = 0.94;
+  return b;
+}
+
 SceneFrame make_demo_scene(int robots, double time) {
   SceneFrame f;
   f.time = time;
@@ -13,7 +22,7 @@ SceneFrame make_demo_scene(int robots, double time) {
   const Eigen::Vector2d centre = Eigen::Vector2d(-40.0, -40.0) + 2.0 * time * dir;
   f.centre = centre;
   f.goal = Eigen::Vector2d(80.0, 80.0);
-  f.obstacles.push_back({centre.x() + 30.0, centre.y() + 14.0, 6.0, 3.0});
+  f.obstacles.push_back(Cylinder{centre + Eigen::Vector2d(30.0, 14.0), 6.0, 3.0});
   const double heading = std::atan2(dir.y(), dir.x());
   constexpr double kSpacing = 12.0;  // m between neighbours on a ring
   int placed = 0;
@@ -29,7 +38,7 @@ SceneFrame make_demo_scene(int robots, double time) {
       r.y = centre.y() + radius * std::sin(a);
       r.theta = heading + 0.3 * std::sin(3.0 * a + time);
       r.active = placed != 2;
-      r.body = RobotBody{1.2, 0.8, 0.3, 0.0, 0.25, 0.12, 0.94};
+      r.body = demo_robot_body();
       f.robots.push_back(r);
       Trail t;
       t.robot_id = r.id;

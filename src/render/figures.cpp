@@ -104,8 +104,8 @@ void write_trajectory_figure(const std::filesystem::path& file, const Trajectory
       grow(s.x, s.y, 0.0);
     }
   }
-  for (const ObstacleView& o : fig.obstacles) {
-    grow(o.x, o.y, o.radius);
+  for (const Cylinder& o : fig.obstacles) {
+    grow(o.centre.x(), o.centre.y(), o.radius);
   }
   if (fig.goal) {
     grow(fig.goal->x(), fig.goal->y(), 0.0);
@@ -139,9 +139,9 @@ void write_trajectory_figure(const std::filesystem::path& file, const Trajectory
   auto px = [&](double x, double y) { return Eigen::Vector2d(sx(x), sy(y)); };
 
   draw_ticks(c, frame, xt, sx, yt, sy, true, font_px);
-  for (const ObstacleView& o : fig.obstacles) {
-    c.disc(px(o.x, o.y), o.radius * s, Rgba{196, 170, 140, 200});
-    c.ring(px(o.x, o.y), o.radius * s, Rgba{120, 95, 70, 255}, 2.0);
+  for (const Cylinder& o : fig.obstacles) {
+    c.disc(px(o.centre.x(), o.centre.y()), o.radius * s, Rgba{196, 170, 140, 200});
+    c.ring(px(o.centre.x(), o.centre.y()), o.radius * s, Rgba{120, 95, 70, 255}, 2.0);
   }
   // A crowd's marks shrink with the room each robot has on the plot (the plot area shared out),
   // so that ten thousand starts and ends do not merge into one blot; the legend and the goal

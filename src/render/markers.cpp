@@ -5,7 +5,7 @@
 namespace polyform::render {
 
 double robot_extent(const RobotBody& body) {
-  return std::max({body.chassis_length, body.track_width + body.wheel_width, 2.0 * body.wheel_radius});
+  return std::max({body.chassis.length, body.wheels.track_width + body.wheels.width, 2.0 * body.wheels.radius});
 }
 
 double robot_draw_scale(const RobotBody& body, double pixels_per_metre) {

@@ -119,7 +119,7 @@ std::vector<LabelPlacement> place_robot_labels(const SceneFrame& frame, const Vi
   for (std::size_t i = 0; i < frame.robots.size(); ++i) {
     const RobotView& r = frame.robots[i];
     const Eigen::Vector3d ground(r.x, r.y, 0.0);
-    at[i] = project(view, Eigen::Vector3d(r.x, r.y, r.body.wheel_radius + r.body.chassis_height));
+    at[i] = project(view, Eigen::Vector3d(r.x, r.y, r.body.wheels.radius + r.body.chassis.height));
     if (!at[i]) continue;
     const int radius = static_cast<int>(std::ceil(robot_radius_pixels(r.body, pixels_per_metre(view, ground))));
     const int x = static_cast<int>(std::lround(at[i]->x()));

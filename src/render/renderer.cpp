@@ -375,16 +375,16 @@ struct Renderer::Impl {
       const double k = robot_scale[i];
       const Eigen::Affine3d t = Eigen::Translation3d(r.x, r.y, 0.005) *
                                 Eigen::AngleAxisd(r.theta, Eigen::Vector3d::UnitZ()) *
-                                Eigen::Translation3d(k * r.body.chassis_offset, 0.0, 0.0) *
-                                Eigen::Scaling(0.62 * k * std::max(r.body.chassis_length, 2.0 * r.body.wheel_radius),
-                                               0.55 * k * (r.body.track_width + r.body.wheel_width), 1.0);
+                                Eigen::Translation3d(k * r.body.chassis.offset, 0.0, 0.0) *
+                                Eigen::Scaling(0.62 * k * std::max(r.body.chassis.length, 2.0 * r.body.wheels.radius),
+                                               0.55 * k * (r.body.wheels.track_width + r.body.wheels.width), 1.0);
       if (robot_detailed[i]) batch.add(shadow_mesh, t, Rgba{0, 0, 0, 255}, 1.0, 0.22);
     }
     flush(GL_TRIANGLES);
     glColor4d(0.0, 0.0, 0.0, 0.22);
-    for (const ObstacleView& o : frame.obstacles) {
+    for (const Cylinder& o : frame.obstacles) {
       glPushMatrix();
-      glTranslated(o.x + 0.15 * o.radius, o.y - 0.15 * o.radius, 0.005);
+      glTranslated(o.centre.x() + 0.15 * o.radius, o.centre.y() - 0.15 * o.radius, 0.005);
       glScaled(o.radius * 1.08, o.radius * 1.08, 1.0);
       draw(disc);
       glPopMatrix();
@@ -522,10 +522,10 @@ struct Renderer::Impl {
 
   void draw_obstacles(const SceneFrame& frame) const {
     glEnable(GL_LIGHTING);
-    for (const ObstacleView& o : frame.obstacles) {
+    for (const Cylinder& o : frame.obstacles) {
       glColor3d(0.58, 0.50, 0.42);
       glPushMatrix();
-      glTranslated(o.x, o.y, 0.5 * o.height);
+      glTranslated(o.centre.x(), o.centre.y(), 0.5 * o.height);
       glScaled(o.radius, o.radius, o.height);
       draw(cylinder);
       glPopMatrix();
@@ -545,25 +545,25 @@ struct Renderer::Impl {
                                    Eigen::Scaling(robot_scale[i]);
       // Chassis, slightly below the top of the wheels.
       const double zc =
-          std::max(b.wheel_radius + 0.5 * b.chassis_height - 0.35 * b.wheel_radius, 0.5 * b.chassis_height);
+          std::max(b.wheels.radius + 0.5 * b.chassis.height - 0.35 * b.wheels.radius, 0.5 * b.chassis.height);
       batch.add(box_mesh,
-                pose * Eigen::Translation3d(b.chassis_offset, 0.0, zc) *
-                    Eigen::Scaling(b.chassis_length, b.chassis_width, b.chassis_height),
+                pose * Eigen::Translation3d(b.chassis.offset, 0.0, zc) *
+                    Eigen::Scaling(b.chassis.length, b.chassis.width, b.chassis.height),
                 c);
       // A white plate on top at the front shows the heading.
       batch.add(
           box_mesh,
-          pose * Eigen::Translation3d(b.chassis_offset + 0.32 * b.chassis_length, 0.0, zc + 0.52 * b.chassis_height) *
-              Eigen::Scaling(0.28 * b.chassis_length, 0.6 * b.chassis_width, 0.06 * b.chassis_height),
+          pose * Eigen::Translation3d(b.chassis.offset + 0.32 * b.chassis.length, 0.0, zc + 0.52 * b.chassis.height) *
+              Eigen::Scaling(0.28 * b.chassis.length, 0.6 * b.chassis.width, 0.06 * b.chassis.height),
           Rgba{245, 245, 245, 255});
       // Wheels: axis along the body's y, in a dark shade of the robot's colour; left out when
       // the robot is a few pixels long.
       for (const double side : {-1.0, 1.0}) {
         if (!robot_detailed[i]) break;
         batch.add(wheel_mesh,
-                  pose * Eigen::Translation3d(0.0, side * 0.5 * b.track_width, b.wheel_radius) *
+                  pose * Eigen::Translation3d(0.0, side * 0.5 * b.wheels.track_width, b.wheels.radius) *
                       Eigen::AngleAxisd(std::numbers::pi / 2.0, Eigen::Vector3d::UnitX()) *
-                      Eigen::Scaling(b.wheel_radius, b.wheel_radius, b.wheel_width),
+                      Eigen::Scaling(b.wheels.radius, b.wheels.radius, b.wheels.width),
                   c, 0.42);
       }
     }

@@ -42,9 +42,7 @@ VisualOutput::VisualOutput(const Experiment& experiment, const Plant& plant,
       enabled_(experiment.render.enabled),
       progress_(std::move(progress)),
       trails_(experiment.render.trail_seconds) {
-  const RobotGeometry g = plant.geometry();
-  body_ = {g.chassis_length, g.chassis_width, g.chassis_height, g.chassis_offset,
-           g.wheel_radius,   g.wheel_width,   g.track_width};
+  body_ = plant.body();
   frames_enabled_ = enabled_ && (experiment.render.png_frames || experiment.render.video);
 }
 
@@ -77,7 +75,7 @@ render::SceneFrame VisualOutput::scene(const Simulation& sim, double polygon_err
     const RobotState& r = st.robots[id];
     f.robots.push_back({static_cast<int>(id), r.q.x(), r.q.y(), r.theta, r.active, body_});
   }
-  for (const auto& o : experiment_.obstacles) f.obstacles.push_back({o.centre.x(), o.centre.y(), o.radius, o.height});
+  for (const auto& o : experiment_.obstacles) f.obstacles.push_back(o);
   f.goal = st.goal;
   f.centre = st.centre.q_c;
   f.trails = trails_.trails(st.t);
@@ -114,7 +112,7 @@ void VisualOutput::write_figures(const std::filesystem::path& dir, const std::ve
   render::TrajectoryFigure fig;
   fig.title = experiment_.name + ": robot trajectories";
   fig.robots = tracks_;
-  for (const auto& o : experiment_.obstacles) fig.obstacles.push_back({o.centre.x(), o.centre.y(), o.radius, o.height});
+  for (const auto& o : experiment_.obstacles) fig.obstacles.push_back(o);
   fig.goal = samples.back().goal;
   // Final ring from the last track positions of the active robots.
   std::vector<render::RobotView> last;

@@ -10,7 +10,6 @@
 
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/json_reader.hpp"
-#include "polyform/models/bullet_plant.hpp"
 #include "polyform/models/robot_model.hpp"
 #include "polyform/render/trail_recorder.hpp"
 #include "polyform/view/base64.hpp"
@@ -37,10 +36,10 @@ std::string byte_string(const std::vector<std::uint8_t>& v) {
   return base64(bytes);
 }
 
-RobotGeometry geometry(const Experiment& e) {
-  // The point masses are drawn with the default body, as in the frames.
-  if (e.sim.model != ModelKind::Bullet) return {};
-  return robot_geometry(load_robot_model(robot_model_path(e.robots.model)));
+RobotBody drawn_body(const Experiment& e) {
+  // The point masses are drawn with the nominal body, as in the frames.
+  if (e.sim.model != ModelKind::Bullet) return nominal_point_mass_body();
+  return load_robot_model(robot_model_path(e.robots.model)).body;
 }
 
 // The samples kept as pose frames: every stride-th, and the last.
@@ -152,9 +151,10 @@ nlohmann::json run_data(const fs::path& dir, const RunDataLimits& limits) {
   d["sample_period"] = e.sim.sample_period;
   d["trail_seconds"] = e.render.trail_seconds;
   d["polygon_max_robots"] = render::kMaxPolygonRobots;
-  const RobotGeometry g = geometry(e);
-  d["body"] = {{"length", g.chassis_length},     {"width", g.chassis_width},     {"offset", g.chassis_offset},
-               {"wheel_radius", g.wheel_radius}, {"wheel_width", g.wheel_width}, {"track_width", g.track_width}};
+  const RobotBody b = drawn_body(e);
+  d["body"] = {{"length", b.chassis.length},    {"width", b.chassis.width},
+               {"offset", b.chassis.offset},    {"wheel_radius", b.wheels.radius},
+               {"wheel_width", b.wheels.width}, {"track_width", b.wheels.track_width}};
   d["obstacles"] = nlohmann::json::array();
   for (const auto& o : e.obstacles) d["obstacles"].push_back({o.centre.x(), o.centre.y(), o.radius});
   d["events"] = nlohmann::json::array();

@@ -76,7 +76,7 @@ Run track(const ReferenceFn& ref, const Pose2& start, double duration, double tr
       ++n2;
       out.max_after = std::max(out.max_after, err);
     }
-    const auto body = plant.body(0).state();
+    const auto body = plant.diff_drive(0).state();
     out.max_abs_omega = std::max(out.max_abs_omega, std::abs(body.omega));
     if (std::abs(body.v) < 0.5) out.max_abs_omega_slow = std::max(out.max_abs_omega_slow, std::abs(body.omega));
     commands[0].has_reference = true;
@@ -92,11 +92,11 @@ Run track(const ReferenceFn& ref, const Pose2& start, double duration, double tr
     if (k > 0) out.max_torque_step_after_first = std::max(out.max_torque_step_after_first, step);
     prev_l = extra[0];
     prev_r = extra[1];
-    out.max_joint_error = std::max(out.max_joint_error, plant.body(0).joint_error());
+    out.max_joint_error = std::max(out.max_joint_error, plant.diff_drive(0).joint_error());
   }
   plant.sense(states);
   out.last = states[0];
-  out.last_v = plant.body(0).state().v;
+  out.last_v = plant.diff_drive(0).state().v;
   out.holding = plant.dfl(0).holding();
   out.rms_after = n2 > 0 ? std::sqrt(sum2 / n2) : 0.0;
   return out;
@@ -216,7 +216,7 @@ TEST(BulletPlant, HugeCommandsAreCappedAndXiDoesNotWindUp) {
     plant.advance(commands, kDt);
     plant.sense(states);
     ASSERT_TRUE(states[0].q.allFinite() && states[0].p.allFinite());
-    max_lead = std::max(max_lead, std::abs(plant.dfl(0).xi() - plant.body(0).state().v));
+    max_lead = std::max(max_lead, std::abs(plant.dfl(0).xi() - plant.diff_drive(0).state().v));
     if (k > 0) max_accel = std::max(max_accel, (states[0].p - p_prev).norm() / kDt);
     p_prev = states[0].p;
   }
@@ -246,7 +246,7 @@ TEST(BulletPlant, ReportsColumnsFootprintAndGeometry) {
   BulletPlant plant(e, model());
   EXPECT_EQ(plant.extra_columns(), (std::vector<std::string>{"tau_left", "tau_right", "xi"}));
   EXPECT_NEAR(plant.footprint_radius(), std::hypot(1.3, 0.5), 1e-12);
-  EXPECT_DOUBLE_EQ(plant.geometry().track_width, 1.3);
+  EXPECT_DOUBLE_EQ(plant.body().wheels.track_width, 1.3);
   EXPECT_NEAR(plant.limits().cap, 0.75 * plant.limits().torque, 1e-12);
 }
 
@@ -315,7 +315,7 @@ TEST(BulletPlant, FailedRobotBrakesToRestAndStays) {
 // Everything that defines the state after a scenario with contacts, as raw bytes.
 std::vector<double> scenario_state() {
   Experiment e;
-  Obstacle o;
+  Cylinder o;
   o.centre = {0.0, 25.0};
   o.radius = 3.0;
   e.obstacles = {o};
@@ -379,7 +379,7 @@ TEST(BulletPlant, MeasuredFeedComesToRestAtTheGoal) {
     if (k > 0) max_step = std::max({max_step, std::abs(extra[0] - prev_l), std::abs(extra[1] - prev_r)});
     prev_l = extra[0];
     prev_r = extra[1];
-    const auto s = plant.body(0).state();
+    const auto s = plant.diff_drive(0).state();
     if (std::abs(s.v) < 0.5) max_omega_slow = std::max(max_omega_slow, std::abs(s.omega));
   }
   plant.sense(states);
@@ -417,7 +417,7 @@ void check_holding(const WorldSpec& physics) {
   drive_to({30.0, 30.0}, 90.0);
   ASSERT_TRUE(plant.dfl(0).holding());
   const Eigen::Vector2d stopped = states[0].q;
-  const double heading = plant.body(0).state().theta;
+  const double heading = plant.diff_drive(0).state().theta;
   double drift = 0.0;
   double turn = 0.0;
   double hinge = 0.0;
@@ -427,8 +427,8 @@ void check_holding(const WorldSpec& physics) {
     commands[0].u.setZero();  // stay
     plant.advance(commands, kDt);
     drift = std::max(drift, (states[0].q - stopped).norm());
-    turn = std::max(turn, std::abs(plant.body(0).state().theta - heading));
-    hinge = std::max(hinge, plant.body(0).joint_error());
+    turn = std::max(turn, std::abs(plant.diff_drive(0).state().theta - heading));
+    hinge = std::max(hinge, plant.diff_drive(0).joint_error());
     held = held && plant.dfl(0).holding();
   }
   std::printf("held 180 s: moved %.4f mm, turned %.4f mrad, hinge error %.3f mm\n", 1e3 * drift, 1e3 * turn,

@@ -23,7 +23,7 @@ std::vector<std::unique_ptr<DiffDriveBody>> drive_grid(BulletWorld& world) {
 
 TEST(BulletWorld, RemoveAllBodiesTakesEveryRobotOutAndLeavesAWorkingWorld) {
   BulletWorld world(WorldSpec{});
-  world.add_obstacle(CylinderSpec{}, 0);
+  world.add_obstacle(Cylinder{}, 0);
   auto robots = drive_grid(world);
   btDiscreteDynamicsWorld& dyn = world.dynamics();
   ASSERT_GT(dyn.getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs(), 300);

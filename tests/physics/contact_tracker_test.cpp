@@ -71,9 +71,9 @@ TEST(ContactTracker, TwoRobotsDrivenIntoEachOtherAreRecordedFullModel) { check_t
 
 void check_obstacle(const WorldSpec& spec) {
   BulletWorld world(spec);
-  CylinderSpec far;
+  Cylinder far;
   far.centre = {100.0, 100.0};
-  CylinderSpec wall;
+  Cylinder wall;
   wall.centre = {10.0, 0.0};
   wall.radius = 3.0;
   world.add_obstacle(far, 0);

@@ -20,7 +20,7 @@ TrajectoryFigure hexagon_run() {
   TrajectoryFigure fig;
   fig.title = "hexagon";
   fig.goal = Eigen::Vector2d(80.0, 80.0);
-  fig.obstacles.push_back({0.0, 10.0, 8.0, 3.0});
+  fig.obstacles.push_back(Cylinder{{0.0, 10.0}, 8.0, 3.0});
   for (int id = 0; id < 6; ++id) {
     RobotTrack track;
     track.id = id;

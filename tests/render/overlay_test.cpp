@@ -46,7 +46,7 @@ TEST(RobotLabels, ADenseSwarmGetsOnlyTheLabelsThatFit) {
     for (std::size_t i = 0; i < frame.robots.size(); ++i) {
       if (i == label.robot) continue;
       const RobotView& r = frame.robots[i];
-      const auto p = project(view, Eigen::Vector3d(r.x, r.y, r.body.wheel_radius + r.body.chassis_height));
+      const auto p = project(view, Eigen::Vector3d(r.x, r.y, r.body.wheels.radius + r.body.chassis.height));
       ASSERT_TRUE(p);
       EXPECT_FALSE(inside(label, static_cast<int>(std::lround(p->x())), static_cast<int>(std::lround(p->y())), 0))
           << "label of robot " << frame.robots[label.robot].id << " covers robot " << r.id;
@@ -111,7 +111,7 @@ int pixels_near(const Image& image, Rgba c, int tolerance) {
 TEST(RobotMarkers, StayVisibleAtAFarZoom) {
   SceneFrame frame;
   RobotView r;
-  r.body = RobotBody{1.2, 0.8, 0.3, 0.0, 0.25, 0.12, 0.94};
+  r.body = demo_robot_body();
   frame.robots.push_back(r);
   RenderOptions o;
   o.width = 200;

@@ -41,9 +41,9 @@ SceneFrame known_scene(double theta, bool active) {
   r.y = 2.0;
   r.theta = theta;
   r.active = active;
-  r.body = RobotBody{1.2, 0.8, 0.3, 0.0, 0.25, 0.12, 0.94};
+  r.body = demo_robot_body();
   f.robots.push_back(r);
-  f.obstacles.push_back(ObstacleView{-2.0, -2.0, 1.0, 1.0});
+  f.obstacles.push_back(Cylinder{{-2.0, -2.0}, 1.0, 1.0});
   return f;
 }
 
@@ -105,7 +105,7 @@ TEST(Renderer, PerspectiveProjectionMatchesTheDrawing) {
   const RobotView& r = f.robots[0];
   // The top of the chassis, behind the nose plate.
   const double top =
-      r.body.wheel_radius + 0.5 * r.body.chassis_height - 0.35 * r.body.wheel_radius + 0.5 * r.body.chassis_height;
+      r.body.wheels.radius + 0.5 * r.body.chassis.height - 0.35 * r.body.wheels.radius + 0.5 * r.body.chassis.height;
   const auto p = project(renderer.last_view(), Eigen::Vector3d(r.x - 0.2, r.y, top));
   ASSERT_TRUE(p.has_value());
   const Rgba c = image.at(static_cast<int>(p->x()), static_cast<int>(p->y()));

@@ -33,7 +33,7 @@ struct Outcome {
 // 0.25 s; 3 s at `spec`'s rate.
 inline Outcome run_collisions(const WorldSpec& spec) {
   BulletWorld world(spec);
-  CylinderSpec obstacle;
+  Cylinder obstacle;
   obstacle.centre = {0.0, -40.0};
   obstacle.radius = 3.0;
   world.add_obstacle(obstacle, 0);

@@ -81,7 +81,7 @@ inline void run_contact_scene(BulletPlant& plant, double seconds, double dt) {
 inline Experiment contact_scene(const WorldSpec& physics) {
   Experiment e;
   e.physics = physics;
-  Obstacle o;
+  Cylinder o;
   o.centre = {0.0, 30.0};
   o.radius = 4.0;
   e.obstacles = {o};

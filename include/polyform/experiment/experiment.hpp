@@ -10,7 +10,8 @@
 #include <vector>
 
 #include "polyform/formation/law_params.hpp"
-#include "polyform/physics/pose2.hpp"
+#include "polyform/geometry/cylinder.hpp"
+#include "polyform/geometry/pose2.hpp"
 #include "polyform/physics/world_spec.hpp"
 
 namespace polyform {
@@ -61,15 +62,6 @@ struct CentreSpec {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s, when init == Explicit
 
   bool operator==(const CentreSpec&) const = default;
-};
-
-/// A static vertical cylinder standing on the ground.
-struct Obstacle {
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< m
-  double radius = 5.0;                               ///< m
-  double height = 3.0;                               ///< m
-
-  bool operator==(const Obstacle&) const = default;
 };
 
 struct Event {
@@ -176,8 +168,8 @@ struct Experiment {
   LawParams law;
   GoalSpec goal;
   CentreSpec centre;
-  std::vector<Obstacle> obstacles;
-  std::vector<Event> events;  ///< sorted by time
+  std::vector<Cylinder> obstacles;  ///< static vertical cylinders
+  std::vector<Event> events;        ///< sorted by time
   SimSpec sim;
   WorldSpec physics;      ///< the bullet model's world
   TrackingSpec tracking;  ///< read from the file's `physics` section too

@@ -12,7 +12,7 @@
 namespace polyform {
 
 /// Throws ConfigError (path "/robots/placement") when the box cannot hold the robots.
-std::vector<Pose2> place_robots(const RobotsSpec& robots, const GoalSpec& goal, const std::vector<Obstacle>& obstacles,
+std::vector<Pose2> place_robots(const RobotsSpec& robots, const GoalSpec& goal, const std::vector<Cylinder>& obstacles,
                                 const std::string& file = {});
 
 /// The first pair (i < j, smallest i, then smallest j) closer than `min_distance` or coincident:

@@ -18,11 +18,6 @@
 
 namespace polyform {
 
-/// The physics layer's spec of an experiment's obstacle.
-CylinderSpec cylinder_spec(const Obstacle& obstacle);
-/// The body dimensions of a robot model, as the frames and the replay page draw it.
-RobotGeometry robot_geometry(const RobotModel& model);
-
 class BulletPlant final : public Plant {
  public:
   /// Builds the world with the experiment's physics options and obstacles; robots come with
@@ -41,14 +36,14 @@ class BulletPlant final : public Plant {
   void advance(const std::vector<Command>& commands, double dt) override;
 
   [[nodiscard]] double footprint_radius() const override { return footprint_radius_; }
-  [[nodiscard]] RobotGeometry geometry() const override;
+  [[nodiscard]] const RobotBody& body() const override { return model_.body; }
   /// "tau_left", "tau_right" (N m, the motor torques held over the last step), "xi" (m/s).
   [[nodiscard]] std::vector<std::string> extra_columns() const override;
   void extra_values(int id, std::vector<double>& out) const override;
   void drain_contacts(std::vector<Contact>& out) override;
 
   [[nodiscard]] const AccelerationLimits& limits() const { return limits_; }
-  [[nodiscard]] const DiffDriveBody& body(int id) const { return *robots_.at(static_cast<std::size_t>(id)).body; }
+  [[nodiscard]] const DiffDriveBody& diff_drive(int id) const { return *robots_.at(static_cast<std::size_t>(id)).body; }
   [[nodiscard]] const FeedbackLinearization& dfl(int id) const { return robots_.at(static_cast<std::size_t>(id)).dfl; }
   [[nodiscard]] const BulletWorld& world() const { return *world_; }
   /// The physics step's phase clocks (BulletWorld::time_phases) from now on.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "polyform/experiment/experiment.hpp"
+#include "polyform/geometry/robot_body.hpp"
 
 namespace polyform {
 
@@ -43,17 +44,6 @@ struct Contact {
   int other = 0;  ///< robot id or obstacle index
 };
 
-/// The robot's body as drawn (metres). The point-mass model uses a nominal small body.
-struct RobotGeometry {
-  double chassis_length = 1.0;
-  double chassis_width = 0.6;
-  double chassis_height = 0.3;
-  double chassis_offset = 0.0;  ///< chassis centre ahead of the axle midpoint
-  double wheel_radius = 0.25;
-  double wheel_width = 0.1;
-  double track_width = 0.8;  ///< between wheel centres
-};
-
 class Plant {
  public:
   Plant() = default;
@@ -77,7 +67,12 @@ class Plant {
 
   /// Radius (m) of the disc that holds the robot's footprint about its controlled point.
   [[nodiscard]] virtual double footprint_radius() const = 0;
-  [[nodiscard]] virtual RobotGeometry geometry() const { return {}; }
+  /// The robot's body (what the frames and the replay page draw); the point-mass model has the
+  /// nominal small one.
+  [[nodiscard]] virtual const RobotBody& body() const {
+    static const RobotBody nominal = nominal_point_mass_body();
+    return nominal;
+  }
   /// Extra per-robot columns this model adds to trajectory.csv, and their values.
   [[nodiscard]] virtual std::vector<std::string> extra_columns() const { return {}; }
   virtual void extra_values(int /*id*/, std::vector<double>& /*out*/) const {}

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "polyform/geometry/cylinder.hpp"
 #include "polyform/physics/island_world.hpp"
 #include "polyform/physics/worker_pool.hpp"
 #include "polyform/physics/world_spec.hpp"
@@ -31,7 +32,7 @@ class BulletWorld {
   BulletWorld& operator=(const BulletWorld&) = delete;
 
   /// A static vertical cylinder standing on the ground, tagged as obstacle `index`.
-  void add_obstacle(const CylinderSpec& obstacle, int index);
+  void add_obstacle(const Cylinder& obstacle, int index);
   /// One fixed step of 1 / rate_hz.
   void step();
 

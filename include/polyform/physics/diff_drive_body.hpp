@@ -7,7 +7,7 @@
 
 #include <memory>
 
-#include "polyform/physics/pose2.hpp"
+#include "polyform/geometry/pose2.hpp"
 #include "polyform/physics/robot_body.hpp"
 
 class btCompoundShape;

@@ -1,42 +1,9 @@
 #pragma once
-// The body of a differential-drive robot, as the physics builds it (diff_drive_body.hpp): the
-// physical half of a robot model file (models/robot_model.hpp reads the file). Lengths in m,
-// masses in kg, torques in N m.
+// What the physics derives from a robot's body (geometry/robot_body.hpp): its mass properties
+// and footprint. Lengths in m, masses in kg.
+#include "polyform/geometry/robot_body.hpp"
 
 namespace polyform {
-
-struct RobotBody {
-  /// A box; its centre is also the chassis centre of mass.
-  struct Chassis {
-    double length = 2.0;             ///< m, along the heading
-    double width = 1.0;              ///< m
-    double height = 0.4;             ///< m
-    double mass = 300.0;             ///< kg
-    double offset = 0.3;             ///< m, box centre ahead of the axle midpoint (d)
-    double ground_clearance = 0.15;  ///< m, underside above the ground
-    double friction = 0.0;           ///< Coulomb coefficient of the chassis and its caster
-  } chassis;
-
-  /// Two driven wheels (spheres for contact, solid-cylinder inertia).
-  struct Wheels {
-    double radius = 0.35;      ///< m
-    double width = 0.2;        ///< m
-    double mass = 20.0;        ///< kg, each
-    double track_width = 1.3;  ///< m, between wheel centres (2 b)
-    double friction = 0.9;     ///< Coulomb coefficient (multiplied by the ground's)
-  } wheels;
-
-  /// One passive caster under the chassis, ahead of the axle, modelled as a frictionless ball.
-  struct Caster {
-    double position = 1.1;  ///< m, contact point ahead of the axle midpoint (c)
-    double radius = 0.15;   ///< m
-  } caster;
-
-  struct Motor {
-    double torque_limit = 350.0;  ///< N m per wheel
-    double brake_torque = 350.0;  ///< N m per wheel, holding brake of a failed robot
-  } motor;
-};
 
 /// Mass properties of the whole robot.
 struct MassProperties {

@@ -82,11 +82,4 @@ struct WorldSpec {
   [[nodiscard]] static WorldSpec full_model();
 };
 
-/// A static vertical cylinder standing on the ground.
-struct CylinderSpec {
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< m
-  double radius = 5.0;                               ///< m
-  double height = 3.0;                               ///< m
-};
-
 }  // namespace polyform

@@ -8,5 +8,7 @@ namespace polyform::render {
 /// `robots` robots about 12 m apart moving north-east at time `time` (s); robot 2 (if any)
 /// has failed. Deterministic.
 [[nodiscard]] SceneFrame make_demo_scene(int robots, double time = 10.0);
+/// The body the demo scene's robots are drawn with (1.2 x 0.8 m chassis, 0.94 m track).
+[[nodiscard]] RobotBody demo_robot_body();
 
 }  // namespace polyform::render

@@ -28,7 +28,7 @@ struct RobotTrack {
 struct TrajectoryFigure {
   std::string title = "Robot trajectories";
   std::vector<RobotTrack> robots;
-  std::vector<ObstacleView> obstacles;         ///< drawn as circles
+  std::vector<Cylinder> obstacles;             ///< drawn as circles
   std::optional<Eigen::Vector2d> goal;         ///< m
   std::vector<Eigen::Vector2d> final_polygon;  ///< the active robots' ring at the end, closed, m
 };

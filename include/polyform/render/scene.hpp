@@ -8,18 +8,10 @@
 #include <string>
 #include <vector>
 
-namespace polyform::render {
+#include "polyform/geometry/cylinder.hpp"
+#include "polyform/geometry/robot_body.hpp"
 
-/// A robot's body as drawn. Names and defaults follow polyform::RobotGeometry.
-struct RobotBody {
-  double chassis_length = 1.0;  ///< m, along the heading
-  double chassis_width = 0.6;   ///< m
-  double chassis_height = 0.3;  ///< m
-  double chassis_offset = 0.0;  ///< m, chassis centre ahead of the axle midpoint
-  double wheel_radius = 0.25;   ///< m
-  double wheel_width = 0.1;     ///< m
-  double track_width = 0.8;     ///< m, between the two wheel centres
-};
+namespace polyform::render {
 
 struct RobotView {
   int id = 0;          ///< selects the robot's colour (robot_colour(id)) and its label
@@ -27,14 +19,7 @@ struct RobotView {
   double y = 0.0;      ///< m
   double theta = 0.0;  ///< rad, heading from +x
   bool active = true;  ///< false: failed, drawn grey
-  RobotBody body;
-};
-
-struct ObstacleView {
-  double x = 0.0;       ///< m, centre
-  double y = 0.0;       ///< m
-  double radius = 5.0;  ///< m
-  double height = 3.0;  ///< m
+  RobotBody body = nominal_point_mass_body();
 };
 
 /// Recent positions of one robot, oldest first.
@@ -47,7 +32,7 @@ struct SceneFrame {
   double time = 0.0;                                                ///< s, simulated
   double polygon_error = std::numeric_limits<double>::quiet_NaN();  ///< NaN: undefined, shown as "-"
   std::vector<RobotView> robots;
-  std::vector<ObstacleView> obstacles;
+  std::vector<Cylinder> obstacles;
   std::optional<Eigen::Vector2d> goal;    ///< m
   std::optional<Eigen::Vector2d> centre;  ///< m, the moving centre point q_c
   std::vector<Trail> trails;

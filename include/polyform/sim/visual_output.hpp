@@ -40,7 +40,7 @@ class VisualOutput {
 
  private:
   const Experiment& experiment_;
-  render::RobotBody body_;
+  RobotBody body_;
   bool enabled_ = false;
   bool frames_enabled_ = false;
   std::function<void(const render::FrameProgress&)> progress_;

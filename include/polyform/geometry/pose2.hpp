@@ -1,6 +1,6 @@
 #pragma once
-// A robot's pose on the ground plane: where the physics places a body, and so where an
-// experiment's robots start and where the plants add them.
+// A robot's pose on the ground plane: where an experiment's robots start and where the
+// plants place their bodies.
 #include <Eigen/Core>
 
 namespace polyform {
