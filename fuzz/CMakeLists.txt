@@ -18,7 +18,7 @@ endfunction()
 
 polyform_fuzzer(experiment LIBS polyform_experiment CORPUS "${PROJECT_SOURCE_DIR}/configs")
 polyform_fuzzer(robot_model LIBS polyform_models CORPUS "${PROJECT_SOURCE_DIR}/assets/robots")
-polyform_fuzzer(trajectory_csv LIBS polyform_sim)
+polyform_fuzzer(trajectory_csv LIBS polyform_run)
 polyform_fuzzer(sweep_file LIBS polyform_sweep CORPUS "${PROJECT_SOURCE_DIR}/configs/sweeps")
 set(sweep_dir POLYFORM_SWEEP_DIR="${PROJECT_SOURCE_DIR}/configs/sweeps")
 target_compile_definitions(fuzz_replay_sweep_file PRIVATE ${sweep_dir})

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "polyform/sim/compare.hpp"
+#include "polyform/run/compare.hpp"
 
 namespace {
 

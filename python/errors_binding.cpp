@@ -1,8 +1,8 @@
 // The module's exceptions: polyform's C++ errors as Python exceptions holding their messages.
 #include "bindings.hpp"
 #include "polyform/json/config_error.hpp"
-#include "polyform/sim/output_error.hpp"
-#include "polyform/sim/run.hpp"
+#include "polyform/run/output_error.hpp"
+#include "polyform/run/run.hpp"
 #include "polyform/sim/simulation.hpp"
 
 namespace py = pybind11;

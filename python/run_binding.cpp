@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "bindings.hpp"
-#include "polyform/sim/run.hpp"
+#include "polyform/run/run.hpp"
 
 namespace py = pybind11;
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "polyform/sim/run.hpp"
+#include "polyform/run/run.hpp"
 #include "polyform/sim/simulation.hpp"
 
 namespace py = pybind11;
@@ -25,13 +25,19 @@ const char* with_name(Contact::With w) { return w == Contact::With::Robot ? "rob
 constexpr std::chrono::milliseconds kSignalCheck{100};
 constexpr const char* kBusy = "this Simulation is stepping in another thread; wait for its step() to return";
 
+// The experiment compiled once, on the plant it asks for, with the Python law if one is given.
+std::unique_ptr<Simulation> start(const Experiment& experiment, const py::object& law) {
+  auto model = std::make_shared<const Model>(compile_model(experiment));
+  auto plant = make_plant(*model);
+  return std::make_unique<Simulation>(std::move(model), std::move(plant), make_python_law(experiment, law));
+}
+
 class PySimulation {
  public:
   PySimulation(const PyExperiment& experiment, const std::optional<std::string>& model, const py::object& law)
       : experiment_(std::make_unique<const Experiment>(with_model(*experiment.experiment, model))),
         law_(law),
-        sim_(std::make_unique<Simulation>(*experiment_, make_plant(*experiment_),
-                                          make_python_law(*experiment_, law_))) {}
+        sim_(start(*experiment_, law_)) {}
 
   // Runs without the GIL: other Python threads go on while the simulation steps. Every 0.1 s of
   // wall time it lets Python run its signal handlers, so that Ctrl-C stops a long step(n) between

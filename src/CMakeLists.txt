@@ -1,7 +1,9 @@
 # One library per concept folder; the dependency arrows point one way:
-#   formation, control (pure math), json (reading files), physics (Bullet) <- experiment, render
-#   <- models <- sim <- sweep, view <- cli. The physics layer knows nothing of experiments, files or
-#   control: the experiment holds its WorldSpec, models reads the robot model file.
+#   geometry (plain descriptions, header-only) <- formation, control (pure math), json (reading
+#   files), physics (Bullet), render <- experiment <- models <- sim (the model, the state and the
+#   step) <- run (outputs, frames, video) <- sweep, view <- cli. The physics layer knows nothing of
+#   experiments, files or control; the step knows nothing of files or pictures.
+#   tests/layering/ checks these arrows on the includes.
 function(polyform_module name)
   cmake_parse_arguments(ARG "" "" "PUBLIC;PRIVATE" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
@@ -19,8 +21,9 @@ polyform_module(experiment PUBLIC polyform_json polyform_formation polyform_cont
 polyform_module(metrics PUBLIC Eigen3::Eigen)
 polyform_module(render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::PNG PkgConfig::FREETYPE)
 polyform_module(models PUBLIC polyform_experiment polyform_physics)
-polyform_module(sim PUBLIC polyform_models polyform_metrics polyform_render)
-polyform_module(sweep PUBLIC polyform_sim)
+polyform_module(sim PUBLIC polyform_models polyform_metrics)
+polyform_module(run PUBLIC polyform_sim PRIVATE polyform_render)
+polyform_module(sweep PUBLIC polyform_run)
 
 # The pages of `polyform view`: esbuild bundles web/src/ with its npm libraries (web/package.json,
 # pinned by web/package-lock.json) and web/embed.mjs compiles the bundles into polyform_view.
@@ -53,11 +56,11 @@ add_custom_command(
     "${bundle_dir}/sweep.css"
   COMMENT "Embedding the pages of polyform view"
   VERBATIM)
-polyform_module(view PUBLIC polyform_sim)
+polyform_module(view PUBLIC polyform_run)
 target_sources(polyform_view PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/view_bundle.cpp")
 
 add_executable(polyform cli/main.cpp cli/sweep_command.cpp cli/view_command.cpp)
 target_sources(polyform PRIVATE cli/gains_command.cpp cli/new_command.cpp cli/run_summary.cpp cli/stop_signals.cpp)
-target_link_libraries(polyform PRIVATE polyform_sim polyform_sweep polyform_view polyform_warnings)
+target_link_libraries(polyform PRIVATE polyform_run polyform_sweep polyform_view polyform_warnings)
 target_compile_definitions(polyform PRIVATE POLYFORM_VERSION="${PROJECT_VERSION}" POLYFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(polyform PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

@@ -26,8 +26,9 @@ polyform_test_module(metrics polyform_metrics)
 polyform_test_module(physics polyform_physics polyform_models)  # models: the shipped robot model file
 polyform_test_module(render polyform_render)
 polyform_test_module(models polyform_models)
-polyform_test_module(sim polyform_sim)
-polyform_test_module(cli polyform_sim)
+polyform_test_module(sim polyform_run)  # the scenarios run whole experiments
+polyform_test_module(run polyform_run)
+polyform_test_module(cli polyform_run)
 # The run summary is the command's own code (src/cli/), tested directly.
 target_sources(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/src/cli/run_summary.cpp")
 target_include_directories(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")

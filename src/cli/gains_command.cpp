@@ -256,7 +256,8 @@ std::optional<PolygonDesign> design_polygon(const PolygonArgs& a, std::ostream& 
   with_plan.plan = plan;
   LawParams law = g.law;
   // Rounded down to 0.01 m/s^2: a longer look-ahead, and a number a reader can paste.
-  law.barrier_braking = std::floor(100.0 * resolve_plan_limits(with_plan).agent_max_acceleration) / 100.0;
+  const RobotModel robot = load_robot_model(robot_model_path(a.model));
+  law.barrier_braking = std::floor(100.0 * resolve_plan_limits(with_plan, &robot).agent_max_acceleration) / 100.0;
   // Two agents at the plan's speed head on close at 2 v and, each braking at b, stop in
   // (2 v)^2 / (2 x 2 b) = v^2 / b: the barrier must see them that far beyond the spacing kept
   // (more than a small polygon's sensing range r). Rounded up to 0.1 m.

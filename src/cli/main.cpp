@@ -17,11 +17,11 @@
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/config_error.hpp"
 #include "polyform/json/json_reader.hpp"
-#include "polyform/sim/compare.hpp"
-#include "polyform/sim/output_error.hpp"
-#include "polyform/sim/output_size.hpp"
-#include "polyform/sim/run.hpp"
-#include "polyform/sim/run_profile.hpp"
+#include "polyform/run/compare.hpp"
+#include "polyform/run/output_error.hpp"
+#include "polyform/run/output_size.hpp"
+#include "polyform/run/run.hpp"
+#include "polyform/run/run_profile.hpp"
 #include "polyform/sim/simulation.hpp"
 #include "polyform/view/run_view.hpp"
 #include "run_summary.hpp"
@@ -240,7 +240,7 @@ int run(const Args& a) {
   apply_overrides(doc, a);
   const polyform::Experiment experiment = polyform::load_experiment(doc, config);
   if (a.command == "validate") {
-    (void)polyform::make_plant(experiment);  // the robot model file is input too
+    (void)polyform::compile_model(experiment);  // the robot model file is input too
     std::cout << polyform::to_json(experiment).dump(2) << '\n';
     const polyform::OutputSize size = polyform::estimate_output_size(experiment);
     std::cerr << "polyform: valid; a run writes about " << polyform::format_bytes(size.total()) << " (CSV "

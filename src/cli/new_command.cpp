@@ -10,7 +10,7 @@
 #include "gains_command.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/config_error.hpp"
-#include "polyform/sim/output_file.hpp"
+#include "polyform/run/output_file.hpp"
 
 namespace polyform::cli {
 

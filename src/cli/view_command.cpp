@@ -6,7 +6,7 @@
 
 #include "arguments.hpp"
 #include "polyform/json/config_error.hpp"
-#include "polyform/sim/output_size.hpp"
+#include "polyform/run/output_size.hpp"
 #include "polyform/view/run_data.hpp"
 #include "polyform/view/run_view.hpp"
 #include "polyform/view/server.hpp"

@@ -1,31 +1,11 @@
 #include "polyform/models/bullet_plant.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include "polyform/control/tracking_law.hpp"
 #include "polyform/control/wheel_torques.hpp"
 
 namespace polyform {
-namespace {
-
-// Turning in place toward the direction of `to` or its opposite, whichever is nearer: a
-// proportional yaw-rate command, at rest, bounded so the turn stays gentle.
-UnicycleCommand align_command(const Eigen::Vector2d& to, double theta) {
-  constexpr double kGain = 3.0;     // 1/s
-  constexpr double kMaxRate = 1.0;  // rad/s
-  UnicycleCommand c;
-  if (to.squaredNorm() == 0.0) return c;
-  double error = std::remainder(std::atan2(to.y(), to.x()) - theta, 2.0 * std::numbers::pi);
-  if (std::abs(error) > 0.5 * std::numbers::pi)
-    error = std::remainder(error + std::numbers::pi, 2.0 * std::numbers::pi);
-  c.omega = std::clamp(kGain * error, -kMaxRate, kMaxRate);
-  return c;
-}
-
-}  // namespace
 
 BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model)
     : model_(model),
@@ -84,7 +64,8 @@ void BulletPlant::control(Robot& robot, const Command& cmd, double dt) const {
   const auto s = robot.body->state();
   if (cmd.align) {
     robot.body->allow_sleep(false);
-    const auto tau = wheel_torques(drive_, gains_, align_command(cmd.align_to, s.theta), s.v, s.omega);
+    const auto tau =
+        wheel_torques(drive_, gains_, align_command(model_.controller.commander, cmd.align_to, s.theta), s.v, s.omega);
     robot.body->set_wheel_torques(tau.left, tau.right);
     return;
   }
@@ -132,6 +113,11 @@ void BulletPlant::extra_values(int id, std::vector<double>& out) const {
   out.push_back(robot.body->torque_left());
   out.push_back(robot.body->torque_right());
   out.push_back(robot.dfl.xi());
+}
+
+std::optional<StepPhases> BulletPlant::phases() const {
+  if (const StepPhases* p = world_->phases()) return *p;
+  return std::nullopt;
 }
 
 void BulletPlant::drain_contacts(std::vector<Contact>& out) {

@@ -1,19 +1,20 @@
 #include "polyform/sim/plan_limits.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "polyform/control/acceleration_cap.hpp"
-#include "polyform/models/robot_model.hpp"
 
 namespace polyform {
 
-PlanLimits resolve_plan_limits(const Experiment& experiment) {
+PlanLimits resolve_plan_limits(const Experiment& experiment, const RobotModel* robot) {
   const PlanSpec& plan = experiment.plan;
   PlanLimits limits;
   if (plan.agent_limit == PlanSpec::AgentLimit::Value) limits.agent_max_acceleration = plan.max_acceleration;
   if (plan.agent_limit == PlanSpec::AgentLimit::Robot) {
     // The same cap the bullet plant applies to its robots, so point masses and robots share one plan.
-    const RobotModel model = load_robot_model(robot_model_path(experiment.robots.model));
+    if (robot == nullptr) throw std::invalid_argument("a plan limited by the robot's cap needs its robot model");
+    const RobotModel& model = *robot;
     const AccelerationLimits cap = acceleration_limits(
         drive_model(model), traction_model(model, experiment.physics.ground_friction, experiment.physics.gravity),
         model.controller.acceleration_margin);

@@ -16,7 +16,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "polyform/sim/run.hpp"
+#include "polyform/run/run.hpp"
 #include "polyform/sim/simulation.hpp"
 
 namespace polyform::sweep {

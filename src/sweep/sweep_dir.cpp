@@ -12,8 +12,8 @@
 #include <system_error>
 
 #include "polyform/json/config_error.hpp"
-#include "polyform/sim/output_dir.hpp"
-#include "polyform/sim/recorder.hpp"
+#include "polyform/run/output_dir.hpp"
+#include "polyform/run/recorder.hpp"
 
 namespace polyform::sweep {
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "polyform/sim/output_file.hpp"
+#include "polyform/run/output_file.hpp"
 
 namespace polyform::view {
 namespace {

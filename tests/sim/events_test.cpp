@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "polyform/models/point_mass_plant.hpp"
-#include "polyform/sim/run.hpp"
+#include "polyform/run/run.hpp"
 #include "polyform/sim/simulation.hpp"
 #include "support/scenario.hpp"
 
@@ -147,7 +147,7 @@ TEST(Events, AFailedRobotIsNotCountedInTheTrackingError) {
       "hexagon", {{"events", nlohmann::json::parse(R"([{"time": 20, "type": "fail", "robot": 2}])")},
                   {"sim", {{"model", "bullet"}, {"duration", 30}}},
                   {"render", {{"enabled", false}}}}));
-  Simulation sim(e, make_plant(e));
+  Simulation sim(e);
   ASSERT_TRUE(sim.virtual_feed());
   while (!sim.done()) sim.step();
   const auto& s = sim.state();

@@ -5,14 +5,14 @@
 #include <stdexcept>
 
 #include "polyform/models/point_mass_plant.hpp"
-#include "polyform/sim/run.hpp"
+#include "polyform/run/run.hpp"
 #include "polyform/sim/simulation.hpp"
 #include "support/scenario.hpp"
 
 namespace polyform {
 namespace {
 
-void expect_same_states(const SimState& a, const SimState& b) {
+void expect_same_states(const State& a, const State& b) {
   ASSERT_EQ(a.robots.size(), b.robots.size());
   for (std::size_t i = 0; i < a.robots.size(); ++i) {
     EXPECT_EQ(a.robots[i].q, b.robots[i].q) << "robot " << i;
@@ -34,8 +34,8 @@ TEST(Interactive, SetGoalAtTheStartIsTheSameRunAsThatGoalInTheFile) {
   const Experiment original = load_experiment(doc);
   doc["goal"]["position"] = {-40.0, 60.0};
   const Experiment moved = load_experiment(doc);
-  Simulation a(original, make_plant(original));
-  Simulation b(moved, make_plant(moved));
+  Simulation a(original);
+  Simulation b(moved);
   a.set_goal({-40.0, 60.0});
   EXPECT_EQ(a.state().goal, Eigen::Vector2d(-40.0, 60.0));
   while (!a.done()) {
@@ -47,7 +47,7 @@ TEST(Interactive, SetGoalAtTheStartIsTheSameRunAsThatGoalInTheFile) {
 
 TEST(Interactive, SetGoalMidRunTurnsTheGroupAround) {
   const Experiment e = load_experiment(point_mass("hexagon", 200));
-  Simulation sim(e, make_plant(e));
+  Simulation sim(e);
   while (sim.state().t < 60.0 - 1e-9) sim.step();
   const Eigen::Vector2d back{-90.0, -90.0};  // where the robots started
   sim.set_goal(back);
@@ -68,8 +68,8 @@ TEST(Interactive, FailNowIsTheSameRunAsAFailEventAtThisTime) {
     const Experiment plain = load_experiment(doc);
     doc["events"] = nlohmann::json::parse(R"([{"time": 20, "type": "fail", "robot": 2}])");
     const Experiment with_event = load_experiment(doc);
-    Simulation a(plain, make_plant(plain));
-    Simulation b(with_event, make_plant(with_event));
+    Simulation a(plain);
+    Simulation b(with_event);
     while (a.state().t < 20.0 - 1e-9) {
       a.step();
       b.step();
@@ -88,7 +88,7 @@ TEST(Interactive, FailNowIsTheSameRunAsAFailEventAtThisTime) {
 
 TEST(Interactive, FailRefusesUnknownAndFailedRobots) {
   const Experiment e = load_experiment(point_mass("hexagon", 10));
-  Simulation sim(e, make_plant(e));
+  Simulation sim(e);
   EXPECT_THROW(sim.fail(6), std::out_of_range);
   EXPECT_THROW(sim.fail(-1), std::out_of_range);
   sim.fail(0);

@@ -22,7 +22,7 @@ nlohmann::json hexagon(const nlohmann::json& plan) {
 
 TEST(PlanLimits, AbsentPlanIsUnlimitedAndSoIsUnlimitedByName) {
   for (const char* doc : {R"({"sim": {"model": "point-mass"}})", R"({"plan": {"max_acceleration": "unlimited"}})"}) {
-    const PlanLimits l = resolve_plan_limits(load_experiment(nlohmann::json::parse(doc)));
+    const PlanLimits l = compile_model(load_experiment(nlohmann::json::parse(doc))).plan;
     EXPECT_TRUE(std::isinf(l.agent_max_acceleration)) << doc;
     EXPECT_TRUE(std::isinf(l.centre_max_acceleration)) << doc;
     EXPECT_TRUE(std::isinf(l.centre_max_speed)) << doc;
@@ -35,11 +35,11 @@ TEST(PlanLimits, TheFollowablePlanIsHexagonsPlan) {
 }
 
 TEST(PlanLimits, RobotIsAFractionOfTheRobotModelsCap) {
-  const PlanLimits l = resolve_plan_limits(load_experiment(hexagon({{"max_acceleration", "robot"}})));
+  const PlanLimits l = compile_model(load_experiment(hexagon({{"max_acceleration", "robot"}}))).plan;
   // diff_drive: cap 3.89 m/s^2 (docs/physics.md), default fraction 0.6.
   EXPECT_NEAR(l.agent_max_acceleration, 0.6 * 3.889, 0.01);
   const PlanLimits half =
-      resolve_plan_limits(load_experiment(hexagon({{"max_acceleration", "robot"}, {"robot_fraction", 0.5}})));
+      compile_model(load_experiment(hexagon({{"max_acceleration", "robot"}, {"robot_fraction", 0.5}}))).plan;
   EXPECT_NEAR(half.agent_max_acceleration / l.agent_max_acceleration, 0.5 / 0.6, 1e-12);
 }
 

@@ -60,7 +60,7 @@ TEST(SlotsScenarios, SixBulletRobotsFormTheHexagonInFreeSpace) {
 TEST(SlotsScenarios, AFailureAssignsThePentagonsSlotsAndItForms) {
   // Robot 0 fails at t = 40 s, on the way: the five others are given the pentagon's slots.
   const Experiment e = load_experiment(slots("failure", "point-mass", 1));
-  Simulation sim(e, make_plant(e));
+  Simulation sim(e);
   auto& law = dynamic_cast<SlotsLaw&>(sim.law());
   while (sim.state().t < 39.0) sim.step();
   EXPECT_EQ(law.assignments(), 1);
@@ -81,7 +81,7 @@ TEST(SlotsScenarios, AFailureAssignsThePentagonsSlotsAndItForms) {
 TEST(SlotsScenarios, AJoinAssignsTheHexagonsSlotsAndItForms) {
   // configs/join.json: five robots, a sixth joins at (40, 40) at t = 80 s.
   const Experiment e = load_experiment(slots("join", "point-mass", 1));
-  Simulation sim(e, make_plant(e));
+  Simulation sim(e);
   auto& law = dynamic_cast<SlotsLaw&>(sim.law());
   while (!sim.done()) sim.step();
   EXPECT_EQ(law.assignments(), 2);

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "polyform/json/json_reader.hpp"
 #include "polyform/experiment/load.hpp"
-#include "polyform/sim/run.hpp"
+#include "polyform/json/json_reader.hpp"
+#include "polyform/run/run.hpp"
 
 namespace polyform::testing {
 

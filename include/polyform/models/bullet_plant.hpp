@@ -47,7 +47,9 @@ class BulletPlant final : public Plant {
   [[nodiscard]] const FeedbackLinearization& dfl(int id) const { return robots_.at(static_cast<std::size_t>(id)).dfl; }
   [[nodiscard]] const BulletWorld& world() const { return *world_; }
   /// The physics step's phase clocks (BulletWorld::time_phases) from now on.
-  void time_phases(bool on) { world_->time_phases(on); }
+  void time_phases(bool on) override { world_->time_phases(on); }
+  [[nodiscard]] std::optional<StepPhases> phases() const override;
+  [[nodiscard]] int threads() const override { return physics_.threads; }
   [[nodiscard]] double time() const { return world_->time(); }
 
  private:

@@ -4,12 +4,14 @@
 // plant with one command per robot; the plant never sees the law.
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "polyform/experiment/experiment.hpp"
 #include "polyform/geometry/robot_body.hpp"
+#include "polyform/physics/step_phases.hpp"
 
 namespace polyform {
 
@@ -78,6 +80,13 @@ class Plant {
   virtual void extra_values(int /*id*/, std::vector<double>& /*out*/) const {}
   /// Contacts that began since the last call, oldest first.
   virtual void drain_contacts(std::vector<Contact>& /*out*/) {}
+
+  /// A plant whose steps have phases to report (--profile) times them from now on.
+  virtual void time_phases(bool /*on*/) {}
+  /// The phases timed since time_phases(true), if this plant has any.
+  [[nodiscard]] virtual std::optional<StepPhases> phases() const { return std::nullopt; }
+  /// Threads that step this plant (1 unless it shares its work out).
+  [[nodiscard]] virtual int threads() const { return 1; }
 };
 
 }  // namespace polyform

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "polyform/control/acceleration_cap.hpp"
+#include "polyform/control/diff_drive_commander.hpp"
 #include "polyform/control/drive_model.hpp"
 #include "polyform/control/feedback_linearization.hpp"
 #include "polyform/control/wheel_torques.hpp"
@@ -33,6 +34,8 @@ struct RobotModel {
     double max_lead = 1.0;              ///< m/s, anti-windup bound on xi - v
     double min_turn_radius = 1.0;       ///< m, |omega| <= |xi| / min_turn_radius
     double acceleration_margin = 0.75;  ///< fraction of the derived limit used as the cap
+    /// Turning on the spot and following a unicycle agent (not in the file yet: the defaults).
+    CommanderParams commander;
   } controller;
 };
 

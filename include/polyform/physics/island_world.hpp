@@ -30,6 +30,7 @@
 #include <memory>
 #include <vector>
 
+#include "polyform/physics/step_phases.hpp"
 #include "polyform/physics/worker_pool.hpp"
 
 namespace polyform {
@@ -52,17 +53,8 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
   void performDiscreteCollisionDetection() override;
 
   /// Wall time per phase of the steps since time_phases(true), in seconds (all zero unless on).
-  struct Phases {
-    double predict = 0.0;       ///< gravity, damping, predicted motion, bodies' boxes (shared)
-    double boxes = 0.0;         ///< boxes into the broadphase tree (calling thread)
-    double pairs = 0.0;         ///< new pairs and the narrow phase
-    double islands = 0.0;       ///< simulation islands (union-find; calling thread)
-    double solve_serial = 0.0;  ///< constraint sort, island build and batching (mostly calling thread)
-    double solve_groups = 0.0;  ///< the solver groups (shared)
-    double integrate = 0.0;     ///< integration (shared)
-    double step = 0.0;          ///< whole steps (the rest: the step's bookkeeping)
-    long steps = 0;
-  };
+  using Phases = StepPhases;
+
   void time_phases(bool on);
   [[nodiscard]] const Phases& phases() const { return phases_; }
 

@@ -7,6 +7,7 @@
 
 #include "polyform/experiment/experiment.hpp"
 #include "polyform/formation/agents.hpp"
+#include "polyform/models/robot_model.hpp"
 
 namespace polyform {
 
@@ -29,9 +30,9 @@ struct PlanLimits {
   }
 };
 
-/// Resolves `experiment.plan`; "robot" reads the robot model file (robots.model) and takes
-/// plan.robot_fraction of the cap the bullet model applies. Throws ConfigError on a bad model file.
-[[nodiscard]] PlanLimits resolve_plan_limits(const Experiment& experiment);
+/// Resolves `experiment.plan`; "robot" takes plan.robot_fraction of the cap the bullet model
+/// applies to `robot` (the robot model robots.model names; std::invalid_argument if null then).
+[[nodiscard]] PlanLimits resolve_plan_limits(const Experiment& experiment, const RobotModel* robot);
 
 /// The plan's command for an agent at velocity p asking for u at time t: u capped to the
 /// acceleration limit, then reduced so that p + u dt stays within the speed limit.

@@ -16,11 +16,7 @@
 
 namespace polyform {
 
-struct RunProfile;  // polyform/sim/run_profile.hpp
-
-/// The plant the experiment asks for (sim.model); loads and checks the robot model file.
-/// Throws ConfigError on bad input (model file, robots overlapping given their footprint).
-std::unique_ptr<Plant> make_plant(const Experiment& experiment);
+struct RunProfile;  // polyform/run/run_profile.hpp
 
 /// What must hold for the video before simulating (ffmpeg when a video is asked for). Throws
 /// ConfigError.

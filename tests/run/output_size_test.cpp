@@ -1,6 +1,6 @@
 // estimate_output_size: its frame and PNG counts are what a rendered run writes, so the size it
 // reports (validate, the free-space check) follows render.png_every.
-#include "polyform/sim/output_size.hpp"
+#include "polyform/run/output_size.hpp"
 
 #include <gtest/gtest.h>
 

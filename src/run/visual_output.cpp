@@ -1,4 +1,4 @@
-#include "polyform/sim/visual_output.hpp"
+#include "polyform/run/visual_output.hpp"
 
 #include <cmath>
 
@@ -67,7 +67,7 @@ int VisualOutput::frames() const { return pipeline_ ? pipeline_->frames() : 0; }
 int VisualOutput::png_frames() const { return pipeline_ ? pipeline_->png_frames() : 0; }
 
 render::SceneFrame VisualOutput::scene(const Simulation& sim, double polygon_error) {
-  const SimState& st = sim.state();
+  const State& st = sim.state();
   render::SceneFrame f;
   f.time = st.t;
   f.polygon_error = polygon_error;

@@ -1,4 +1,4 @@
-#include "polyform/sim/csv.hpp"
+#include "polyform/run/csv.hpp"
 
 #include <array>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "polyform/sim/run_profile.hpp"
+#include "polyform/run/run_profile.hpp"
 
 #include <cstdio>
 #include <vector>
@@ -32,18 +32,18 @@ struct Phase {
   const char* key;
   const char* what;
   const char* where;
-  double IslandWorld::Phases::*field;
+  double StepPhases::*field;
 };
 
 // In the order of a step; `where` says which threads run it (docs/physics.md, Speed at scale).
 constexpr Phase kPhases[] = {
-    {"predict", "gravity, damping, motion, boxes", "all threads", &IslandWorld::Phases::predict},
-    {"boxes", "boxes into the broadphase tree", "one thread", &IslandWorld::Phases::boxes},
-    {"pairs", "new pairs and narrow phase", "one thread; ground contacts on all", &IslandWorld::Phases::pairs},
-    {"islands", "simulation islands", "one thread, beside the ground contacts", &IslandWorld::Phases::islands},
-    {"solve_serial", "solve: sorts, island build, batching", "mostly one thread", &IslandWorld::Phases::solve_serial},
-    {"solve_groups", "solve: solver groups", "all threads", &IslandWorld::Phases::solve_groups},
-    {"integrate", "integration", "all threads", &IslandWorld::Phases::integrate},
+    {"predict", "gravity, damping, motion, boxes", "all threads", &StepPhases::predict},
+    {"boxes", "boxes into the broadphase tree", "one thread", &StepPhases::boxes},
+    {"pairs", "new pairs and narrow phase", "one thread; ground contacts on all", &StepPhases::pairs},
+    {"islands", "simulation islands", "one thread, beside the ground contacts", &StepPhases::islands},
+    {"solve_serial", "solve: sorts, island build, batching", "mostly one thread", &StepPhases::solve_serial},
+    {"solve_groups", "solve: solver groups", "all threads", &StepPhases::solve_groups},
+    {"integrate", "integration", "all threads", &StepPhases::integrate},
 };
 
 double share(double seconds, double wall) { return wall > 0.0 ? seconds / wall : 0.0; }
@@ -61,7 +61,7 @@ nlohmann::json to_json(const RunProfile& p) {
     j["physics"] = nullptr;
     return j;
   }
-  const IslandWorld::Phases& ph = *p.physics;
+  const StepPhases& ph = *p.physics;
   const double per_step = ph.steps > 0 ? 1e3 / static_cast<double>(ph.steps) : 0.0;
   nlohmann::json& phys = j["physics"];
   phys["steps"] = ph.steps;
@@ -84,7 +84,7 @@ std::string format_profile(const RunProfile& p) {
     out += line;
   }
   if (!p.physics || p.physics->steps == 0) return out;
-  const IslandWorld::Phases& ph = *p.physics;
+  const StepPhases& ph = *p.physics;
   const double per_step = 1e3 / static_cast<double>(ph.steps);
   std::snprintf(line, sizeof line, "physics: %ld steps on %d thread%s, %.3f ms each:\n", ph.steps, p.threads,
                 p.threads == 1 ? "" : "s", ph.step * per_step);

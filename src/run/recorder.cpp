@@ -1,11 +1,11 @@
-#include "polyform/sim/recorder.hpp"
+#include "polyform/run/recorder.hpp"
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
-#include "polyform/sim/csv.hpp"
+#include "polyform/run/csv.hpp"
 
 namespace polyform {
 
@@ -51,7 +51,7 @@ void Recorder::record_events(const Simulation& sim) {
 
 void Recorder::record(const Simulation& sim, const Sample& s) {
   record_events(sim);
-  const SimState& st = sim.state();
+  const State& st = sim.state();
   for (std::size_t id = 0; id < st.robots.size(); ++id) {
     const RobotState& r = st.robots[id];
     line_.clear();

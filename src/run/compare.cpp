@@ -1,4 +1,4 @@
-#include "polyform/sim/compare.hpp"
+#include "polyform/run/compare.hpp"
 
 #include <algorithm>
 #include <charconv>

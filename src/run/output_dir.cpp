@@ -1,4 +1,4 @@
-#include "polyform/sim/output_dir.hpp"
+#include "polyform/run/output_dir.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "polyform/sim/output_error.hpp"
-#include "polyform/sim/output_file.hpp"
+#include "polyform/run/output_error.hpp"
+#include "polyform/run/output_file.hpp"
 
 namespace polyform {
 namespace fs = std::filesystem;

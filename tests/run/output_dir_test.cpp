@@ -1,5 +1,5 @@
 // The output folder is replaced as a whole or not at all, and nothing the user made is removed.
-#include "polyform/sim/output_dir.hpp"
+#include "polyform/run/output_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "polyform/sim/output_error.hpp"
-#include "polyform/sim/output_file.hpp"
+#include "polyform/run/output_error.hpp"
+#include "polyform/run/output_file.hpp"
 #include "support/scenario.hpp"
 
 namespace polyform {

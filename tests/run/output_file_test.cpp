@@ -1,5 +1,5 @@
 // Output files are written whole or reported as failed, with the system's reason.
-#include "polyform/sim/output_file.hpp"
+#include "polyform/run/output_file.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "polyform/sim/run.hpp"
+#include "polyform/run/run.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,19 +7,16 @@
 
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/config_error.hpp"
-#include "polyform/models/bullet_plant.hpp"
-#include "polyform/models/point_mass_plant.hpp"
-#include "polyform/models/robot_model.hpp"
 #include "polyform/render/video_encoder.hpp"
+#include "polyform/run/output_dir.hpp"
+#include "polyform/run/output_error.hpp"
+#include "polyform/run/output_file.hpp"
+#include "polyform/run/output_size.hpp"
+#include "polyform/run/recorder.hpp"
+#include "polyform/run/run_profile.hpp"
+#include "polyform/run/visual_output.hpp"
 #include "polyform/sim/lap_clock.hpp"
-#include "polyform/sim/output_dir.hpp"
-#include "polyform/sim/output_error.hpp"
-#include "polyform/sim/output_file.hpp"
-#include "polyform/sim/output_size.hpp"
-#include "polyform/sim/recorder.hpp"
-#include "polyform/sim/run_profile.hpp"
 #include "polyform/sim/simulation.hpp"
-#include "polyform/sim/visual_output.hpp"
 
 namespace polyform {
 namespace fs = std::filesystem;
@@ -66,18 +63,6 @@ Interrupted::Interrupted(int signal, double sim_time, const fs::path& staging)
                          " s; what was recorded is in " + staging.string() + " (see " + kInterruptedFile + ")"),
       signal_(signal) {}
 
-std::unique_ptr<Plant> make_plant(const Experiment& experiment) {
-  switch (experiment.sim.model) {
-    case ModelKind::PointMass: return std::make_unique<PointMassPlant>();
-    case ModelKind::Bullet: {
-      const RobotModel model = load_robot_model(robot_model_path(experiment.robots.model));
-      check_footprint(experiment, footprint_radius(model.body));
-      return std::make_unique<BulletPlant>(experiment, model);
-    }
-  }
-  throw ConfigError("/sim/model", "unknown model");
-}
-
 void preflight(const Experiment& experiment) {
   const RenderSpec& r = experiment.render;
   if (r.enabled && r.video) {
@@ -97,7 +82,8 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   preflight(experiment);
   OutputDir out(options.out_dir, options.notice);  // removed again unless committed or interrupted
   check_free_space(experiment, out.staging());
-  auto plant = make_plant(experiment);
+  const auto model = std::make_shared<const Model>(compile_model(experiment));
+  auto plant = make_plant(*model);
   const fs::path& staging = out.staging();
   write_json(staging / "config.resolved.json", to_json(experiment));
 
@@ -105,12 +91,10 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
 
   if (profile != nullptr) {
-    if (auto* bullet = dynamic_cast<BulletPlant*>(plant.get())) {
-      bullet->time_phases(true);
-      timed.threads = experiment.physics.threads;
-    }
+    plant->time_phases(true);
+    timed.threads = plant->threads();
   }
-  Simulation sim(experiment, std::move(plant), options.law ? options.law() : nullptr);
+  Simulation sim(model, std::move(plant), options.law ? options.law() : nullptr);
   sim.time_parts(profile != nullptr);
   Recorder recorder(staging, sim);
   double last_progress = -1.0;
@@ -211,9 +195,7 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   }
   if (profile != nullptr) {
     timed.step = sim.part_times();
-    if (const auto* bullet = dynamic_cast<const BulletPlant*>(&sim.plant())) {
-      if (const IslandWorld::Phases* phases = bullet->world().phases()) timed.physics = *phases;
-    }
+    timed.physics = sim.plant().phases();
     clock.lap(timed.output);
     timed.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
     // Its own file and the swap into place below are not in it (about a millisecond).

@@ -1,4 +1,4 @@
-#include "polyform/sim/output_size.hpp"
+#include "polyform/run/output_size.hpp"
 
 #include <algorithm>
 #include <cmath>

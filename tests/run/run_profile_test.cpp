@@ -1,7 +1,7 @@
 // polyform run --profile: where a run's wall time went, without changing what it computes.
 #include <gtest/gtest.h>
 
-#include "polyform/sim/run_profile.hpp"
+#include "polyform/run/run_profile.hpp"
 #include "support/scenario.hpp"
 
 namespace polyform {

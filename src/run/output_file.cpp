@@ -1,4 +1,4 @@
-#include "polyform/sim/output_file.hpp"
+#include "polyform/run/output_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "polyform/models/plant.hpp"
-#include "polyform/sim/output_file.hpp"
+#include "polyform/run/output_file.hpp"
 #include "polyform/sim/sample.hpp"
 #include "polyform/sim/simulation.hpp"
 

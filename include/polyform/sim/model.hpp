@@ -1,0 +1,37 @@
+#pragma once
+// An experiment compiled for running, as MuJoCo's mjModel is: everything the step reads and
+// nothing it writes, built once by compile_model() from the experiment and the robot model file
+// and never changed. What changes as it runs is the State (state.hpp).
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "polyform/control/diff_drive_commander.hpp"
+#include "polyform/experiment/experiment.hpp"
+#include "polyform/formation/agents.hpp"
+#include "polyform/models/plant.hpp"
+#include "polyform/models/robot_model.hpp"
+#include "polyform/sim/plan_limits.hpp"
+
+namespace polyform {
+
+struct Model {
+  Experiment experiment;  ///< as loaded and validated
+  /// The robot model file robots.model names, read once: on the bullet model, and for a plan
+  /// limited to a fraction of the robot's cap.
+  std::optional<RobotModel> robot;
+  PlanLimits plan;                ///< the plan's limits, resolved
+  CommanderParams commander;      ///< the robots' turning decisions (the robot model's; defaults without one)
+  std::vector<Circle> obstacles;  ///< the experiment's obstacles as the law sees them
+  long total_steps = 0;           ///< sim.duration / sim.dt, rounded
+};
+
+/// Compiles `experiment` (already validated by load_experiment): reads the robot model file and
+/// checks the robots' footprints against it (ConfigError on a bad model file or robots that
+/// overlap given their footprint), and resolves the plan.
+[[nodiscard]] Model compile_model(const Experiment& experiment);
+
+/// The plant the model asks for (sim.model): point masses, or Bullet robots of its robot model.
+[[nodiscard]] std::unique_ptr<Plant> make_plant(const Model& model);
+
+}  // namespace polyform
