@@ -34,6 +34,7 @@ target_sources(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/src/cli/run_summary.cpp")
 target_include_directories(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")
 polyform_test_module(sweep polyform_sweep)
 polyform_test_module(view polyform_view)
+polyform_test_module(layering)  # reads the sources: the modules' dependency arrows
 
 # The pages of polyform view in headless Chromium (web/test/*.test.mjs, playwright-core and
 # Debian's chromium from scripts/install-deps.sh; exit 77, reported as skipped, without chromium).
