@@ -85,18 +85,24 @@ WorldSpec physics_spec(int setting) {
   const std::string name = kVariants[setting].name;
   WorldSpec p;
   if (name == "bullet" || name == "full_model") p = WorldSpec::full_model();
-  if (name == "bullet") {
-    p.islands = WorldSpec::Islands::Bullet;
-    p.solver_rows = WorldSpec::SolverRows::Bullet;
-    p.threads = 1;
-  }
-  if (name == "indexed_1thread") p.threads = 1;
   if (name == "default_caster_contact") p.caster = WorldSpec::Caster::Contact;
   if (name == "default_no_reach") p.aabb_prediction = 0.0;
-  if (name == "default_bullet_rows") p.solver_rows = WorldSpec::SolverRows::Bullet;
   if (name == "default_bullet_ground") p.ground_contact = WorldSpec::GroundContact::Bullet;
   return p;
 }
+WorldOptions options_for(int setting) {
+  const std::string name = kVariants[setting].name;
+  WorldOptions o;
+  if (name == "bullet") {
+    o.islands = WorldOptions::Islands::Bullet;
+    o.solver_rows = WorldOptions::SolverRows::Bullet;
+    o.threads = 1;
+  }
+  if (name == "indexed_1thread") o.threads = 1;
+  if (name == "default_bullet_rows") o.solver_rows = WorldOptions::SolverRows::Bullet;
+  return o;
+}
+
 Experiment experiment_for(int setting) {
   Experiment e;
   e.physics = physics_spec(setting);
@@ -138,7 +144,7 @@ void fill_commands(std::vector<Command>& commands, int n, long step) {
 }
 
 std::unique_ptr<BulletPlant> make_plant(int n, int setting) {
-  auto plant = std::make_unique<BulletPlant>(experiment_for(setting), robot_model());
+  auto plant = std::make_unique<BulletPlant>(experiment_for(setting), robot_model(), options_for(setting));
   for (int i = 0; i < n; ++i) plant->add_robot(i, start(i, n));
   return plant;
 }
@@ -200,7 +206,7 @@ class Replay {
   Replay(int n, int setting, const Recording& recording)
       : recording_(recording),
         physics_(experiment_for(setting).physics),
-        world_(physics_),
+        world_(physics_, options_for(setting)),
         substeps_(static_cast<int>(std::lround(kDt * physics_.rate_hz))) {
     bodies_.reserve(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i)

@@ -36,6 +36,8 @@ bool check_signals();
 /// The law that calls `callable` (law_binding.cpp) for `experiment`; null if it is None.
 /// TypeError if it is not callable. The law borrows `callable`: keep it alive as long as the law.
 std::unique_ptr<Law> make_python_law(const Experiment& experiment, const pybind11::handle& callable);
+/// `threads` if it is in 1 ... 64 (WorldOptions::threads), else a ValueError naming it.
+int checked_threads(int threads);
 
 void bind_errors(pybind11::module_& m);
 void bind_law(pybind11::module_& m);

@@ -62,6 +62,11 @@ nlohmann::json to_json_value(const py::handle& object) { return to_json_at(objec
 
 py::object to_python(const nlohmann::json& value) { return py::module_::import("json").attr("loads")(value.dump()); }
 
+int checked_threads(int threads) {
+  if (threads < 1 || threads > 64) throw py::value_error("threads: expected 1 ... 64, got " + std::to_string(threads));
+  return threads;
+}
+
 Experiment with_model(const Experiment& experiment, const std::optional<std::string>& model) {
   Experiment e = experiment;
   if (!model) return e;

@@ -15,10 +15,11 @@ namespace polyform::python {
 namespace {
 
 py::object run(const PyExperiment& experiment, const std::optional<std::filesystem::path>& out, bool render,
-               const std::optional<std::string>& model, const py::object& law) {
+               const std::optional<std::string>& model, const py::object& law, int threads) {
   Experiment e = with_model(*experiment.experiment, model);
   e.render.enabled = render;
   RunOptions options;
+  options.threads = checked_threads(threads);
   if (!law.is_none()) {
     (void)make_python_law(e, law);  // TypeError now, not inside the run
     options.law = [&e, &law] {
@@ -56,7 +57,7 @@ py::object run(const PyExperiment& experiment, const std::optional<std::filesyst
 
 void bind_run(py::module_& m) {
   m.def("run", &run, py::arg("experiment"), py::arg("out") = py::none(), py::arg("render") = false,
-        py::arg("model") = py::none(), py::arg("law") = py::none(),
+        py::arg("model") = py::none(), py::arg("law") = py::none(), py::arg("threads") = WorldOptions{}.threads,
         R"(Runs the experiment to its end and writes the usual output folder.
 
 out: the folder (default renders/<name>), replaced only when the run succeeds, as with
@@ -64,7 +65,7 @@ out: the folder (default renders/<name>), replaced only when the run succeeds, a
 config.resolved.json (docs/outputs.md), and with render=True the frames, video and
 figures of the experiment's render section. model, law: as for polyform.Simulation
 (with a Python law config.resolved.json still names law.name, and timeseries.csv's energy
-is the kinetic energy alone).
+is the kinetic energy alone). threads: as for polyform.Simulation.
 Returns metrics.json as a dict. Runs without the GIL.
 
 Raises ValueError on bad input (polyform.OutputError for an output folder that cannot be

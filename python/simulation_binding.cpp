@@ -26,18 +26,21 @@ constexpr std::chrono::milliseconds kSignalCheck{100};
 constexpr const char* kBusy = "this Simulation is stepping in another thread; wait for its step() to return";
 
 // The experiment compiled once, on the plant it asks for, with the Python law if one is given.
-std::unique_ptr<Simulation> start(const Experiment& experiment, const py::object& law) {
+std::unique_ptr<Simulation> start(const Experiment& experiment, const py::object& law, int threads) {
   auto model = std::make_shared<const Model>(compile_model(experiment));
-  auto plant = make_plant(*model);
+  WorldOptions world;
+  world.threads = checked_threads(threads);
+  auto plant = make_plant(*model, world);
   return std::make_unique<Simulation>(std::move(model), std::move(plant), make_python_law(experiment, law));
 }
 
 class PySimulation {
  public:
-  PySimulation(const PyExperiment& experiment, const std::optional<std::string>& model, const py::object& law)
+  PySimulation(const PyExperiment& experiment, const std::optional<std::string>& model, const py::object& law,
+               int threads)
       : experiment_(std::make_unique<const Experiment>(with_model(*experiment.experiment, model))),
         law_(law),
-        sim_(start(*experiment_, law_)) {}
+        sim_(start(*experiment_, law_, threads)) {}
 
   // Runs without the GIL: other Python threads go on while the simulation steps. Every 0.1 s of
   // wall time it lets Python run its signal handlers, so that Ctrl-C stops a long step(n) between
@@ -197,14 +200,16 @@ the values trajectory.csv holds for t = k dt. Arrays are copies (changing them c
 nothing). Robots are indexed by id: the initial robots, then one per join event once it
 has joined; failed robots stay, with active False. Between steps, set_goal() and fail()
 change the run (interactive experiments). step() releases the GIL.)")
-      .def(py::init<const PyExperiment&, const std::optional<std::string>&, const py::object&>(), py::arg("experiment"),
-           py::arg("model") = py::none(), py::arg("law") = py::none(),
+      .def(py::init<const PyExperiment&, const std::optional<std::string>&, const py::object&, int>(),
+           py::arg("experiment"), py::arg("model") = py::none(), py::arg("law") = py::none(),
+           py::arg("threads") = WorldOptions{}.threads,
            R"(experiment: a polyform.Experiment. model: "bullet" (physical robots in Bullet) or
 "point-mass" (the paper's double integrators); None keeps the experiment's sim.model.
 law: None runs the law law.name names; a callable f(state) -> (N, 2) accelerations (m/s^2)
 runs instead of it, called once per step with a polyform.LawState (the active robots, the
 centre point, the obstacles, the neighbours within law.r), through the same plan limits,
-controller and physics (docs/python.md). Raises ValueError on bad input (e.g. robots
+controller and physics (docs/python.md). threads: threads stepping the Bullet world, 1 ... 64
+(from 256 bodies on; any count gives the same results). Raises ValueError on bad input (e.g. robots
 overlapping given the model's footprint), TypeError if law is not callable.)")
       .def("step", &PySimulation::step, py::arg("n") = 1,
            R"(Advances n control steps of dt seconds each (without the GIL). It may step past

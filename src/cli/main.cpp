@@ -76,6 +76,8 @@ Options for run:
                     frame size and frames per simulated second (render section)
   --png-every S     a PNG frame every S simulated seconds (render.png_every,
                     default 1; 0: every frame; the video has every frame)
+  --threads N       threads stepping the Bullet world, 1 ... 64 (default 2; from
+                    256 bodies on); any count gives the same results
   --quiet           no progress and no summary on the terminal
   --profile         where the run's wall time went: the loop's parts (law,
                     robots, outputs) and the physics step's phases, printed and
@@ -111,6 +113,7 @@ struct Args {
   bool no_view = false;
   bool quiet = false;
   bool profile = false;
+  int threads = polyform::WorldOptions{}.threads;
 };
 
 using polyform::cli::UsageError;
@@ -170,6 +173,10 @@ Args parse_args(const std::vector<std::string>& argv) {
       a.quiet = true;
     } else if (run && s == "--profile") {
       a.profile = true;
+    } else if (run && s == "--threads") {
+      const long long n = parse_integer(s, value());
+      if (n < 1 || n > 64) throw UsageError("--threads expects an integer in 1 ... 64, got " + std::to_string(n));
+      a.threads = static_cast<int>(n);
     } else if (!s.empty() && s[0] == '-') {
       throw UsageError("unknown option " + s + " for " + a.command + "; see polyform --help");
     } else if (!a.config) {
@@ -271,6 +278,7 @@ int run(const Args& a) {
   }
   polyform::RunProfile profile;
   if (a.profile) options.profile = &profile;
+  options.threads = a.threads;
   const nlohmann::json metrics = polyform::run_experiment(experiment, options);
   if (!a.quiet && tty) std::fprintf(stderr, "\n");
   if (!a.quiet) std::cout << polyform::cli::run_summary(metrics, options.out_dir.string());

@@ -405,7 +405,7 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
               "robots' measured states"},
              t.feed, kFeed);
     // Speed-only switches (Bullet's island scan and solver rows, the same results more slowly)
-    // and the unused merged islands are the benchmarks' and tests', set on the WorldSpec.
+    // and the unused merged islands are the benchmarks' and tests', set on the WorldOptions.
     v.removed({"islands", "",
                "every run finds the islands' joints through the index (\"indexed\"); Bullet's own scan "
                "(\"bullet\") gave the same results more slowly. Delete the key"},
@@ -414,8 +414,10 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
                "every run visits the solver rows interleaved (\"interleaved\"); Bullet's order (\"bullet\") gave "
                "the same results bit for bit, more slowly. Delete the key"},
               "interleaved");
-    v.integer({"threads", "", "threads stepping the world from 256 bodies on; any count gives the same results"},
-              p.threads, 1, 64);
+    v.removed({"threads", "",
+               "the world's threads change no result, so they are an option of the run, not of the experiment: "
+               "polyform run --threads N, or threads= in Python. Delete the key"},
+              2);
     v.number({"k_p", "1/s^2", "DFL tracking position gain (virtual feed)"}, t.k_p, kNonNegative);
     v.number({"k_d", "1/s", "DFL tracking velocity gain (virtual feed)"}, t.k_d, kNonNegative);
   });

@@ -7,7 +7,7 @@
 
 namespace polyform {
 
-BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model)
+BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model, const WorldOptions& options)
     : model_(model),
       physics_(experiment.physics),
       tracking_(experiment.tracking),
@@ -16,7 +16,7 @@ BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model)
       limits_(acceleration_limits(drive_, traction_model(model, physics_.ground_friction, physics_.gravity),
                                   model.controller.acceleration_margin)),
       footprint_radius_(polyform::footprint_radius(model.body)),
-      world_(std::make_unique<BulletWorld>(physics_)) {
+      world_(std::make_unique<BulletWorld>(physics_, options)) {
   for (std::size_t k = 0; k < experiment.obstacles.size(); ++k) {
     world_->add_obstacle(experiment.obstacles[k], static_cast<int>(k));
   }

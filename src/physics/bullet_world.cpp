@@ -33,9 +33,10 @@ std::unique_ptr<btRigidBody> make_static(btCollisionShape* shape, const btTransf
 
 }  // namespace
 
-BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / spec.rate_hz) {
+BulletWorld::BulletWorld(const WorldSpec& spec, const WorldOptions& options)
+    : spec_(spec), options_(options), time_step_(1.0 / spec.rate_hz) {
   if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz)) throw std::invalid_argument("physics rate must be > 0");
-  if (spec.threads < 1) throw std::invalid_argument("physics threads must be >= 1");
+  if (options.threads < 1) throw std::invalid_argument("physics threads must be >= 1");
   if (spec.friction_directions != 1 && spec.friction_directions != 2)
     throw std::invalid_argument("physics friction directions must be 1 or 2");
   if (!(spec.joint_erp > 0.0 && spec.joint_erp <= 1.0))
@@ -49,17 +50,17 @@ BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / 
   broadphase->m_prediction = spec.aabb_prediction;
   broadphase_ = std::move(broadphase);
   // One solver per thread (a solver keeps its working arrays between groups).
-  const auto make_solver = [rows = spec.solver_rows]() -> std::unique_ptr<btSequentialImpulseConstraintSolver> {
-    if (rows == WorldSpec::SolverRows::Interleaved) return std::make_unique<ImpulseSolver>();
+  const auto make_solver = [rows = options.solver_rows]() -> std::unique_ptr<btSequentialImpulseConstraintSolver> {
+    if (rows == WorldOptions::SolverRows::Interleaved) return std::make_unique<ImpulseSolver>();
     return std::make_unique<btSequentialImpulseConstraintSolver>();
   };
   solver_ = make_solver();
-  if (spec.islands == WorldSpec::Islands::Bullet) {
+  if (options.islands == WorldOptions::Islands::Bullet) {
     dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
     world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
                                                        configuration_.get());
   } else {
-    pool_ = std::make_unique<WorkerPool>(spec.threads);
+    pool_ = std::make_unique<WorkerPool>(options.threads);
     dispatcher_ = std::make_unique<IslandDispatcher>(configuration_.get(), *pool_, kMinParallel);
     auto world = std::make_unique<IslandWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
                                                configuration_.get(), *pool_, kMinParallel, make_solver);
@@ -77,7 +78,7 @@ BulletWorld::BulletWorld(const WorldSpec& spec) : spec_(spec), time_step_(1.0 / 
   }
   // Merged: one solver group for the whole world (no per-island scan, but another constraint
   // order than split islands, so other trajectories).
-  world_->getSimulationIslandManager()->setSplitIslands(spec.islands != WorldSpec::Islands::Merged);
+  world_->getSimulationIslandManager()->setSplitIslands(options.islands != WorldOptions::Islands::Merged);
   world_->setGravity(btVector3(0.0, 0.0, -spec.gravity));
   auto& info = world_->getSolverInfo();
   info.m_numIterations = spec.solver_iterations;

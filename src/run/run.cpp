@@ -83,7 +83,9 @@ nlohmann::json run_experiment(const Experiment& experiment, const RunOptions& op
   OutputDir out(options.out_dir, options.notice);  // removed again unless committed or interrupted
   check_free_space(experiment, out.staging());
   const auto model = std::make_shared<const Model>(compile_model(experiment));
-  auto plant = make_plant(*model);
+  WorldOptions world;
+  world.threads = options.threads;
+  auto plant = make_plant(*model, world);
   const fs::path& staging = out.staging();
   write_json(staging / "config.resolved.json", to_json(experiment));
 

@@ -24,10 +24,10 @@ Model compile_model(const Experiment& experiment) {
   return m;
 }
 
-std::unique_ptr<Plant> make_plant(const Model& model) {
+std::unique_ptr<Plant> make_plant(const Model& model, const WorldOptions& options) {
   switch (model.experiment.sim.model) {
     case ModelKind::PointMass: return std::make_unique<PointMassPlant>();
-    case ModelKind::Bullet: return std::make_unique<BulletPlant>(model.experiment, *model.robot);
+    case ModelKind::Bullet: return std::make_unique<BulletPlant>(model.experiment, *model.robot, options);
   }
   throw ConfigError("/sim/model", "unknown model");
 }

@@ -202,6 +202,15 @@ TEST(Cli, NumbersAreDecimal) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x"));
 }
 
+TEST(Cli, ThreadsAreARunOptionInRange) {
+  const auto dir = testing::temp_dir("cli-threads");
+  const Result r = run_cli("run --model point-mass --no-render --duration 1 --threads 0 --quiet --out x", dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--threads expects an integer in 1 ... 64, got 0"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+  EXPECT_EQ(run_cli("run --model point-mass --no-render --duration 1 --threads 1 --quiet --out y", dir).code, 0);
+}
+
 // Issue 24, defect 9: a last row cut short inside y was read as a shorter number (exit 0, a
 // spurious deviation); runs of different lengths were compared over their overlap silently.
 TEST(Cli, CompareRefusesARowCutShortAndSaysWhatItLeftOut) {

@@ -100,6 +100,13 @@ TEST(BadInput, RemovedPhysicsSwitchesAreRefusedAtTheirPathWithTheReason) {
   EXPECT_EQ(text_error(R"({"sim": {"model": "point-mass"},
                            "physics": {"islands": "indexed", "solver_rows": "interleaved"}})"),
             "");
+  // The world's threads are the run's option (polyform run --threads), not the experiment's.
+  e = text_error(R"({"sim": {"model": "point-mass"}, "physics": {"threads": 1}})");
+  EXPECT_NE(e.find("/physics/threads: removed from the experiment format: the world's threads change no result"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("polyform run --threads N"), std::string::npos) << e;
+  EXPECT_EQ(text_error(R"({"sim": {"model": "point-mass"}, "physics": {"threads": 2}})"), "");
 }
 
 // A device that never ends is refused at the size limit, not read until the memory is gone;

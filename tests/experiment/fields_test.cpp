@@ -94,7 +94,7 @@ json every_field_random() {
                 "friction_directions": 1, "joint_erp": 0.35, "aabb_prediction": 2.5, "caster": "contact", "ground_contact": "bullet",
                 "velocity_sensing": "step",
                 "wheel_gyroscopic": "bullet",
-                "feed": "measured", "threads": 3, "k_p": 5,
+                "feed": "measured", "k_p": 5,
                 "k_d": 3},
     "plan": {"max_acceleration": 2.5, "robot_fraction": 0.5, "ramp_time": 1, "max_speed": 5,
              "align_time": 1.5, "centre_max_acceleration": 0.4, "centre_max_speed": 3, "agents": "unicycle"},

@@ -45,12 +45,9 @@ TEST(BulletSwarm, ThousandRobotsAreDeterministicOnAnyThreadCount) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string config = std::string(POLYFORM_SOURCE_DIR) + "/configs/swarm_1000.json";
-  auto one = nlohmann::json::parse(read(config));
-  one["physics"]["threads"] = 1;
-  std::ofstream(dir / "one_thread.json") << one.dump();
   const std::string common = " --no-render --duration 3 --out ";
   for (const auto& [args, out] : {std::pair{"'" + config + "'", "a"}, std::pair{"'" + config + "'", "b"},
-                                  std::pair{std::string("one_thread.json"), "c"}}) {
+                                  std::pair{"'" + config + "' --threads 1", "c"}}) {
     std::string command = "run ";
     command += args;
     command += common;

@@ -19,9 +19,10 @@ constexpr int kRobots = 300;
 constexpr double kDt = 1.0 / 60.0;
 
 std::vector<RobotState> run(int threads, int steps) {
-  Experiment e;
-  e.physics.threads = threads;
-  BulletPlant plant(e, testing::model());
+  const Experiment e;
+  WorldOptions options;
+  options.threads = threads;
+  BulletPlant plant(e, testing::model(), options);
   for (int i = 0; i < kRobots; ++i) {  // 20 x 15 robots 6 m apart, headings all round
     const int row = i / 20;
     const int column = i % 20;

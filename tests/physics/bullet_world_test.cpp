@@ -64,9 +64,9 @@ TEST(BulletWorld, TimesThePhasesOfItsStepsOnRequest) {
   world.time_phases(false);
   EXPECT_EQ(phases->steps, 0);
 
-  WorldSpec stock;
-  stock.islands = WorldSpec::Islands::Bullet;
-  EXPECT_EQ(BulletWorld(stock).phases(), nullptr);  // Bullet's own world has none
+  WorldOptions stock;
+  stock.islands = WorldOptions::Islands::Bullet;
+  EXPECT_EQ(BulletWorld(WorldSpec{}, stock).phases(), nullptr);  // Bullet's own world has none
 }
 
 }  // namespace

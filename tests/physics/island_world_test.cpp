@@ -1,4 +1,4 @@
-// The island index (physics.islands "indexed") and the shared-out step (physics.threads) against
+// The island index (WorldOptions::islands Indexed) and the shared-out step (its threads) against
 // Bullet's own island callback and solver on one thread: the same worlds step to bit-identical
 // states, also when robots collide (islands of several robots) and next to an obstacle.
 #include "polyform/physics/island_world.hpp"
@@ -23,26 +23,14 @@ using testing::Outcome;
 
 // The same world with the island options and threads to compare; the rest as WorldSpec's
 // defaults. `aabb_prediction`: the broadphase boxes' reach ahead.
-Outcome run(WorldSpec::Islands islands, int threads, double aabb_prediction = 0.0,
-            WorldSpec::SolverRows rows = WorldSpec::SolverRows::Interleaved) {
+Outcome run(WorldOptions::Islands islands, int threads, double aabb_prediction = 0.0,
+            WorldOptions::SolverRows rows = WorldOptions::SolverRows::Interleaved) {
   WorldSpec spec;
-  spec.islands = islands;
-  spec.threads = threads;
   spec.aabb_prediction = aabb_prediction;
-  spec.solver_rows = rows;
-  return testing::run_collisions(spec);
+  return testing::run_collisions(spec, {threads, islands, rows});
 }
 
 using testing::expect_identical;
-
-// WorldSpec's defaults with the island options, threads and solver rows to compare.
-WorldSpec spec_of(WorldSpec::Islands islands, int threads, WorldSpec::SolverRows rows) {
-  WorldSpec spec;
-  spec.islands = islands;
-  spec.threads = threads;
-  spec.solver_rows = rows;
-  return spec;
-}
 
 std::vector<DiffDriveState> states_of(const std::vector<std::unique_ptr<DiffDriveBody>>& robots) {
   std::vector<DiffDriveState> out;
@@ -52,8 +40,8 @@ std::vector<DiffDriveState> states_of(const std::vector<std::unique_ptr<DiffDriv
 }
 
 TEST(IslandWorld, BitIdenticalToBulletsOwnIslandCallbackOnAnyNumberOfThreads) {
-  const auto stock = run(WorldSpec::Islands::Bullet, 1, 0.0, WorldSpec::SolverRows::Bullet);
-  const auto indexed = run(WorldSpec::Islands::Indexed, 1);
+  const auto stock = run(WorldOptions::Islands::Bullet, 1, 0.0, WorldOptions::SolverRows::Bullet);
+  const auto indexed = run(WorldOptions::Islands::Indexed, 1);
   // The scenario does what it is meant to: pairs collide (islands of two robots) and one robot
   // hits the obstacle.
   EXPECT_GE(stock.islands_max_robots, 2);
@@ -63,8 +51,8 @@ TEST(IslandWorld, BitIdenticalToBulletsOwnIslandCallbackOnAnyNumberOfThreads) {
   EXPECT_GE(robot_contacts, 8);
   EXPECT_GE(obstacle_contacts, 1);
   expect_identical(stock, indexed);
-  expect_identical(stock, run(WorldSpec::Islands::Indexed, 2));
-  expect_identical(stock, run(WorldSpec::Islands::Indexed, 3));
+  expect_identical(stock, run(WorldOptions::Islands::Indexed, 2));
+  expect_identical(stock, run(WorldOptions::Islands::Indexed, 3));
 }
 
 // The default physics' broadphase boxes reach three half-extents ahead of a moving body
@@ -74,9 +62,9 @@ TEST(IslandWorld, BitIdenticalToBulletsOwnIslandCallbackOnAnyNumberOfThreads) {
 // each island's contacts (an unstable sort over all of them): robots that meet nobody follow
 // other rounding of the same solve, tens of micrometres apart after 3 s.
 TEST(IslandWorld, ABroadphaseReachingAheadMovesFewerBoxes) {
-  const auto with = run(WorldSpec::Islands::Bullet, 1, 3.0, WorldSpec::SolverRows::Bullet);
-  expect_identical(with, run(WorldSpec::Islands::Indexed, 2, 3.0));
-  const auto without = run(WorldSpec::Islands::Bullet, 1);
+  const auto with = run(WorldOptions::Islands::Bullet, 1, 3.0, WorldOptions::SolverRows::Bullet);
+  expect_identical(with, run(WorldOptions::Islands::Indexed, 2, 3.0));
+  const auto without = run(WorldOptions::Islands::Bullet, 1);
   // Measured: 35961 box moves without the reach, 1983 with it; loners 0.103 mm apart.
   std::printf("broadphase tree updates in 3 s: %ld without the reach, %ld with it\n", without.tree_updates,
               with.tree_updates);
@@ -99,8 +87,8 @@ struct BallRun {
   int box_state = 0;  // the activation state of a box left at rest
 };
 
-BallRun run_with_ball(WorldSpec::Islands islands, int threads, WorldSpec::SolverRows rows) {
-  BulletWorld world(spec_of(islands, threads, rows));
+BallRun run_with_ball(WorldOptions::Islands islands, int threads, WorldOptions::SolverRows rows) {
+  BulletWorld world(WorldSpec{}, {threads, islands, rows});
   auto robots = testing::robot_grid(world, 100, 2.0);
   btSphereShape shape(0.15);
   btVector3 inertia(0.0, 0.0, 0.0);
@@ -129,8 +117,8 @@ BallRun run_with_ball(WorldSpec::Islands islands, int threads, WorldSpec::Solver
 }
 
 TEST(IslandWorld, PassesSkippedForRobotsRunWhenABodyNeedsThem) {
-  const auto stock = run_with_ball(WorldSpec::Islands::Bullet, 1, WorldSpec::SolverRows::Bullet);
-  const auto shared = run_with_ball(WorldSpec::Islands::Indexed, 2, WorldSpec::SolverRows::Interleaved);
+  const auto stock = run_with_ball(WorldOptions::Islands::Bullet, 1, WorldOptions::SolverRows::Bullet);
+  const auto shared = run_with_ball(WorldOptions::Islands::Indexed, 2, WorldOptions::SolverRows::Interleaved);
   SCOPED_TRACE(testing::bullet_note());
   for (std::size_t i = 0; i < stock.robots.size(); ++i) {
     EXPECT_EQ(stock.robots[i].q, shared.robots[i].q) << "robot " << i;
@@ -154,8 +142,8 @@ struct TiedRun {
   btVector3 ball;
 };
 
-TiedRun run_with_tied_ball(WorldSpec::Islands islands, int threads, WorldSpec::SolverRows rows) {
-  BulletWorld world(spec_of(islands, threads, rows));
+TiedRun run_with_tied_ball(WorldOptions::Islands islands, int threads, WorldOptions::SolverRows rows) {
+  BulletWorld world(WorldSpec{}, {threads, islands, rows});
   auto robots = testing::robot_grid(world, 100, 2.0);
   btRigidBody* ground = nullptr;
   const auto& objects = world.dynamics().getCollisionObjectArray();
@@ -181,8 +169,8 @@ TiedRun run_with_tied_ball(WorldSpec::Islands islands, int threads, WorldSpec::S
 }
 
 TEST(IslandWorld, ABodyTiedToTheGroundWithoutCollisionsStepsAsInBulletsWorld) {
-  const auto stock = run_with_tied_ball(WorldSpec::Islands::Bullet, 1, WorldSpec::SolverRows::Bullet);
-  const auto shared = run_with_tied_ball(WorldSpec::Islands::Indexed, 2, WorldSpec::SolverRows::Interleaved);
+  const auto stock = run_with_tied_ball(WorldOptions::Islands::Bullet, 1, WorldOptions::SolverRows::Bullet);
+  const auto shared = run_with_tied_ball(WorldOptions::Islands::Indexed, 2, WorldOptions::SolverRows::Interleaved);
   SCOPED_TRACE(testing::bullet_note());
   for (std::size_t i = 0; i < stock.robots.size(); ++i)
     EXPECT_EQ(stock.robots[i].q, shared.robots[i].q) << "robot " << i;
@@ -191,8 +179,8 @@ TEST(IslandWorld, ABodyTiedToTheGroundWithoutCollisionsStepsAsInBulletsWorld) {
 }
 
 TEST(IslandWorld, MergedIslandsAreDeterministicToo) {
-  const auto a = run(WorldSpec::Islands::Merged, 1);
-  const auto b = run(WorldSpec::Islands::Merged, 2);
+  const auto a = run(WorldOptions::Islands::Merged, 1);
+  const auto b = run(WorldOptions::Islands::Merged, 2);
   expect_identical(a, b);
   EXPECT_GE(a.contacts.size(), 9u);
 }

@@ -220,3 +220,15 @@ def test_a_simulation_stepping_in_another_thread_refuses_other_use():
     assert errors == []
     assert sim.steps == 9000 and sim.done  # none of the refused calls changed anything
     assert sim.active.all()
+
+
+def test_threads_change_no_result_and_a_bad_count_is_refused():
+    e = polyform.load({"robots": {"count": 4}, "sim": {"duration": 1.0}, "plan": {"max_acceleration": "robot"},
+                       "render": {"enabled": False}})
+    one = polyform.Simulation(e, threads=1)
+    two = polyform.Simulation(e, threads=2)
+    one.step(30)
+    two.step(30)
+    assert (one.positions == two.positions).all()
+    with pytest.raises(ValueError, match="threads: expected 1 ... 64, got 0"):
+        polyform.Simulation(e, threads=0)

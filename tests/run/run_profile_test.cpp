@@ -29,7 +29,7 @@ TEST(RunProfile, TimesTheLoopsPartsAndThePhysicsPhasesAndChangesNoResult) {
   EXPECT_EQ(profile.step.steps, metrics["steps"].get<long>());
   ASSERT_TRUE(profile.physics.has_value());
   EXPECT_EQ(profile.physics->steps, profile.step.steps * e.physics.substeps(e.sim.dt).value());
-  EXPECT_EQ(profile.threads, e.physics.threads);
+  EXPECT_EQ(profile.threads, RunOptions{}.threads);
   // Disjoint intervals of one run: each part is positive and together they fit in its wall time.
   const double parts = profile.setup + profile.step.law + profile.step.plant + profile.step.reference +
                        profile.step.rest + profile.sampling + profile.recording + profile.visuals + profile.output;

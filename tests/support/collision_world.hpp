@@ -31,8 +31,8 @@ struct Outcome {
 // eight loners that turn, one robot driven at an obstacle, and 80 more loners on a grid, so that
 // the world has more than the 256 bodies from which a step is shared out; torques change every
 // 0.25 s; 3 s at `spec`'s rate.
-inline Outcome run_collisions(const WorldSpec& spec) {
-  BulletWorld world(spec);
+inline Outcome run_collisions(const WorldSpec& spec, const WorldOptions& options = {}) {
+  BulletWorld world(spec, options);
   Cylinder obstacle;
   obstacle.centre = {0.0, -40.0};
   obstacle.radius = 3.0;

@@ -21,8 +21,9 @@ namespace polyform {
 class BulletPlant final : public Plant {
  public:
   /// Builds the world with the experiment's physics options and obstacles; robots come with
-  /// add_robot(). Uses the experiment's physics, tracking and obstacles.
-  BulletPlant(const Experiment& experiment, const RobotModel& model);
+  /// add_robot(). Uses the experiment's physics, tracking and obstacles; `options` say how the
+  /// world is stepped (threads), which changes no result.
+  BulletPlant(const Experiment& experiment, const RobotModel& model, const WorldOptions& options = {});
   ~BulletPlant() override;
 
   [[nodiscard]] std::string_view name() const override { return "bullet"; }
@@ -49,7 +50,7 @@ class BulletPlant final : public Plant {
   /// The physics step's phase clocks (BulletWorld::time_phases) from now on.
   void time_phases(bool on) override { world_->time_phases(on); }
   [[nodiscard]] std::optional<StepPhases> phases() const override;
-  [[nodiscard]] int threads() const override { return physics_.threads; }
+  [[nodiscard]] int threads() const override { return world_->options().threads; }
   [[nodiscard]] double time() const { return world_->time(); }
 
  private:

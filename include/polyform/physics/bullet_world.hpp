@@ -1,6 +1,6 @@
 #pragma once
 // A Bullet dynamics world (double precision, z up): a ground plane, gravity, static cylinder
-// obstacles and a fixed step. Deterministic on any number of threads (WorldSpec::threads):
+// obstacles and a fixed step. Deterministic on any number of threads (WorldOptions::threads):
 // stepSimulation(dt, 0), one solver per thread, no sleeping bodies, no random solver order.
 #include <functional>
 #include <memory>
@@ -9,6 +9,7 @@
 #include "polyform/geometry/cylinder.hpp"
 #include "polyform/physics/island_world.hpp"
 #include "polyform/physics/worker_pool.hpp"
+#include "polyform/physics/world_options.hpp"
 #include "polyform/physics/world_spec.hpp"
 
 class btBroadphaseInterface;
@@ -26,7 +27,7 @@ class BulletWorld {
  public:
   /// Builds the world `spec` describes and keeps `spec` (spec()); throws std::invalid_argument
   /// for a value out of range.
-  explicit BulletWorld(const WorldSpec& spec);
+  explicit BulletWorld(const WorldSpec& spec, const WorldOptions& options = {});
   ~BulletWorld();
   BulletWorld(const BulletWorld&) = delete;
   BulletWorld& operator=(const BulletWorld&) = delete;
@@ -41,13 +42,14 @@ class BulletWorld {
   [[nodiscard]] long steps() const { return steps_; }
   /// The spec the world was built from (the bodies read their options from it).
   [[nodiscard]] const WorldSpec& spec() const { return spec_; }
+  [[nodiscard]] const WorldOptions& options() const { return options_; }
 
   [[nodiscard]] btDiscreteDynamicsWorld& dynamics() { return *world_; }
   [[nodiscard]] const btDiscreteDynamicsWorld& dynamics() const { return *world_; }
   [[nodiscard]] const btCollisionDispatcher& dispatcher() const { return *dispatcher_; }
 
   /// Calls body(begin, end) over [0, count) in chunks: on the world's threads when it has several
-  /// (physics.threads) and count is large (from 256 items), else on the caller in one call. For
+  /// (WorldOptions::threads) and count is large (from 256 items), else on the caller in one call. For
   /// work between steps over independent items (one robot's control), which must touch nothing
   /// shared but what they only read.
   void for_each_chunk(int count, const std::function<void(int, int)>& body);
@@ -59,12 +61,13 @@ class BulletWorld {
   void remove_all_bodies();
 
   /// The physics step's phases (IslandWorld::Phases) from now on, or nullptr when the world
-  /// is Bullet's own (WorldSpec::Islands::Bullet), which has none.
+  /// is Bullet's own (WorldOptions::Islands::Bullet), which has none.
   void time_phases(bool on);
   [[nodiscard]] const IslandWorld::Phases* phases() const;
 
  private:
   WorldSpec spec_;
+  WorldOptions options_;
   double time_step_;
   long steps_ = 0;
   std::unique_ptr<WorkerPool> pool_;  // outlives the dispatcher and the world that use it

@@ -52,22 +52,6 @@ struct WorldSpec {
   /// models is under 0.2 % of a wheel's load here). diff_drive_body.hpp.
   enum class WheelGyroscopic { Bullet, None };
   WheelGyroscopic wheel_gyroscopic = WheelGyroscopic::None;
-  /// How the solve finds each simulation island's joints: an index built once per step
-  /// (Indexed), Bullet's own O(islands x joints) scan with the same results (Bullet), or
-  /// islands not split, one solver group (Merged: other results). Not in the experiment format:
-  /// every run is Indexed; the benchmark and the tests set the others to compare.
-  enum class Islands { Indexed, Bullet, Merged };
-  Islands islands = Islands::Indexed;
-  /// How the solver visits its constraint rows: interleaved over bodies that share nothing,
-  /// with AVX arithmetic where the processor has it (Interleaved, impulse_solver.hpp), or in
-  /// Bullet's order with its scalar code (Bullet). The same results bit for bit. Not in the
-  /// experiment format: every run is Interleaved; the benchmark and the tests compare.
-  enum class SolverRows { Interleaved, Bullet };
-  SolverRows solver_rows = SolverRows::Interleaved;
-  /// Threads stepping the world (the caller and threads - 1 workers) for the parts of a step
-  /// that are independent per item; any count gives the same results. Used from 256 bodies on,
-  /// and only with islands Indexed or Merged.
-  int threads = 2;
 
   /// Physics steps per control step of `dt` seconds: dt * rate_hz when it is a whole number >= 1
   /// (to 1e-6 relative, so dt = 0.016666667 s at 120 Hz is 2); the one check the experiment's

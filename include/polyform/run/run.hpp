@@ -13,6 +13,7 @@
 #include "polyform/experiment/experiment.hpp"
 #include "polyform/formation/law.hpp"
 #include "polyform/models/plant.hpp"
+#include "polyform/physics/world_options.hpp"
 
 namespace polyform {
 
@@ -52,6 +53,8 @@ struct RunOptions {
   std::function<void(const std::filesystem::path&)> before_commit;
   /// When set: where the run's wall time went is timed into it and written to profile.json.
   RunProfile* profile = nullptr;
+  /// Threads stepping the Bullet world (WorldOptions::threads): any count, the same results.
+  int threads = WorldOptions{}.threads;
 };
 
 /// Runs the experiment and writes the outputs into options.out_dir (via the locked staging

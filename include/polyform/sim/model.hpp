@@ -11,6 +11,7 @@
 #include "polyform/formation/agents.hpp"
 #include "polyform/models/plant.hpp"
 #include "polyform/models/robot_model.hpp"
+#include "polyform/physics/world_options.hpp"
 #include "polyform/sim/plan_limits.hpp"
 
 namespace polyform {
@@ -31,7 +32,8 @@ struct Model {
 /// overlap given their footprint), and resolves the plan.
 [[nodiscard]] Model compile_model(const Experiment& experiment);
 
-/// The plant the model asks for (sim.model): point masses, or Bullet robots of its robot model.
-[[nodiscard]] std::unique_ptr<Plant> make_plant(const Model& model);
+/// The plant the model asks for (sim.model): point masses, or Bullet robots of its robot model
+/// in a world stepped as `options` say (threads: the same results on any count).
+[[nodiscard]] std::unique_ptr<Plant> make_plant(const Model& model, const WorldOptions& options = {});
 
 }  // namespace polyform
