@@ -19,9 +19,9 @@ import json
 import math
 import os
 import random
-import subprocess
 
-from gridlib import add_common, run_cells, seed_range, tracking
+from gridlib import add_common, column_table, contact, main, regular, run_cells, run_new, seed_range, tracking
+
 GOAL = (80.0, 80.0)
 SETTLE = 60.0  # s after the event at which the polygon is judged
 
@@ -40,26 +40,19 @@ def event_for(kind, seed, n, side):
 
 
 def run(a, kind, n, feed, seed):
-    out = os.path.join(a.out, f"{kind}_n{n:02d}_{feed}_{seed}")
-    config = out + ".json"
-    if not os.path.exists(os.path.join(out, "metrics.json")):
-        made = subprocess.run([a.polyform, "new", "--robots", str(n), "--side", f"{a.side:g}", "--seed", str(seed)],
-                              check=True, capture_output=True, text=True)
-        doc = json.loads(made.stdout)
+    name = f"{kind}_n{n:02d}_{feed}_{seed}"
+
+    def edit(doc):
         ev = event_for(kind, seed, n, a.side)
         doc["events"] = [ev]
         doc["sim"]["duration"] = max(doc["sim"]["duration"], ev["time"] + SETTLE + 30.0)
         doc["sim"]["model"] = "bullet"
         doc.setdefault("physics", {})["feed"] = feed
-        doc["render"] = {"enabled": False}
-        os.makedirs(a.out, exist_ok=True)
-        with open(config, "w") as f:
-            json.dump(doc, f)
-        subprocess.run([a.polyform, "run", config, "--quiet", "--out", out], check=True)
-    with open(config) as f:
+
+    m = run_new(a.polyform, a.out, name, ["--robots", str(n), "--side", f"{a.side:g}", "--seed", str(seed)], edit)
+    out = os.path.join(a.out, name)
+    with open(out + ".json") as f:
         ev = json.load(f)["events"][0]
-    with open(os.path.join(out, "metrics.json")) as f:
-        m = json.load(f)
     k = n - 1 if kind == "fail" else n + 1
     settled = None
     with open(os.path.join(out, "timeseries.csv")) as f:
@@ -94,9 +87,8 @@ def stats(a):
             "settled": sum(s for _, _, s, _ in rs),
             # Misses whose event came at 60 s or later (the formation near or at the goal).
             "late_misses": sum(not s and t >= 60.0 for _, _, s, t in rs),
-            "end": sum(m["shape_final"] == f"{k}+0" and m["polygon_error_final"] <= 0.02 and
-                       abs(m["polygon_side_final_m"] - a.side) <= 0.02 * a.side for m, k, _, _ in rs),
-            "contact": sum((m.get("robot_contacts") or 0) + (m.get("obstacle_contacts") or 0) > 0 for m, _, _, _ in rs),
+            "end": sum(regular(m, k, a.side) for m, k, _, _ in rs),
+            "contact": sum(contact(m) for m, _, _, _ in rs),
             "closest": min(m["min_robot_distance_m"] for m, _, _, _ in rs),
             "track_worst": max(m["tracking_error_max_m"] for m, _, _, _ in rs) if f == "virtual" else None,
             "track_within_1m": sum(m["tracking_error_max_m"] <= 1.0 for m, _, _, _ in rs) if f == "virtual" else None,
@@ -104,20 +96,21 @@ def stats(a):
     return out
 
 
+COLUMNS = [  # (header, cell of a stats() row)
+    ("event", lambda r: r["event"]),
+    ("N", lambda r: f"{r['n']}"),
+    ("feed", lambda r: r["feed"]),
+    (f"regular {SETTLE:g} s after the event", lambda r: f"{r['settled']}/{r['runs']}"),
+    ("regular at the end", lambda r: f"{r['end']}/{r['runs']}"),
+    ("runs with a contact", lambda r: f"{r['contact']}"),
+    ("closest pair (m)", lambda r: f"{r['closest']:.2f}"),
+    ("runs tracking <= 1 m (worst, m)", lambda r: tracking(r["track_within_1m"], r["runs"], r["track_worst"])),
+]
+
+
 def table(rows):
-    lines = [f"| event | N | feed | regular {SETTLE:g} s after the event | regular at the end | runs with a contact | "
-             "closest pair (m) | runs tracking <= 1 m (worst, m) |",
-             "|---|---|---|---|---|---|---|---|"]
-    for r in rows:
-        track = tracking(r["track_within_1m"], r["runs"], r["track_worst"])
-        lines.append(f"| {r['event']} | {r['n']} | {r['feed']} | {r['settled']}/{r['runs']} | {r['end']}/{r['runs']} | "
-                     f"{r['contact']} | {r['closest']:.2f} | {track} |")
-    return lines
-
-
-def main():
-    print("\n".join(table(stats(parser().parse_args()))), flush=True)
+    return column_table(COLUMNS, rows)
 
 
 if __name__ == "__main__":
-    main()
+    main(parser, stats, table)

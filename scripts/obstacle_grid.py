@@ -18,13 +18,10 @@ to renders/obstacle_grid/ (resumable).
   scripts/obstacle_grid.py --cases clutter gate --robots 6 12 --seeds 5000-5099 --jobs 2
 """
 import argparse
-import json
 import math
-import os
 import random
-import subprocess
 
-from gridlib import add_common, run_cells, seed_range, tracking
+from gridlib import add_common, column_table, contact, main, regular, run_cells, run_new, seed_range, tracking
 
 
 
@@ -64,25 +61,19 @@ def gate(n, side, frac, post=5.0):
 
 
 def run(a, case, n, model, feed, pull, seed):
-    out = os.path.join(a.out, f"{case}_n{n:02d}_{model}_{feed}_{pull}_{seed}")
-    if not os.path.exists(os.path.join(out, "metrics.json")):
-        start, goal, obs = clutter(seed, n, a.side) if case == "clutter" else gate(n, a.side, a.frac)
-        args = [a.polyform, "new", "--robots", str(n), "--side", f"{a.side:g}", "--seed", str(seed),
-                "--start", "%g,%g" % start, "--goal", "%g,%g" % goal, "--duration", str(a.duration)]
-        for o in obs:
-            args += ["--obstacle", "%g,%g,%g" % o]
-        doc = json.loads(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
+    start, goal, obs = clutter(seed, n, a.side) if case == "clutter" else gate(n, a.side, a.frac)
+    args = ["--robots", str(n), "--side", f"{a.side:g}", "--seed", str(seed),
+            "--start", "%g,%g" % start, "--goal", "%g,%g" % goal, "--duration", str(a.duration)]
+    for o in obs:
+        args += ["--obstacle", "%g,%g,%g" % o]
+
+    def edit(doc):
         doc["law"]["gamma_route"] = pull
         doc["sim"]["model"] = model
         if model == "bullet":
             doc.setdefault("physics", {})["feed"] = feed
-        doc["render"] = {"enabled": False}
-        os.makedirs(a.out, exist_ok=True)
-        with open(out + ".json", "w") as f:
-            json.dump(doc, f)
-        subprocess.run([a.polyform, "run", out + ".json", "--quiet", "--out", out], check=True)
-    with open(os.path.join(out, "metrics.json")) as f:
-        return json.load(f)
+
+    return run_new(a.polyform, a.out, f"{case}_n{n:02d}_{model}_{feed}_{pull}_{seed}", args, edit)
 
 
 def parser():
@@ -111,13 +102,11 @@ def stats(a):
         ms = by_cell[cell]
         out.append({
             "case": c, "n": n, "model": m, "feed": f, "pull": p, "runs": len(ms),
-            "formed": sum(x["shape_final"] == f"{n}+0" and x["polygon_error_final"] <= 0.02 and
-                          abs(x["polygon_side_final_m"] - a.side) <= 0.02 * a.side for x in ms),
+            "formed": sum(regular(x, n, a.side) for x in ms),
             "apart": sum(x["shape_final"] != f"{n}+0" for x in ms),
             # One polygon of all N, but above the error bound at the end (still settling).
             "settling": sum(x["shape_final"] == f"{n}+0" and x["polygon_error_final"] > 0.02 for x in ms),
-            "contact": sum((x.get("robot_contacts") or 0) + (x.get("obstacle_contacts") or 0) > 0 for x in ms)
-            if m == "bullet" else None,
+            "contact": sum(contact(x) for x in ms) if m == "bullet" else None,
             "clearance": min(x["min_obstacle_clearance_m"] for x in ms),
             "closest": min(x["min_robot_distance_m"] for x in ms),
             "closer_than_3": sum(x["min_robot_distance_m"] < 3.0 for x in ms),
@@ -127,21 +116,25 @@ def stats(a):
     return out
 
 
+COLUMNS = [  # (header, cell of a stats() row)
+    ("case", lambda r: r["case"]),
+    ("N", lambda r: f"{r['n']}"),
+    ("model", lambda r: r["model"]),
+    ("feed", lambda r: r["feed"]),
+    ("pull", lambda r: r["pull"]),
+    ("re-formed", lambda r: f"{r['formed']}/{r['runs']}"),
+    ("a robot apart at the end", lambda r: f"{r['apart']}"),
+    ("runs with a contact", lambda r: "-" if r["contact"] is None else str(r["contact"])),
+    ("least clearance (m)", lambda r: f"{r['clearance']:.2f}"),
+    ("closest pair (m)", lambda r: f"{r['closest']:.2f}"),
+    ("runs closer than 3 m", lambda r: f"{r['closer_than_3']}"),
+    ("runs tracking <= 1 m (worst, m)", lambda r: tracking(r["track_within_1m"], r["runs"], r["track_worst"])),
+]
+
+
 def table(rows):
-    lines = ["| case | N | model | feed | pull | re-formed | a robot apart at the end | runs with a contact | "
-             "least clearance (m) | closest pair (m) | runs closer than 3 m | runs tracking <= 1 m (worst, m) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for r in rows:
-        track = tracking(r["track_within_1m"], r["runs"], r["track_worst"])
-        contact = "-" if r["contact"] is None else str(r["contact"])
-        lines.append(f"| {r['case']} | {r['n']} | {r['model']} | {r['feed']} | {r['pull']} | {r['formed']}/{r['runs']} | "
-                     f"{r['apart']} | {contact} | {r['clearance']:.2f} | {r['closest']:.2f} | {r['closer_than_3']} | {track} |")
-    return lines
-
-
-def main():
-    print("\n".join(table(stats(parser().parse_args()))), flush=True)
+    return column_table(COLUMNS, rows)
 
 
 if __name__ == "__main__":
-    main()
+    main(parser, stats, table)

@@ -11,33 +11,20 @@ within 1 m, and the median formation time. Runs go to renders/polygon_grid/ (res
   scripts/polygon_grid.py --robots 4 8 12 16 20 --sides 8 12 20 40 --seeds 301-305 --jobs 2
 """
 import argparse
-import json
-import os
 import statistics
-import subprocess
-import sys
 
-from gridlib import add_common, run_cells, seed_range
+from gridlib import add_common, column_table, contact, main, regular, run_cells, run_new, seed_range
 
 
 
 def run(polyform, out_root, agents, n, side, feed, seed):
-    out = os.path.join(out_root, f"n{n:02d}_s{side:g}_{feed}_{seed}" + (f"_{agents}" if agents else ""))
-    if not os.path.exists(os.path.join(out, "metrics.json")):
-        made = subprocess.run([polyform, "new", "--robots", str(n), "--side", f"{side:g}", "--seed", str(seed)],
-                              check=True, capture_output=True, text=True)
-        doc = json.loads(made.stdout)
+    def edit(doc):
         doc.setdefault("physics", {})["feed"] = feed
         if agents:
             doc["plan"]["agents"] = agents
-        doc["render"] = {"enabled": False}
-        os.makedirs(out_root, exist_ok=True)
-        config = out + ".json"
-        with open(config, "w") as f:
-            json.dump(doc, f)
-        subprocess.run([polyform, "run", config, "--quiet", "--out", out], check=True)
-    with open(os.path.join(out, "metrics.json")) as f:
-        return json.load(f)
+
+    return run_new(polyform, out_root, f"n{n:02d}_s{side:g}_{feed}_{seed}" + (f"_{agents}" if agents else ""),
+                   ["--robots", str(n), "--side", f"{side:g}", "--seed", str(seed)], edit)
 
 
 def parser():
@@ -62,9 +49,8 @@ def stats(a):
         track = [m["tracking_error_max_m"] for m in ms] if f == "virtual" else []
         out.append({
             "n": n, "side": s, "feed": f, "runs": len(ms),
-            "regular": sum(m["shape_final"] == f"{n}+0" and m["polygon_error_final"] <= 0.02 and
-                           abs(m["polygon_side_final_m"] - s) <= 0.02 * s for m in ms),
-            "contact": sum((m.get("robot_contacts") or 0) + (m.get("obstacle_contacts") or 0) > 0 for m in ms),
+            "regular": sum(regular(m, n, s) for m in ms),
+            "contact": sum(contact(m) for m in ms),
             "closest": min(m["min_robot_distance_m"] for m in ms),
             "closer_than_3": sum(m["min_robot_distance_m"] < 3.0 for m in ms),
             "formation_median": statistics.median(times) if len(times) * 2 > len(ms) else None,
@@ -75,23 +61,25 @@ def stats(a):
     return out
 
 
+COLUMNS = [  # (header, cell of a stats() row)
+    ("N", lambda r: f"{r['n']}"),
+    ("side (m)", lambda r: f"{r['side']:g}"),
+    ("feed", lambda r: r["feed"]),
+    ("regular", lambda r: f"{r['regular']}/{r['runs']}"),
+    ("runs with a contact", lambda r: f"{r['contact']}"),
+    ("closest pair (m)", lambda r: f"{r['closest']:.2f}"),
+    ("runs closer than 3 m", lambda r: f"{r['closer_than_3']}"),
+    ("tracking max: median / worst (m)",
+     lambda r: "-" if r["track_worst"] is None else f"{r['track_median']:.2f} / {r['track_worst']:.2f}"),
+    ("runs tracking <= 1 m",
+     lambda r: "-" if r["track_within_1m"] is None else f"{r['track_within_1m']}/{r['runs']}"),
+    ("formation median (s)", lambda r: "-" if r["formation_median"] is None else f"{r['formation_median']:.1f}"),
+]
+
+
 def table(rows):
-    lines = ["| N | side (m) | feed | regular | runs with a contact | closest pair (m) | runs closer than 3 m | "
-             "tracking max: median / worst (m) | runs tracking <= 1 m | formation median (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
-    for r in rows:
-        tracking = "-" if r["track_worst"] is None else f"{r['track_median']:.2f} / {r['track_worst']:.2f}"
-        within = "-" if r["track_within_1m"] is None else f"{r['track_within_1m']}/{r['runs']}"
-        formed = "-" if r["formation_median"] is None else f"{r['formation_median']:.1f}"
-        lines.append(f"| {r['n']} | {r['side']:g} | {r['feed']} | {r['regular']}/{r['runs']} | {r['contact']} | "
-                     f"{r['closest']:.2f} | {r['closer_than_3']} | {tracking} | {within} | {formed} |")
-    return lines
-
-
-def main():
-    print("\n".join(table(stats(parser().parse_args()))))
-    sys.stdout.flush()
+    return column_table(COLUMNS, rows)
 
 
 if __name__ == "__main__":
-    main()
+    main(parser, stats, table)
