@@ -13,7 +13,20 @@ import subprocess
 import event_grid
 import obstacle_grid
 import polygon_grid
-from gridlib import REPO
+from gridlib import REPO, markdown, seed_range
+
+# The grids the section runs, in order: (name, grid script, its folder under the root, its options
+# before --seeds, which of section()'s seeds, a note after its command in the document).
+GRIDS = [
+    ("obstacle_pm", obstacle_grid, "obstacle_grid", ["--models", "point-mass", "--pulls", "straight",
+                                                     "around_obstacles"], "obstacle", ""),
+    ("obstacle_bullet", obstacle_grid, "obstacle_grid", ["--models", "bullet"], "obstacle", ""),
+    ("event", event_grid, "event_grid", [], "event", ""),
+    ("polygon", polygon_grid, "polygon_grid", [], "polygon", ""),
+    # The formation-time target, on what `polyform new --robots 6 --side 20` writes, both feeds.
+    ("formation", polygon_grid, "formation_grid", ["--robots", "6", "--sides", "20"], "formation",
+     "   # the formation-time row, in <grid> formation_grid"),
+]
 
 GAINS_NS = [3, 4, 5, 6, 7, 8, 10, 12, 15, 20, 25, 30, 35, 40]
 GAINS_SIDES = [5.79, 6, 8, 12, 20, 50, 100, 200]
@@ -122,51 +135,50 @@ def measured_feed_misses(pg_rows, bu_rows, ev_rows):
     return out
 
 
-def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
-    """Markdown lines. seeds: dict of 'obstacle', 'event', 'polygon', 'formation' seed-range strings."""
-    L = []
-    w = L.append
-    pm_rows = obstacle_grid.stats(grid_args(obstacle_grid, os.path.join(root, "obstacle_grid"), polyform, jobs,
-                                            ["--models", "point-mass", "--pulls", "straight", "around_obstacles",
-                                             "--seeds", seeds["obstacle"]]))
-    bu_rows = obstacle_grid.stats(grid_args(obstacle_grid, os.path.join(root, "obstacle_grid"), polyform, jobs,
-                                            ["--models", "bullet", "--seeds", seeds["obstacle"]]))
-    ev_rows = event_grid.stats(grid_args(event_grid, os.path.join(root, "event_grid"), polyform, jobs,
-                                         ["--seeds", seeds["event"]]))
-    pg_rows = polygon_grid.stats(grid_args(polygon_grid, os.path.join(root, "polygon_grid"), polyform, jobs,
-                                           ["--seeds", seeds["polygon"]]))
-    # The formation-time target, on what `polyform new --robots 6 --side 20` writes, both feeds.
-    ft_rows = polygon_grid.stats(grid_args(polygon_grid, os.path.join(root, "formation_grid"), polyform, jobs,
-                                           ["--robots", "6", "--sides", "20", "--seeds", seeds["formation"]]))
-    g_ok, g_n, refused, refusal = gains_grid(polyform)
+def run_grids(root, polyform, jobs, seeds):
+    """Runs what is missing of every grid of GRIDS; {name: the grid's stats() rows}."""
+    return {name: module.stats(grid_args(module, os.path.join(root, folder), polyform, jobs,
+                                         options + ["--seeds", seeds[which]]))
+            for name, module, folder, options, which, _ in GRIDS}
 
-    targets = []
-    targets.append(("`polyform gains`, N = 3 ... 40, side from the minimum (5.79 m) to 200 m",
-                    "stable verdict and `--check-sim` at every grid point; a clear refusal below the minimum",
-                    "%d of %d points (N in %s, S in %s m); side 5 m: %s" % (
-                        g_ok, g_n, GAINS_NS, GAINS_SIDES, "exit 2, \"%s\"" % refusal if refused else "not refused"),
-                    "met" if g_ok == g_n and refused else "missed"))
+
+def gains_target(polyform):
+    g_ok, g_n, refused, refusal = gains_grid(polyform)
+    return ("`polyform gains`, N = 3 ... 40, side from the minimum (5.79 m) to 200 m",
+            "stable verdict and `--check-sim` at every grid point; a clear refusal below the minimum",
+            "%d of %d points (N in %s, S in %s m); side 5 m: %s" % (
+                g_ok, g_n, GAINS_NS, GAINS_SIDES, "exit 2, \"%s\"" % refusal if refused else "not refused"),
+            "met" if g_ok == g_n and refused else "missed")
+
+
+def free_space_target(pg_rows, polygon_seeds):
     reg = sum(r["regular"] for r in pg_rows)
     runs = sum(r["runs"] for r in pg_rows)
     contact = sum(r["contact"] for r in pg_rows)
     close = sum(r["closer_than_3"] for r in pg_rows)
-    targets.append(("Bullet, N = 4 ... 20, sides 8, 12, 20, 40 m, free space, both feeds",
-                    ">= 99 of 100 regular, 0 contacts, never closer than 3 m",
-                    "%d of %d regular (%d starts per cell, 40 cells), runs with a contact %d, runs closer than 3 m %d "
-                    "(closest %.2f m)" % (reg, runs, len(polygon_grid.seed_range(seeds["polygon"])), contact, close,
-                                          min(r["closest"] for r in pg_rows)),
-                    "; ".join(x for x in ("regular " + verdict(reg, runs, 0.99), "contacts met" if contact == 0 else
-                                          "%d runs with a contact" % contact,
-                                          "3 m met" if close == 0 else "%d runs closer than 3 m" % close))))
+    return ("Bullet, N = 4 ... 20, sides 8, 12, 20, 40 m, free space, both feeds",
+            ">= 99 of 100 regular, 0 contacts, never closer than 3 m",
+            "%d of %d regular (%d starts per cell, 40 cells), runs with a contact %d, runs closer than 3 m %d "
+            "(closest %.2f m)" % (reg, runs, len(seed_range(polygon_seeds)), contact, close,
+                                  min(r["closest"] for r in pg_rows)),
+            "; ".join(x for x in ("regular " + verdict(reg, runs, 0.99), "contacts met" if contact == 0 else
+                                  "%d runs with a contact" % contact,
+                                  "3 m met" if close == 0 else "%d runs closer than 3 m" % close)))
+
+
+def obstacle_bullet_target(bu_rows):
     parts, met = [], True
     for r in bu_rows:
         ok = r["formed"] >= math.ceil(0.99 * r["runs"]) and r["contact"] == 0 and r["clearance"] >= 0.5 and r["apart"] == 0
         met &= ok
         parts.append("%s N = %d %s: %d/%d, apart %d, contacts %d, clearance %.2f m" % (
             r["case"], r["n"], r["feed"], r["formed"], r["runs"], r["apart"], r["contact"], r["clearance"]))
-    targets.append(("Bullet, 1-5 obstacles along the path, and a gate 0.6x the ring's diameter, N = 6 and 12, both feeds",
-                    ">= 99 of 100 re-formed, 0 contacts, footprint clearance >= 0.5 m, no robot held behind an obstacle",
-                    "<br>".join(parts), "met" if met else "missed (see below)"))
+    return ("Bullet, 1-5 obstacles along the path, and a gate 0.6x the ring's diameter, N = 6 and 12, both feeds",
+            ">= 99 of 100 re-formed, 0 contacts, footprint clearance >= 0.5 m, no robot held behind an obstacle",
+            "<br>".join(parts), "met" if met else "missed (see below)")
+
+
+def obstacle_pm_target(pm_rows):
     parts, met = [], True
     for r in pm_rows:
         if r["pull"] != "around_obstacles":
@@ -175,8 +187,11 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
         met &= ok
         parts.append("%s N = %d: %d/%d, closer than 3 m in %d (closest %.2f m)" % (
             r["case"], r["n"], r["formed"], r["runs"], r["closer_than_3"], r["closest"]))
-    targets.append(("Point masses, the same layouts", "100 of 100, never closer than 3 m", "<br>".join(parts),
-                    "met" if met else "missed (see below)"))
+    return ("Point masses, the same layouts", "100 of 100, never closer than 3 m", "<br>".join(parts),
+            "met" if met else "missed (see below)")
+
+
+def tracking_target(bu_rows, ev_rows, pg_rows):
     within = [(r["track_within_1m"], r["runs"], "%s N = %d" % (r["case"], r["n"])) for r in bu_rows
               if r["track_within_1m"] is not None]
     within += [(r["track_within_1m"], r["runs"], "%s N = %d" % (r["event"], r["n"])) for r in ev_rows
@@ -188,41 +203,63 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     # The target's alternative: the measured feed (what `polyform new` writes) meets every target.
     measured_misses = measured_feed_misses(pg_rows, bu_rows, ev_rows)
     tracking_met = all(a >= math.ceil(0.95 * b) for a, b, _ in within)
-    targets.append(("Tracking on the virtual feed (every case above), or the measured feed meets every target "
-                    "and is the default",
-                    "<= 1 m at all times in >= 95 of 100 runs",
-                    "virtual feed: %d of %d runs (%.0f %%); least: %s. Measured feed (what `polyform new` writes): %s" % (
-                        tw, tn, 100.0 * tw / tn, ", ".join("%s %d/%d" % (c, a, b) for a, b, c in worst_cells),
-                        "every target met" if not measured_misses else "missed in " + "; ".join(measured_misses)),
-                    "met" if tracking_met or not measured_misses else "missed"))
+    return ("Tracking on the virtual feed (every case above), or the measured feed meets every target "
+            "and is the default",
+            "<= 1 m at all times in >= 95 of 100 runs",
+            "virtual feed: %d of %d runs (%.0f %%); least: %s. Measured feed (what `polyform new` writes): %s" % (
+                tw, tn, 100.0 * tw / tn, ", ".join("%s %d/%d" % (c, a, b) for a, b, c in worst_cells),
+                "every target met" if not measured_misses else "missed in " + "; ".join(measured_misses)),
+            "met" if tracking_met or not measured_misses else "missed")
+
+
+def event_target(ev_rows):
     parts, met = [], True
     for r in ev_rows:
         ok = r["settled"] >= math.ceil(0.99 * r["runs"]) and r["contact"] == 0
         met &= ok
         parts.append("%s N = %d %s: %d/%d within 60 s, contacts %d" % (
             r["event"], r["n"], r["feed"], r["settled"], r["runs"], r["contact"]))
-    targets.append(("Failure of any one robot and a join at a random time and place, N = 6 and 12, Bullet, both feeds",
-                    ">= 99 of 100 regular (N-1)- or (N+1)-gon within 60 s of the event, 0 contacts",
-                    "<br>".join(parts), "met" if met else "missed (see below)"))
-    # hex_formation: {feed: median formation time (s) or None} of configs/hexagon.json, for comparison
+    return ("Failure of any one robot and a join at a random time and place, N = 6 and 12, Bullet, both feeds",
+            ">= 99 of 100 regular (N-1)- or (N+1)-gon within 60 s of the event, 0 contacts",
+            "<br>".join(parts), "met" if met else "missed (see below)")
+
+
+def formation_target(ft_rows, hex_formation, formation_seeds):
+    """hex_formation: {feed: median formation time (s) or None} of configs/hexagon.json, for comparison."""
     made = {r["feed"]: r["formation_median"] for r in ft_rows}
     shipped = {f: t for f, t in hex_formation.items() if t is not None}
     with open(os.path.join(REPO, "configs", "hexagon.json")) as f:
         hexagon_law = json.load(f)["law"]
     ft_runs = ft_rows[0]["runs"] if ft_rows else 0
-    targets.append(("Formation time, N = 6, side 20 m, free space", "median <= 30 s on Bullet",
-                    "median %s (`polyform new --robots 6 --side 20`, %d starts per feed, seeds %s; regular at the "
-                    "end %s)%s" % (
-                        ", ".join("%s (%s feed)" % ("%.1f s" % t if t is not None else "none", f)
-                                  for f, t in made.items()),
-                        ft_runs, seeds["formation"],
-                        ", ".join("%d/%d %s" % (r["regular"], r["runs"], r["feed"]) for r in ft_rows),
-                        "; `configs/hexagon.json` (the same law and plan, k_f1 %.4g, the centre point's k_g1 %.4g, k_g2 %.4g, on the virtual feed unless asked; its own starts): %s"
-                        % (hexagon_law["k_f1"], hexagon_law["k_g1"], hexagon_law["k_g2"],
-                           ", ".join("%.1f s (%s feed)" % (t, f) for f, t in shipped.items()))
-                        if shipped else ""),
-                    "met" if made and all(t is not None and t <= 30 for t in made.values()) else "missed"))
+    return ("Formation time, N = 6, side 20 m, free space", "median <= 30 s on Bullet",
+            "median %s (`polyform new --robots 6 --side 20`, %d starts per feed, seeds %s; regular at the "
+            "end %s)%s" % (
+                ", ".join("%s (%s feed)" % ("%.1f s" % t if t is not None else "none", f)
+                          for f, t in made.items()),
+                ft_runs, formation_seeds,
+                ", ".join("%d/%d %s" % (r["regular"], r["runs"], r["feed"]) for r in ft_rows),
+                "; `configs/hexagon.json` (the same law and plan, k_f1 %.4g, the centre point's k_g1 %.4g, k_g2 %.4g, on the virtual feed unless asked; its own starts): %s"
+                % (hexagon_law["k_f1"], hexagon_law["k_g1"], hexagon_law["k_g2"],
+                   ", ".join("%.1f s (%s feed)" % (t, f) for f, t in shipped.items()))
+                if shipped else ""),
+            "met" if made and all(t is not None and t <= 30 for t in made.values()) else "missed")
 
+
+def targets(g, polyform, seeds, hex_formation):
+    """The section's targets table: (case, target, measured, verdict) rows."""
+    return [gains_target(polyform),
+            free_space_target(g["polygon"], seeds["polygon"]),
+            obstacle_bullet_target(g["obstacle_bullet"]),
+            obstacle_pm_target(g["obstacle_pm"]),
+            tracking_target(g["obstacle_bullet"], g["event"], g["polygon"]),
+            event_target(g["event"]),
+            formation_target(g["formation"], hex_formation, seeds["formation"])]
+
+
+def intro(root, seeds):
+    """The section's heading, what it measures and the grids' commands."""
+    L = []
+    w = L.append
     w("## The polygon on the physical robots in general\n")
     w("What a new user gets from `polyform new` (the gain rule's law with the pull around the "
       "obstacles, the braking barrier and failed robots kept off by the barrier alone, the plan the "
@@ -230,20 +267,18 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
       "layouts, goals and starts generated from seeds that nothing was tuned on. Generated by "
       "`scripts/general_targets.py` (called by `scripts/reproduce.py`) from the grid scripts:\n")
     w("```sh")
-    w("scripts/obstacle_grid.py --models point-mass --pulls straight around_obstacles --seeds %s" % seeds["obstacle"])
-    w("scripts/obstacle_grid.py --models bullet --seeds %s" % seeds["obstacle"])
-    w("scripts/event_grid.py --seeds %s" % seeds["event"])
-    w("scripts/polygon_grid.py --seeds %s" % seeds["polygon"])
-    w("scripts/polygon_grid.py --robots 6 --sides 20 --seeds %s   # the formation-time row, in <grid> formation_grid"
-      % seeds["formation"])
+    for _, module, _, options, which, note in GRIDS:
+        w(" ".join(["scripts/%s.py" % module.__name__] + options + ["--seeds", seeds[which]]) + note)
     w("```\n")
     w("(each with `--out %s/<grid>`). \"Apart\": the run ends with a robot not on the polygon "
       "(held behind an obstacle, or still on its way).\n" % os.path.relpath(root, REPO))
-    w("| case | target | measured | verdict |")
-    w("|---|---|---|---|")
-    for t in targets:
-        w("| %s | %s | %s | %s |" % t)
-    w("")
+    return L
+
+
+def obstacle_lines(pm_rows, bu_rows, root, obstacle_seeds, img_dir, img_rel):
+    """The clutter and gate table, the gate figure and why the Bullet cells miss."""
+    L = []
+    w = L.append
     w("### Obstacles: clutter and a gate\n")
     w("Clutter: 1 to 5 cylinders (r 3-9 m) along the path from a random start 150-260 m from a "
       "random goal; gate: two cylinders of r 5 m across the path, 0.6 of the ring's diameter apart "
@@ -253,7 +288,7 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     w("")
     dst = os.path.join(img_dir, "gate_passage.png")
     gate_run = os.path.join(root, "obstacle_grid", "gate_n06_bullet_virtual_around_obstacles_%d" %
-                            polygon_grid.seed_range(seeds["obstacle"])[0])
+                            seed_range(obstacle_seeds)[0])
     if os.path.exists(os.path.join(gate_run, "trajectory.csv")):
         gate_figure(gate_run, dst)
         w("![A gate passage](%s/gate_passage.png)\n" % img_rel)
@@ -261,8 +296,7 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     missed = sum(r["runs"] - r["formed"] for r in bu_rows)
     apart_bu = sum(r["apart"] for r in bu_rows)
     contact_bu = sum(r["contact"] for r in bu_rows)
-    between, by_one, elsewhere = apart_detail(os.path.join(root, "obstacle_grid"),
-                                              set(polygon_grid.seed_range(seeds["obstacle"])))
+    between, by_one, elsewhere = apart_detail(os.path.join(root, "obstacle_grid"), set(seed_range(obstacle_seeds)))
     if missed or apart_bu or contact_bu:
         w("Why the Bullet obstacle cells miss: of the %d runs not re-formed (both feeds), %d end as one "
           "polygon of all the robots whose error is still above 0.02 at 250 s. Of the %d runs that end with a "
@@ -273,6 +307,13 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     else:
         w("Every Bullet obstacle run re-formed (both feeds), none ended with a robot apart, and none had a "
           "contact.\n")
+    return L
+
+
+def event_lines(ev_rows):
+    """The failure and join table and why failures miss."""
+    L = []
+    w = L.append
     w("### A robot fails or joins at a random time and place\n")
     L.extend(event_grid.table(ev_rows))
     w("")
@@ -293,7 +334,14 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     w("Tracking: the virtual feed's agents move as soon as the law asks, and robots lag them by metres where "
       "the law's command turns sharply (the spreading start, around an obstacle, after an event, when a "
       "barrier pushes); on the measured feed there is no agent to lag.\n")
-    w("### Free space, N = 4 ... 20, sides 8 ... 40 m\n")
-    L.extend(polygon_grid.table(pg_rows))
-    w("")
     return L
+
+
+def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
+    """Markdown lines. seeds: dict of 'obstacle', 'event', 'polygon', 'formation' seed-range strings."""
+    g = run_grids(root, polyform, jobs, seeds)
+    rows = targets(g, polyform, seeds, hex_formation)
+    return (intro(root, seeds) + markdown(["case", "target", "measured", "verdict"], rows) + [""] +
+            obstacle_lines(g["obstacle_pm"], g["obstacle_bullet"], root, seeds["obstacle"], img_dir, img_rel) +
+            event_lines(g["event"]) +
+            ["### Free space, N = 4 ... 20, sides 8 ... 40 m\n"] + polygon_grid.table(g["polygon"]) + [""])
