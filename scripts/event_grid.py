@@ -20,7 +20,8 @@ import math
 import os
 import random
 
-from gridlib import add_common, column_table, contact, main, regular, run_cells, run_new, seed_range, tracking
+from gridlib import (CLOSEST, CONTACT, FEED, TRACKING, N, add_common, contact, field, main, of_runs, regular,
+                     run_cells, run_new, seed_range)
 
 GOAL = (80.0, 80.0)
 SETTLE = 60.0  # s after the event at which the polygon is judged
@@ -96,21 +97,17 @@ def stats(a):
     return out
 
 
-COLUMNS = [  # (header, cell of a stats() row)
-    ("event", lambda r: r["event"]),
-    ("N", lambda r: f"{r['n']}"),
-    ("feed", lambda r: r["feed"]),
-    (f"regular {SETTLE:g} s after the event", lambda r: f"{r['settled']}/{r['runs']}"),
-    ("regular at the end", lambda r: f"{r['end']}/{r['runs']}"),
-    ("runs with a contact", lambda r: f"{r['contact']}"),
-    ("closest pair (m)", lambda r: f"{r['closest']:.2f}"),
-    ("runs tracking <= 1 m (worst, m)", lambda r: tracking(r["track_within_1m"], r["runs"], r["track_worst"])),
+COLUMNS = [  # the table: (header, cell of a stats() row)
+    field("event"),
+    N,
+    FEED,
+    of_runs(f"regular {SETTLE:g} s after the event", "settled"),
+    of_runs("regular at the end", "end"),
+    CONTACT,
+    CLOSEST,
+    TRACKING,
 ]
 
 
-def table(rows):
-    return column_table(COLUMNS, rows)
-
-
 if __name__ == "__main__":
-    main(parser, stats, table)
+    main(parser, stats, COLUMNS)

@@ -13,7 +13,7 @@ import subprocess
 import event_grid
 import obstacle_grid
 import polygon_grid
-from gridlib import REPO, markdown, seed_range
+from gridlib import REPO, column_table, markdown, seed_range
 
 # The grids the section runs, in order: (name, grid script, its folder under the root, its options
 # before --seeds, which of section()'s seeds, a note after its command in the document).
@@ -284,7 +284,7 @@ def obstacle_lines(pm_rows, bu_rows, root, obstacle_seeds, img_dir, img_rel):
       "random goal; gate: two cylinders of r 5 m across the path, 0.6 of the ring's diameter apart "
       "(`scripts/obstacle_grid.py --help`). \"straight\" is the printed pull (`law.gamma_route`), "
       "the rest what `polyform new` writes.\n")
-    L.extend(obstacle_grid.table(pm_rows + bu_rows))
+    L.extend(column_table(obstacle_grid.COLUMNS, pm_rows + bu_rows))
     w("")
     dst = os.path.join(img_dir, "gate_passage.png")
     gate_run = os.path.join(root, "obstacle_grid", "gate_n06_bullet_virtual_around_obstacles_%d" %
@@ -315,7 +315,7 @@ def event_lines(ev_rows):
     L = []
     w = L.append
     w("### A robot fails or joins at a random time and place\n")
-    L.extend(event_grid.table(ev_rows))
+    L.extend(column_table(event_grid.COLUMNS, ev_rows))
     w("")
     fail_miss = sum(r["runs"] - r["settled"] for r in ev_rows if r["event"] == "fail")
     fail_late = sum(r["late_misses"] for r in ev_rows if r["event"] == "fail")
@@ -344,4 +344,4 @@ def section(root, polyform, jobs, seeds, img_dir, img_rel, hex_formation):
     return (intro(root, seeds) + markdown(["case", "target", "measured", "verdict"], rows) + [""] +
             obstacle_lines(g["obstacle_pm"], g["obstacle_bullet"], root, seeds["obstacle"], img_dir, img_rel) +
             event_lines(g["event"]) +
-            ["### Free space, N = 4 ... 20, sides 8 ... 40 m\n"] + polygon_grid.table(g["polygon"]) + [""])
+            ["### Free space, N = 4 ... 20, sides 8 ... 40 m\n"] + column_table(polygon_grid.COLUMNS, g["polygon"]) + [""])

@@ -79,6 +79,25 @@ def column_table(columns, rows):
     return markdown([h for h, _ in columns], [[cell(r) for _, cell in columns] for r in rows])
 
 
-def main(parser, stats, table):
+def field(header, key=None):
+    """A column of a stats() row's value KEY (the header by default) as it prints."""
+    return (header, lambda r: f"{r[key or header]}")
+
+
+def of_runs(header, key):
+    """A column 'KEY/runs' of a stats() row."""
+    return (header, lambda r: f"{r[key]}/{r['runs']}")
+
+
+# Columns more than one grid's table has, of its stats() rows.
+N = field("N", "n")
+FEED = field("feed")
+CONTACT = ("runs with a contact", lambda r: "-" if r["contact"] is None else str(r["contact"]))
+CLOSEST = ("closest pair (m)", lambda r: f"{r['closest']:.2f}")
+CLOSER_THAN_3 = ("runs closer than 3 m", lambda r: f"{r['closer_than_3']}")
+TRACKING = ("runs tracking <= 1 m (worst, m)", lambda r: tracking(r["track_within_1m"], r["runs"], r["track_worst"]))
+
+
+def main(parser, stats, columns):
     """A grid script's main: the table of the cells its options ask for, printed."""
-    print("\n".join(table(stats(parser().parse_args()))), flush=True)
+    print("\n".join(column_table(columns, stats(parser().parse_args()))), flush=True)

@@ -21,7 +21,8 @@ import argparse
 import math
 import random
 
-from gridlib import add_common, column_table, contact, main, regular, run_cells, run_new, seed_range, tracking
+from gridlib import (CLOSER_THAN_3, CLOSEST, CONTACT, FEED, TRACKING, N, add_common, contact, field, main, of_runs,
+                     regular, run_cells, run_new, seed_range)
 
 
 
@@ -116,25 +117,21 @@ def stats(a):
     return out
 
 
-COLUMNS = [  # (header, cell of a stats() row)
-    ("case", lambda r: r["case"]),
-    ("N", lambda r: f"{r['n']}"),
-    ("model", lambda r: r["model"]),
-    ("feed", lambda r: r["feed"]),
-    ("pull", lambda r: r["pull"]),
-    ("re-formed", lambda r: f"{r['formed']}/{r['runs']}"),
-    ("a robot apart at the end", lambda r: f"{r['apart']}"),
-    ("runs with a contact", lambda r: "-" if r["contact"] is None else str(r["contact"])),
+COLUMNS = [  # the table: (header, cell of a stats() row)
+    field("case"),
+    N,
+    field("model"),
+    FEED,
+    field("pull"),
+    of_runs("re-formed", "formed"),
+    field("a robot apart at the end", "apart"),
+    CONTACT,
     ("least clearance (m)", lambda r: f"{r['clearance']:.2f}"),
-    ("closest pair (m)", lambda r: f"{r['closest']:.2f}"),
-    ("runs closer than 3 m", lambda r: f"{r['closer_than_3']}"),
-    ("runs tracking <= 1 m (worst, m)", lambda r: tracking(r["track_within_1m"], r["runs"], r["track_worst"])),
+    CLOSEST,
+    CLOSER_THAN_3,
+    TRACKING,
 ]
 
 
-def table(rows):
-    return column_table(COLUMNS, rows)
-
-
 if __name__ == "__main__":
-    main(parser, stats, table)
+    main(parser, stats, COLUMNS)

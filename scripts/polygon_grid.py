@@ -13,7 +13,8 @@ within 1 m, and the median formation time. Runs go to renders/polygon_grid/ (res
 import argparse
 import statistics
 
-from gridlib import add_common, column_table, contact, main, regular, run_cells, run_new, seed_range
+from gridlib import (CLOSER_THAN_3, CLOSEST, CONTACT, FEED, N, add_common, contact, main, of_runs, regular, run_cells,
+                     run_new, seed_range)
 
 
 
@@ -61,14 +62,14 @@ def stats(a):
     return out
 
 
-COLUMNS = [  # (header, cell of a stats() row)
-    ("N", lambda r: f"{r['n']}"),
+COLUMNS = [  # the table: (header, cell of a stats() row)
+    N,
     ("side (m)", lambda r: f"{r['side']:g}"),
-    ("feed", lambda r: r["feed"]),
-    ("regular", lambda r: f"{r['regular']}/{r['runs']}"),
-    ("runs with a contact", lambda r: f"{r['contact']}"),
-    ("closest pair (m)", lambda r: f"{r['closest']:.2f}"),
-    ("runs closer than 3 m", lambda r: f"{r['closer_than_3']}"),
+    FEED,
+    of_runs("regular", "regular"),
+    CONTACT,
+    CLOSEST,
+    CLOSER_THAN_3,
     ("tracking max: median / worst (m)",
      lambda r: "-" if r["track_worst"] is None else f"{r['track_median']:.2f} / {r['track_worst']:.2f}"),
     ("runs tracking <= 1 m",
@@ -77,9 +78,5 @@ COLUMNS = [  # (header, cell of a stats() row)
 ]
 
 
-def table(rows):
-    return column_table(COLUMNS, rows)
-
-
 if __name__ == "__main__":
-    main(parser, stats, table)
+    main(parser, stats, COLUMNS)
