@@ -1,7 +1,7 @@
 # One library per concept folder; the dependency arrows point one way:
 #   geometry (plain descriptions, header-only) <- formation, control (pure math), json (reading
-#   files), physics (Bullet), render <- experiment <- models <- sim (the model, the state and the
-#   step) <- run (outputs, frames, video) <- sweep, view <- cli. The physics layer knows nothing of
+#   files), physics (Bullet), render <- experiment <- models <- sensing (what each robot
+#   perceives) <- sim (the model, the state and the step) <- run (outputs, frames, video) <- sweep, view <- cli. The physics layer knows nothing of
 #   experiments, files or control; the step knows nothing of files or pictures.
 #   tests/layering/ checks these arrows on the includes.
 function(polyform_module name)
@@ -21,7 +21,8 @@ polyform_module(experiment PUBLIC polyform_json polyform_formation polyform_cont
 polyform_module(metrics PUBLIC Eigen3::Eigen)
 polyform_module(render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::PNG PkgConfig::FREETYPE)
 polyform_module(models PUBLIC polyform_experiment polyform_physics)
-polyform_module(sim PUBLIC polyform_models polyform_metrics)
+polyform_module(sensing PUBLIC polyform_models)
+polyform_module(sim PUBLIC polyform_models polyform_metrics polyform_sensing)
 polyform_module(run PUBLIC polyform_sim PRIVATE polyform_render)
 polyform_module(sweep PUBLIC polyform_run)
 

@@ -26,6 +26,7 @@ polyform_test_module(metrics polyform_metrics)
 polyform_test_module(physics polyform_physics polyform_models)  # models: the shipped robot model file
 polyform_test_module(render polyform_render)
 polyform_test_module(models polyform_models)
+polyform_test_module(sensing polyform_sensing)
 polyform_test_module(sim polyform_run)  # the scenarios run whole experiments
 polyform_test_module(run polyform_run)
 polyform_test_module(cli polyform_run)

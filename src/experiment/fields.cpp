@@ -26,6 +26,11 @@ const Choices<LawParams::ObstacleInterior> kInterior{
     {{LawParams::ObstacleInterior::PushOut, "push_out"}, {LawParams::ObstacleInterior::Literal, "literal"}}};
 const Choices<PlanSpec::Agents> kAgents{{{PlanSpec::Agents::Point, "point"}, {PlanSpec::Agents::Unicycle, "unicycle"}}};
 const Choices<LawParams::Gamma> kGamma{{{LawParams::Gamma::Centre, "centre"}, {LawParams::Gamma::Ring, "ring"}}};
+const Choices<SensingSpec::Neighbours> kNeighbours{
+    {{SensingSpec::Neighbours::Ideal, "ideal"}, {SensingSpec::Neighbours::RangeBearing, "range_bearing"}}};
+const Choices<SensingSpec::Velocities> kVelocities{{{SensingSpec::Velocities::Ideal, "ideal"},
+                                                    {SensingSpec::Velocities::Communicated, "communicated"},
+                                                    {SensingSpec::Velocities::Differenced, "differenced"}}};
 const Choices<LawParams::GammaRoute> kRoute{
     {{LawParams::GammaRoute::Straight, "straight"}, {LawParams::GammaRoute::AroundObstacles, "around_obstacles"}}};
 const Choices<LawParams::FailedRobots> kFailed{{{LawParams::FailedRobots::Obstacle, "obstacle"},
@@ -309,6 +314,45 @@ void visit_plan(FieldVisitor& v, PlanSpec& p) {
            p.agents, kAgents);
 }
 
+void visit_sensing(FieldVisitor& v, SensingSpec& s) {
+  v.integer({"seed", "", "seed of every sensing draw (noise, misses, lost messages)"}, s.seed, 0, kMaxInt);
+  v.section({"neighbours", "", "how a robot perceives the others (docs/sensing.md)"}, [&] {
+    v.choice({"model", "",
+              "\"ideal\": every robot's exact state at once; \"range_bearing\": the robots in range and in view, "
+              "as a range-and-bearing sensor reads them (noise, misses, rate, latency)"},
+             s.neighbours, kNeighbours);
+    SensingSpec::RangeBearing& rb = s.range_bearing;
+    v.number({"max_range", "m", "range_bearing: how far it sees (0: the law's reach, `r` or `barrier_reach`)"},
+             rb.max_range, kNonNegative);
+    v.number({"range_noise", "m", "range_bearing: range noise, 1 sigma"}, rb.range_noise, kNonNegative);
+    v.number({"range_noise_fraction", "", "range_bearing: range noise in proportion to the range, 1 sigma"},
+             rb.range_noise_fraction, {0.0, 1.0});
+    v.number({"bearing_noise", "rad", "range_bearing: bearing noise, 1 sigma"}, rb.bearing_noise, {0.0, 3.14159});
+    v.number({"detection_probability", "", "range_bearing: chance that a neighbour in range and in view is read"},
+             rb.detection_probability, {0.0, 1.0, true, false});
+    v.number({"field_of_view", "rad", "range_bearing: the angle it sees, centred on the heading"}, rb.field_of_view,
+             {0.0, 6.283185307179586, true, false});
+    v.number({"rate_hz", "Hz", "range_bearing: readings per second (0: every control step)"}, rb.rate_hz,
+             {0.0, 10000.0});
+    v.number({"latency", "s", "range_bearing: from a reading to its use"}, rb.latency, {0.0, 10.0});
+  });
+  v.section({"velocities", "", "how a robot knows the velocities of those it perceives"}, [&] {
+    v.choice({"model", "",
+              "\"ideal\": exact at the reading's time; \"communicated\": each robot broadcasts its own, received "
+              "with latency and loss; \"differenced\": from the readings' positions"},
+             s.velocities, kVelocities);
+    SensingSpec::Communication& c = s.communication;
+    v.number({"rate_hz", "Hz", "communicated: broadcasts per second (0: every control step)"}, c.rate_hz,
+             {0.0, 10000.0});
+    v.number({"latency", "s", "communicated: from a broadcast to its receipt"}, c.latency, {0.0, 10.0});
+    v.number({"loss_probability", "", "communicated: chance that a receiver misses a broadcast"}, c.loss_probability,
+             {0.0, 1.0, false, true});
+    v.number({"range", "m", "communicated: how far a broadcast is received (0: unlimited)"}, c.range, kNonNegative);
+    v.integer({"difference_readings", "", "differenced: how many readings back the difference reaches"},
+              s.difference_readings, 1, 100);
+  });
+}
+
 void visit_render(FieldVisitor& v, RenderSpec& r) {
   v.boolean({"enabled", "", "render frames, video and figures (`--no-render` sets false)"}, r.enabled);
   v.integer({"width", "px", "frame width (`--width`)"}, r.width, 16, 7680);
@@ -423,6 +467,8 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
   });
   v.section({"plan", "", "what the plan (agents, centre point) may ask of the robots; docs/formation.md"},
             [&] { visit_plan(v, e.plan); });
+  v.section({"sensing", "", "what each robot knows of the others; docs/sensing.md"},
+            [&] { visit_sensing(v, e.sensing); });
   v.section({"render", "", "pictures of the run; docs/rendering.md"}, [&] { visit_render(v, e.render); });
 }
 

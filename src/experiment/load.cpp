@@ -161,6 +161,19 @@ void check_fields(const nlohmann::json& doc, Experiment& e, const std::string& f
                          " m): otherwise no robot senses its ring neighbours and nothing spaces them");
     }
   }
+  if (!e.sensing.ideal()) {
+    // Each robot runs the law on what it perceives; the slots law assigns slots over the whole
+    // team, and the virtual feed's law runs on ideal agents, not on what a robot senses.
+    if (law.name == "slots") {
+      fail("/sensing/neighbours/model",
+           "the slots law assigns slots over the whole team and runs with ideal sensing only (\"ideal\" here)");
+    }
+    if (e.sim.model == ModelKind::Bullet && e.tracking.feed == TrackingSpec::Feed::Virtual) {
+      fail("/physics/feed",
+           "with sensing other than ideal each robot runs the law on what it perceives: that is the "
+           "measured feed (\"measured\"); the virtual feed's law runs on ideal agents");
+    }
+  }
   if (e.sim.duration < e.sim.dt * (1.0 - 1e-9)) {
     fail("/sim/duration", "expected at least one control step, sim.dt = " + format_number(e.sim.dt) +
                               " s (it would run no step), got " + format_number(e.sim.duration) + " s");

@@ -142,7 +142,7 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
     for (const auto& a : agents) p_sum += a.p;
   }
   const bool ring = params_.gamma == LawParams::Gamma::Ring;
-  const double R_ref = ring ? ring_reference(static_cast<int>(n)).R_ref : 0.0;
+  const double R_ref = ring ? ring_reference(static_cast<int>(team_ > 0 ? team_ : n)).R_ref : 0.0;
   const Barrier barrier(params_.barrier_range, params_.k_barrier);
   const bool around = params_.gamma_route == LawParams::GammaRoute::AroundObstacles && !obstacles.empty();
   // The obstacles are regrouped only when they change (a failure adds one), not every step.
@@ -274,7 +274,7 @@ Energy FormationLaw::energy(std::span<const Agent> agents, const CentreState& ce
   Energy e;
   const double eps = params_.epsilon;
   const bool ring = params_.gamma == LawParams::Gamma::Ring;
-  const double R_ref = ring ? ring_reference(static_cast<int>(agents.size())).R_ref : 0.0;
+  const double R_ref = ring ? ring_reference(static_cast<int>(team_ > 0 ? team_ : agents.size())).R_ref : 0.0;
   const Barrier barrier(params_.barrier_range, params_.k_barrier);
   for (std::size_t i = 0; i < agents.size(); ++i) {
     for (int j : lists_.of(static_cast<int>(i))) {

@@ -188,6 +188,20 @@ nlohmann::json Recorder::metrics(const Simulation& sim, double wall_time_s) cons
     m["tracking_error_max_m"] = nullptr;
     m["tracking_error_rms_m"] = nullptr;
   }
+  // What the robots perceived against the truth at the step of use (null with ideal sensing).
+  if (const Perception* p = sim.state().perception.get()) {
+    const PerceptionStats& st = p->stats();
+    m["perception_readings"] = st.readings;
+    m["perception_missed"] = st.missed;
+    m["perception_position_error_max_m"] = st.position_error_max;
+    m["perception_position_error_rms_m"] =
+        st.views > 0 ? std::sqrt(st.position_error_sum2 / static_cast<double>(st.views)) : 0.0;
+    m["perception_velocity_error_max_mps"] = st.velocity_error_max;
+  } else {
+    for (const char* key : {"perception_readings", "perception_missed", "perception_position_error_max_m",
+                            "perception_position_error_rms_m", "perception_velocity_error_max_mps"})
+      m[key] = nullptr;
+  }
   return m;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "polyform/control/acceleration_cap.hpp"
@@ -56,6 +57,7 @@ void apply_events(const Model& model, State& state) {
 // Sense: the robots' states from the plant, and what the law reads (the robots, or the agents).
 void sense(State& state) {
   state.plant->sense(state.robots);
+  if (state.perception) state.perception->record(state.step, state.robots);
   if (state.reference) {
     state.reference->sense(state.agents);
   } else {
@@ -118,6 +120,30 @@ void turn_toward(const Model& model, State& state, std::size_t id) {
   }
 }
 
+// Each robot's command from its own view: itself, the neighbours it perceives, the centre point
+// (each robot's copy: its dynamics depend on the goal alone, so all copies are the same) and the
+// obstacles (a map it has, and the failed robots where they stopped); its own law instance.
+void compute_perceived(const Model& model, State& state) {
+  State::Scratch& s = state.scratch;
+  const LawParams& params = model.experiment.law;
+  s.u_law.resize(s.law_ids.size());
+  if (state.robot_laws.size() < state.robots.size()) state.robot_laws.resize(state.robots.size());
+  for (std::size_t k = 0; k < s.law_ids.size(); ++k) {
+    const int id = s.law_ids[k];
+    state.perception->view(id, s.view);
+    std::unique_ptr<Law>& law = state.robot_laws[static_cast<std::size_t>(id)];
+    if (!law) {
+      // A copy of a fresh law (its tables built once), or a law built anew if it has no copy.
+      if (!state.law_prototype) state.law_prototype = make_law(params.name, params);
+      law = state.law_prototype->clone();
+      if (!law) law = make_law(params.name, params);
+    }
+    law->context({s.view.ids, state.step, state.t, state.agents.size(), s.law_ids.size()});
+    law->compute(s.view.agents, state.centre, s.circles, s.u_view);
+    s.u_law[k] = s.u_view.front();
+  }
+}
+
 void check_finite(const State& state) {
   for (std::size_t id = 0; id < state.robots.size(); ++id) {
     const RobotState& r = state.robots[id];
@@ -138,6 +164,10 @@ State make_state(const Model& model, std::unique_ptr<Plant> plant, std::unique_p
   const Experiment& e = model.experiment;
   State state;
   state.plant = std::move(plant);
+  if (!e.sensing.ideal()) {
+    if (law) throw std::invalid_argument("a law given from outside runs with ideal sensing only (sensing: \"ideal\")");
+    state.perception = std::make_unique<Perception>(e.sensing, model.law_reach, e.sim.dt);
+  }
   state.law = law ? std::move(law) : make_law(e.law.name, e.law);
   if (e.tracking.feed == TrackingSpec::Feed::Virtual && !state.plant->ideal()) {
     if (e.plan.agents == PlanSpec::Agents::Unicycle) {
@@ -204,7 +234,11 @@ void step(const Model& model, State& state) {
   const double dt = e.sim.dt;
   // Law: the formation law's accelerations, then the plan's limits on them.
   collect_law_inputs(model, state);
-  state.law->compute(s.law_agents, state.centre, s.circles, s.u_law);
+  if (state.perception) {
+    compute_perceived(model, state);
+  } else {
+    state.law->compute(s.law_agents, state.centre, s.circles, s.u_law);
+  }
   const std::size_t n = state.robots.size();
   state.u.assign(n, Eigen::Vector2d::Zero());
   for (std::size_t k = 0; k < s.law_ids.size(); ++k)

@@ -100,7 +100,13 @@ json every_field_random() {
              "align_time": 1.5, "centre_max_acceleration": 0.4, "centre_max_speed": 3, "agents": "unicycle"},
     "render": {"enabled": false, "width": 640, "height": 360, "fps": 24, "camera": "top_down",
                "png_frames": false, "png_every": 2, "video": false, "png_compression": 3, "figures": false,
-               "trail_seconds": 10}
+               "trail_seconds": 10},
+    "sensing": {"seed": 5,
+                "neighbours": {"model": "range_bearing", "max_range": 30, "range_noise": 0.2,
+                               "range_noise_fraction": 0.01, "bearing_noise": 0.02, "detection_probability": 0.9,
+                               "field_of_view": 3, "rate_hz": 20, "latency": 0.05},
+                "velocities": {"model": "communicated", "rate_hz": 5, "latency": 0.2, "loss_probability": 0.2,
+                               "range": 40, "difference_readings": 4}}
   })");
 }
 

@@ -29,20 +29,23 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"render", {"geometry"}},
       {"experiment", {"geometry", "formation", "json", "physics"}},
       {"models", {"geometry", "formation", "control", "json", "physics", "experiment"}},
-      {"sim", {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models"}},
+      {"sensing", {"geometry", "formation", "control", "json", "physics", "experiment", "models"}},
+      {"sim", {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models", "sensing"}},
       {"run",
-       {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models", "sim", "render"}},
+       {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models", "sensing", "sim",
+        "render"}},
       {"sweep",
-       {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models", "sim", "render",
-        "run"}},
+       {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models", "sensing", "sim",
+        "render", "run"}},
       {"view",
-       {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models", "sim", "render",
-        "run"}},
+       {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models", "sensing", "sim",
+        "render", "run"}},
       {"cli",
-       {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models", "sim", "render",
-        "run", "sweep", "view"}},
+       {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models", "sensing", "sim",
+        "render", "run", "sweep", "view"}},
       {"python",
-       {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models", "sim", "run"}},
+       {"geometry", "formation", "control", "json", "metrics", "physics", "experiment", "models", "sensing", "sim",
+        "run"}},
   };
   return table;
 }
@@ -52,7 +55,7 @@ const std::set<std::string> kNoBullet{"geometry", "formation",  "control", "json
                                       "render",   "experiment", "view",    "python"};
 // Modules whose headers (not their sources) must not reach Bullet: what includes them needs
 // none of it.
-const std::set<std::string> kHeadersWithoutBullet{"sim", "run"};
+const std::set<std::string> kHeadersWithoutBullet{"sensing", "sim", "run"};
 
 const fs::path kRoot(POLYFORM_SOURCE_DIR);
 

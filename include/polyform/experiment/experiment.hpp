@@ -141,6 +141,47 @@ struct PlanSpec {
 /// `polyform gains` and `polyform new` write it; configs/hexagon.json carries the same values.
 [[nodiscard]] PlanSpec followable_plan();
 
+/// What each robot knows of the others (the sensing section; docs/sensing.md). "ideal", the
+/// default, is every robot knowing every other's exact state at once, as the law was first run.
+/// Every draw comes from `seed`, the observer, the target and the sensor's tick, so a run is the
+/// same on any number of threads. Times are taken on the control steps' clock.
+struct SensingSpec {
+  /// How a robot perceives the others: exactly and at once (Ideal), or as a range-and-bearing
+  /// sensor sees them (RangeBearing: in range and in view, with noise, misses, rate and latency).
+  enum class Neighbours { Ideal, RangeBearing };
+  Neighbours neighbours = Neighbours::Ideal;
+  struct RangeBearing {
+    double max_range = 0.0;                    ///< m; 0: the law's reach (r, or barrier_reach beyond it)
+    double range_noise = 0.0;                  ///< m, 1 sigma
+    double range_noise_fraction = 0.0;         ///< of the range, 1 sigma (added in quadrature)
+    double bearing_noise = 0.0;                ///< rad, 1 sigma
+    double detection_probability = 1.0;        ///< per neighbour and reading
+    double field_of_view = 6.283185307179586;  ///< rad, centred on the heading
+    double rate_hz = 0.0;                      ///< readings per second; 0: every control step
+    double latency = 0.0;                      ///< s, from a reading to its use
+
+    bool operator==(const RangeBearing&) const = default;
+  } range_bearing;
+  /// The neighbours' velocities: exact at the reading's time (Ideal); broadcast by each robot
+  /// and received with latency and loss (Communicated); or differenced from the readings
+  /// (Differenced).
+  enum class Velocities { Ideal, Communicated, Differenced };
+  Velocities velocities = Velocities::Ideal;
+  struct Communication {
+    double rate_hz = 0.0;           ///< broadcasts per second; 0: every control step
+    double latency = 0.0;           ///< s
+    double loss_probability = 0.0;  ///< per message and receiver
+    double range = 0.0;             ///< m; 0: unlimited
+
+    bool operator==(const Communication&) const = default;
+  } communication;
+  int difference_readings = 3;  ///< Differenced: the readings the difference spans
+  unsigned seed = 1;
+
+  [[nodiscard]] bool ideal() const { return neighbours == Neighbours::Ideal && velocities == Velocities::Ideal; }
+  bool operator==(const SensingSpec&) const = default;
+};
+
 /// Rendering options (the render section). The defaults keep the default run (150 s of the
 /// hexagon) well under a minute and 50 MB here (README); 1280x720 at 30 fps with every PNG
 /// took 6x the time and 1.26 GB.
@@ -174,6 +215,7 @@ struct Experiment {
   WorldSpec physics;      ///< the bullet model's world
   TrackingSpec tracking;  ///< read from the file's `physics` section too
   PlanSpec plan;
+  SensingSpec sensing;
   RenderSpec render;
 
   /// Robots that exist at some time: the initial ones plus one per Join event.

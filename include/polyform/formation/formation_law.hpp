@@ -45,6 +45,9 @@ class FormationLaw final : public Law {
                      FormationTerms& terms);
   [[nodiscard]] Energy energy(std::span<const Agent> agents, const CentreState& centre,
                               std::span<const Circle> obstacles) override;
+  [[nodiscard]] std::unique_ptr<Law> clone() const override { return std::make_unique<FormationLaw>(*this); }
+  /// Keeps the team's size for the ring option's N (LawContext::team).
+  void context(const LawContext& c) override { team_ = c.team; }
 
   /// Outward radial component of the gradient part of u_alpha, k_f1 sum phi_alpha n_ij over the
   /// neighbours within sensing range, on a vertex of the regular N-gon of circumradius `radius`
@@ -99,6 +102,7 @@ class FormationLaw final : public Law {
   std::size_t pair_count_ = 0;
   long paired_search_ = 0;  // verlet_.searches() when the pairs were numbered
   std::unordered_map<int, RingReference> rings_;
+  std::size_t team_ = 0;   // the team's active robots (0: the agents given)
   ObstacleRoutes routes_;  // law.gamma_route "around_obstacles": the grown obstacles of this step
 };
 

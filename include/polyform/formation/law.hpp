@@ -32,6 +32,9 @@ struct LawContext {
   long step = 0;             ///< the step about to be taken (steps taken so far)
   double t = 0.0;            ///< its time (s)
   std::size_t robots = 0;    ///< robots that have joined so far, failed or not (ids 0 .. robots - 1)
+  /// Active robots of the team (0: as many as the agents given). A robot that computes its own
+  /// command from its own view is given the team's size apart from the neighbours it sees.
+  std::size_t team = 0;
 };
 
 class Law {
@@ -50,6 +53,9 @@ class Law {
   /// before each call: a law that keeps per-robot state (the slots law's assignment) sees a
   /// failure or a join by it. The paper's law keeps none.
   virtual void context(const LawContext& c) { (void)c; }
+  /// A copy of this law as it is now (state and caches included), or null if it cannot be
+  /// copied: what gives each robot its own law without building it again.
+  [[nodiscard]] virtual std::unique_ptr<Law> clone() const { return nullptr; }
   /// The energy of the same inputs.
   [[nodiscard]] virtual Energy energy(std::span<const Agent> agents, const CentreState& centre,
                                       std::span<const Circle> obstacles) = 0;

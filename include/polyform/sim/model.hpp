@@ -25,12 +25,17 @@ struct Model {
   CommanderParams commander;      ///< the robots' turning decisions (the robot model's; defaults without one)
   std::vector<Circle> obstacles;  ///< the experiment's obstacles as the law sees them
   long total_steps = 0;           ///< sim.duration / sim.dt, rounded
+  /// m: how far the law looks for neighbours (r, or barrier_reach beyond it): what a sensor whose
+  /// max_range is 0 sees.
+  double law_reach = 0.0;
 };
 
 /// Compiles `experiment` (already validated by load_experiment): reads the robot model file and
 /// checks the robots' footprints against it (ConfigError on a bad model file or robots that
 /// overlap given their footprint), and resolves the plan.
 [[nodiscard]] Model compile_model(const Experiment& experiment);
+/// How far the law `params` looks for neighbours (m): r in metres, or barrier_reach beyond it.
+[[nodiscard]] double law_reach(const LawParams& params);
 
 /// The plant the model asks for (sim.model): point masses, or Bullet robots of its robot model
 /// in a world stepped as `options` say (threads: the same results on any count).

@@ -12,6 +12,7 @@
 #include "polyform/formation/agents.hpp"
 #include "polyform/formation/law.hpp"
 #include "polyform/models/plant.hpp"
+#include "polyform/sensing/perception.hpp"
 
 namespace polyform {
 
@@ -51,7 +52,12 @@ struct State {
   std::unique_ptr<Plant> plant;        ///< moves the robots
   std::unique_ptr<Plant> reference;    ///< the ideal agents the robots track (virtual feed only)
   UnicyclePlant* unicycles = nullptr;  ///< reference when plan.agents is "unicycle"
-  std::unique_ptr<Law> law;            ///< the law the step computes
+  std::unique_ptr<Law> law;            ///< the law the step computes (and the energy of the truth)
+  /// With sensing other than ideal: what each robot perceives, and each robot's own law, which
+  /// computes its command from its own view (by id; made when it first acts).
+  std::unique_ptr<Perception> perception;
+  std::vector<std::unique_ptr<Law>> robot_laws;
+  std::unique_ptr<Law> law_prototype;  ///< a fresh law the robots' laws are copied from
   std::vector<char> turning;           ///< per robot: turning on the spot (the commander's)
   std::vector<Command> commands;       ///< per robot: the last step's command
   bool timing = false;                 ///< time the steps' parts into `times`
@@ -65,6 +71,8 @@ struct State {
     std::vector<Eigen::Vector2d> u_law;
     std::vector<Command> reference_commands;
     std::vector<Eigen::Vector2d> points;
+    RobotView view;
+    std::vector<Eigen::Vector2d> u_view;
   } scratch;
 };
 
