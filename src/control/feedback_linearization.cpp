@@ -22,9 +22,9 @@ UnicycleCommand FeedbackLinearization::command(const Eigen::Vector2d& u, double 
 
   // Stop zone (the goal): enter at rest-ish with a small command, leave with hysteresis.
   if (holding_) {
-    holding_ = u_norm <= 2.0 * params_.a_stop;
+    holding_ = u_norm <= 2.0 * params_.stop_acceleration;
   } else {
-    holding_ = std::abs(xi_) < params_.v_stop && u_norm < params_.a_stop;
+    holding_ = std::abs(xi_) < params_.stop_speed && u_norm < params_.stop_acceleration;
   }
 
   UnicycleCommand out;

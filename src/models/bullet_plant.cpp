@@ -12,7 +12,7 @@ BulletPlant::BulletPlant(const Experiment& experiment, const RobotModel& model, 
       physics_(experiment.physics),
       tracking_(experiment.tracking),
       drive_(drive_model(model)),
-      gains_(speed_loop_gains(model)),
+      gains_(model.controller.speed_loop),
       limits_(acceleration_limits(drive_, traction_model(model, physics_.ground_friction, physics_.gravity),
                                   model.controller.acceleration_margin)),
       footprint_radius_(polyform::footprint_radius(model.body)),
@@ -30,7 +30,7 @@ BulletPlant::~BulletPlant() {
 void BulletPlant::add_robot(int id, const Pose2& pose) {
   if (id != static_cast<int>(robots_.size())) throw std::invalid_argument("robots must be added in id order");
   robots_.push_back({std::make_unique<DiffDriveBody>(*world_, model_.body, id, pose),
-                     FeedbackLinearization(dfl_params(model_)), false});
+                     FeedbackLinearization(model_.controller.dfl), false});
 }
 
 void BulletPlant::fail_robot(int id) {

@@ -64,15 +64,16 @@ RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file) {
   mo.finish();
 
   auto co = root.object("controller");
-  model.controller.k_v = co.number("k_v", model.controller.k_v, pos, "1/s");
-  model.controller.k_omega = co.number("k_omega", model.controller.k_omega, pos, "1/s");
-  model.controller.xi_epsilon = co.number("xi_epsilon", model.controller.xi_epsilon, pos, "m/s");
-  model.controller.stop_acceleration =
-      co.number("stop_acceleration", model.controller.stop_acceleration, nonneg, "m/s^2");
-  model.controller.stop_speed = co.number("stop_speed", model.controller.stop_speed, pos, "m/s");
-  model.controller.stop_time = co.number("stop_time", model.controller.stop_time, pos, "s");
-  model.controller.max_lead = co.number("max_lead", model.controller.max_lead, pos, "m/s");
-  model.controller.min_turn_radius = co.number("min_turn_radius", model.controller.min_turn_radius, pos, "m");
+  SpeedLoopGains& sl = model.controller.speed_loop;
+  DflParams& dfl = model.controller.dfl;
+  sl.k_v = co.number("k_v", sl.k_v, pos, "1/s");
+  sl.k_omega = co.number("k_omega", sl.k_omega, pos, "1/s");
+  dfl.xi_epsilon = co.number("xi_epsilon", dfl.xi_epsilon, pos, "m/s");
+  dfl.stop_acceleration = co.number("stop_acceleration", dfl.stop_acceleration, nonneg, "m/s^2");
+  dfl.stop_speed = co.number("stop_speed", dfl.stop_speed, pos, "m/s");
+  dfl.stop_time = co.number("stop_time", dfl.stop_time, pos, "s");
+  dfl.max_lead = co.number("max_lead", dfl.max_lead, pos, "m/s");
+  dfl.min_turn_radius = co.number("min_turn_radius", dfl.min_turn_radius, pos, "m");
   model.controller.acceleration_margin =
       co.number("acceleration_margin", model.controller.acceleration_margin, {0.0, 1.0, true, false});
   co.finish();
@@ -110,14 +111,16 @@ nlohmann::json to_json(const RobotModel& model) {
                  {"friction", m.wheels.friction}};
   j["caster"] = {{"position", m.caster.position}, {"radius", m.caster.radius}};
   j["motor"] = {{"torque_limit", m.motor.torque_limit}, {"brake_torque", m.motor.brake_torque}};
-  j["controller"] = {{"k_v", model.controller.k_v},
-                     {"k_omega", model.controller.k_omega},
-                     {"xi_epsilon", model.controller.xi_epsilon},
-                     {"stop_acceleration", model.controller.stop_acceleration},
-                     {"stop_speed", model.controller.stop_speed},
-                     {"stop_time", model.controller.stop_time},
-                     {"max_lead", model.controller.max_lead},
-                     {"min_turn_radius", model.controller.min_turn_radius},
+  const SpeedLoopGains& sl = model.controller.speed_loop;
+  const DflParams& dfl = model.controller.dfl;
+  j["controller"] = {{"k_v", sl.k_v},
+                     {"k_omega", sl.k_omega},
+                     {"xi_epsilon", dfl.xi_epsilon},
+                     {"stop_acceleration", dfl.stop_acceleration},
+                     {"stop_speed", dfl.stop_speed},
+                     {"stop_time", dfl.stop_time},
+                     {"max_lead", dfl.max_lead},
+                     {"min_turn_radius", dfl.min_turn_radius},
                      {"acceleration_margin", model.controller.acceleration_margin}};
   return j;
 }
@@ -147,18 +150,5 @@ TractionModel traction_model(const RobotModel& model, double ground_friction, do
   t.b = 0.5 * m.wheels.track_width;
   return t;
 }
-
-DflParams dfl_params(const RobotModel& m) {
-  DflParams d;
-  d.xi_epsilon = m.controller.xi_epsilon;
-  d.a_stop = m.controller.stop_acceleration;
-  d.v_stop = m.controller.stop_speed;
-  d.stop_time = m.controller.stop_time;
-  d.max_lead = m.controller.max_lead;
-  d.min_turn_radius = m.controller.min_turn_radius;
-  return d;
-}
-
-SpeedLoopGains speed_loop_gains(const RobotModel& m) { return {m.controller.k_v, m.controller.k_omega}; }
 
 }  // namespace polyform

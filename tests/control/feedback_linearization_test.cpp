@@ -127,13 +127,13 @@ TEST(FeedbackLinearization, YawRateDerivativeMatchesFiniteDifferences) {
 
 TEST(FeedbackLinearization, StopZoneHoldsWithHysteresis) {
   FeedbackLinearization dfl(DflParams{}, 0.015);
-  auto cmd = dfl.command({0.03, 0.02}, 1.0);  // |u| 0.036 < a_stop 0.05, |xi| < v_stop 0.02
+  auto cmd = dfl.command({0.03, 0.02}, 1.0);  // |u| 0.036 < stop_acceleration 0.05, |xi| < stop_speed 0.02
   EXPECT_TRUE(cmd.holding);
   EXPECT_EQ(cmd.omega, 0.0);
   EXPECT_DOUBLE_EQ(cmd.v_dot, -0.015 / 0.5);            // xi decays with stop_time
-  EXPECT_TRUE(dfl.command({0.08, 0.0}, 1.0).holding);   // 0.08 < 2 a_stop: still holding
+  EXPECT_TRUE(dfl.command({0.08, 0.0}, 1.0).holding);   // 0.08 < 2 stop_acceleration: still holding
   EXPECT_FALSE(dfl.command({0.12, 0.0}, 1.0).holding);  // released
-  EXPECT_FALSE(dfl.command({0.08, 0.0}, 1.0).holding);  // not re-entered above a_stop
+  EXPECT_FALSE(dfl.command({0.08, 0.0}, 1.0).holding);  // not re-entered above stop_acceleration
   // A small command while creeping (0.05 m/s, inside the singular zone) is not a stop.
   FeedbackLinearization creeping(DflParams{}, 0.05);
   EXPECT_FALSE(creeping.command({0.03, 0.0}, 0.0).holding);

@@ -44,8 +44,46 @@ TEST(RobotModel, ToJsonRoundTrips) {
   j["controller"]["k_v"] = 5.5;
   const auto m = parse_robot_model(j, "x.json");
   EXPECT_DOUBLE_EQ(m.body.wheels.radius, 0.4);
-  EXPECT_DOUBLE_EQ(m.controller.k_v, 5.5);
+  EXPECT_DOUBLE_EQ(m.controller.speed_loop.k_v, 5.5);
   EXPECT_EQ(to_json(m), j);
+}
+
+// The controller section's keys are the fields of the control layer's own structs: each key,
+// given a value of its own, lands in the member of its name.
+TEST(RobotModel, EveryControllerKeyReachesItsMember) {
+  auto j = asset();
+  j["controller"] = {{"k_v", 7.1},
+                     {"k_omega", 7.2},
+                     {"xi_epsilon", 1.3},
+                     {"stop_acceleration", 0.04},
+                     {"stop_speed", 0.015},
+                     {"stop_time", 0.6},
+                     {"max_lead", 1.4},
+                     {"min_turn_radius", 1.5},
+                     {"acceleration_margin", 0.7}};
+  const RobotModel::Controller c = parse_robot_model(j, "x.json").controller;
+  EXPECT_EQ(c.speed_loop.k_v, 7.1);
+  EXPECT_EQ(c.speed_loop.k_omega, 7.2);
+  EXPECT_EQ(c.dfl.xi_epsilon, 1.3);
+  EXPECT_EQ(c.dfl.stop_acceleration, 0.04);
+  EXPECT_EQ(c.dfl.stop_speed, 0.015);
+  EXPECT_EQ(c.dfl.stop_time, 0.6);
+  EXPECT_EQ(c.dfl.max_lead, 1.4);
+  EXPECT_EQ(c.dfl.min_turn_radius, 1.5);
+  EXPECT_EQ(c.acceleration_margin, 0.7);
+  // The shipped file holds the control layer's defaults.
+  const RobotModel::Controller shipped = load_robot_model(robot_model_path("diff_drive")).controller;
+  const DflParams dfl;
+  const SpeedLoopGains gains;
+  EXPECT_EQ(shipped.speed_loop.k_v, gains.k_v);
+  EXPECT_EQ(shipped.speed_loop.k_omega, gains.k_omega);
+  EXPECT_EQ(shipped.dfl.xi_epsilon, dfl.xi_epsilon);
+  EXPECT_EQ(shipped.dfl.stop_acceleration, dfl.stop_acceleration);
+  EXPECT_EQ(shipped.dfl.stop_speed, dfl.stop_speed);
+  EXPECT_EQ(shipped.dfl.stop_time, dfl.stop_time);
+  EXPECT_EQ(shipped.dfl.max_lead, dfl.max_lead);
+  EXPECT_EQ(shipped.dfl.min_turn_radius, dfl.min_turn_radius);
+  EXPECT_EQ(shipped.acceleration_margin, 0.75);
 }
 
 TEST(RobotModel, UnknownKeyNamesItsPath) {

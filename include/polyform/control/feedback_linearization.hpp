@@ -12,11 +12,11 @@ struct DflParams {
   /// m/s, width of the singular zone |xi| < xi_epsilon: there 1/xi is replaced by a bounded
   /// odd cubic and the compensator is pushed forward (see command()).
   double xi_epsilon = 1.0;
-  /// m/s^2 and m/s: a command shorter than a_stop while |xi| < v_stop means "stay": the robot
-  /// holds (xi decays to 0, omega = 0) until |u| exceeds 2 * a_stop. (A small command at speed,
-  /// as when an overdamped law creeps toward its goal, is not a stop.)
-  double a_stop = 0.05;
-  double v_stop = 0.02;
+  /// m/s^2 and m/s: a command shorter than stop_acceleration while |xi| < stop_speed means
+  /// "stay": the robot holds (xi decays to 0, omega = 0) until |u| exceeds 2 * stop_acceleration.
+  /// (A small command at speed, as when an overdamped law creeps toward its goal, is not a stop.)
+  double stop_acceleration = 0.05;
+  double stop_speed = 0.02;
   double stop_time = 0.5;  ///< s, time constant of xi -> 0 while holding
   double max_lead = 1.0;   ///< m/s, anti-windup: |xi - v_measured| never exceeds this
   /// m: |omega| < |xi| / min_turn_radius (smooth minimum), so that at low speed the robot curves

@@ -23,16 +23,11 @@ struct RobotModel {
   /// The body: chassis, wheels, caster and motors (the file's sections of those names).
   RobotBody body;
 
-  /// The controller tuned to this vehicle.
+  /// The controller tuned to this vehicle: the control layer's own parameters (the file's
+  /// `controller` section holds their fields side by side).
   struct Controller {
-    double k_v = 8.0;                   ///< 1/s, speed loop
-    double k_omega = 8.0;               ///< 1/s, yaw-rate loop
-    double xi_epsilon = 1.0;            ///< m/s, DFL singular zone
-    double stop_acceleration = 0.05;    ///< m/s^2, DFL stop zone: |u| below this ...
-    double stop_speed = 0.02;           ///< m/s, ... and |xi| below this: hold at rest
-    double stop_time = 0.5;             ///< s
-    double max_lead = 1.0;              ///< m/s, anti-windup bound on xi - v
-    double min_turn_radius = 1.0;       ///< m, |omega| <= |xi| / min_turn_radius
+    SpeedLoopGains speed_loop;
+    DflParams dfl;
     double acceleration_margin = 0.75;  ///< fraction of the derived limit used as the cap
     /// Turning on the spot and following a unicycle agent (not in the file yet: the defaults).
     CommanderParams commander;
@@ -52,7 +47,5 @@ struct RobotModel {
 /// The controller's view of the body and its gains.
 [[nodiscard]] DriveModel drive_model(const RobotModel& model);
 [[nodiscard]] TractionModel traction_model(const RobotModel& model, double ground_friction, double gravity);
-[[nodiscard]] DflParams dfl_params(const RobotModel& model);
-[[nodiscard]] SpeedLoopGains speed_loop_gains(const RobotModel& model);
 
 }  // namespace polyform
