@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "polyform/experiment/field_docs.hpp"
+#include "polyform/experiment/field_reader.hpp"
+#include "polyform/experiment/load.hpp"
 #include "polyform/formation/law.hpp"
 
 namespace polyform {
@@ -470,6 +473,20 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
   v.section({"sensing", "", "what each robot knows of the others; docs/sensing.md"},
             [&] { visit_sensing(v, e.sensing); });
   v.section({"render", "", "pictures of the run; docs/rendering.md"}, [&] { visit_render(v, e.render); });
+}
+
+void read_fields(const nlohmann::json& doc, const std::string& file, Experiment& e) {
+  read_fields(doc, file, "experiment", [&e](FieldVisitor& v) { visit_experiment(v, e); });
+}
+
+nlohmann::json to_json(const Experiment& experiment) {
+  Experiment e = experiment;  // the walk takes fields by reference; the writer changes none
+  return write_fields([&e](FieldVisitor& v) { visit_experiment(v, e); });
+}
+
+std::string field_table_markdown() {
+  Experiment e;
+  return field_table_markdown([&e](FieldVisitor& v) { visit_experiment(v, e); });
 }
 
 }  // namespace polyform

@@ -1,7 +1,8 @@
 #pragma once
-// The documenting visitor of the field walk (fields.hpp): the table of every experiment field
-// in docs/experiment-format.md is this function's output (tests/experiment/field_docs_test.cpp
-// fails when the two differ and rewrites the table with POLYFORM_DOCS_UPDATE=1).
+// The table of every experiment field in docs/experiment-format.md is this function's output,
+// the shared documenting visitor (json/field_visitor.hpp) over the walk (fields.hpp):
+// tests/experiment/fields_test.cpp fails when the two differ and rewrites the table with
+// POLYFORM_DOCS_UPDATE=1.
 #include <string>
 
 namespace polyform {

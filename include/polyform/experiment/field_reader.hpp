@@ -1,6 +1,7 @@
 #pragma once
-// The reading visitor of the field walk (fields.hpp): JSON document -> the fields of an
-// Experiment, each checked for type and range, unknown keys refused, errors naming the JSON path.
+// The experiment's fields read through its walk (fields.hpp) by the shared reader
+// (json/field_visitor.hpp): each checked for type and range, unknown keys refused, errors naming
+// the JSON path.
 #include <nlohmann/json.hpp>
 
 #include <string>

@@ -1,8 +1,9 @@
-#include "polyform/experiment/field_docs.hpp"
-
+// The documenting visitor of a field walk (field_visitor.hpp): the Markdown table of a file
+// format's fields that its docs hold (each format's test fails when the two differ).
+#include <string>
 #include <vector>
 
-#include "polyform/experiment/fields.hpp"
+#include "polyform/json/field_visitor.hpp"
 
 namespace polyform {
 namespace {
@@ -111,10 +112,9 @@ class Documenter final : public FieldVisitor {
 
 }  // namespace
 
-std::string field_table_markdown() {
-  Experiment e;
+std::string field_table_markdown(const FieldWalk& walk) {
   Documenter documenter;
-  visit_experiment(documenter, e);
+  walk(documenter);
   return documenter.table();
 }
 

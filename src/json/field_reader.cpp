@@ -1,17 +1,18 @@
-#include "polyform/experiment/field_reader.hpp"
-
+// The reading visitor of a field walk (field_visitor.hpp): JSON document -> the walk's fields,
+// each checked for type and range, unknown keys refused, errors naming the JSON path.
 #include <utility>
 #include <vector>
 
-#include "polyform/experiment/fields.hpp"
-#include "polyform/json/json_reader.hpp"
+#include "polyform/json/field_visitor.hpp"
 
 namespace polyform {
 namespace {
 
 class Reader final : public FieldVisitor {
  public:
-  Reader(const nlohmann::json& doc, const std::string& file) { objects_.emplace_back(doc, "", file); }
+  Reader(const nlohmann::json& doc, const std::string& file, std::string_view format) : format_(format) {
+    objects_.emplace_back(doc, "", file);
+  }
 
   void finish() const { objects_.back().finish(); }
 
@@ -67,7 +68,9 @@ class Reader final : public FieldVisitor {
   void removed(const Field& f, const nlohmann::json& still) override {
     const auto* j = top().raw(f.key);
     if (j == nullptr || *j == still) return;
-    std::string message = "removed from the experiment format: ";
+    std::string message = "removed from the ";
+    message += format_;
+    message += " format: ";
     message += f.meaning;
     throw top().error(f.key, message);
   }
@@ -81,14 +84,15 @@ class Reader final : public FieldVisitor {
     }
   }
 
+  std::string_view format_;
   std::vector<JsonObject> objects_;  // the object being read, innermost last
 };
 
 }  // namespace
 
-void read_fields(const nlohmann::json& doc, const std::string& file, Experiment& e) {
-  Reader reader(doc, file);
-  visit_experiment(reader, e);
+void read_fields(const nlohmann::json& doc, const std::string& file, std::string_view format, const FieldWalk& walk) {
+  Reader reader(doc, file, format);
+  walk(reader);
   reader.finish();
 }
 

@@ -1,9 +1,9 @@
-// The writing visitor of the field walk (fields.hpp): Experiment -> config.resolved.json, every
-// field written, so that loading the file gives the same experiment.
+// The writing visitor of a field walk (field_visitor.hpp): every field written (e.g. an
+// experiment's config.resolved.json), so that reading the document gives the same values.
+#include <utility>
 #include <vector>
 
-#include "polyform/experiment/fields.hpp"
-#include "polyform/experiment/load.hpp"
+#include "polyform/json/field_visitor.hpp"
 
 namespace polyform {
 namespace {
@@ -51,10 +51,9 @@ class Writer final : public FieldVisitor {
 
 }  // namespace
 
-nlohmann::json to_json(const Experiment& experiment) {
-  Experiment e = experiment;  // the walk takes fields by reference; the writer changes none
+nlohmann::json write_fields(const FieldWalk& walk) {
   Writer writer;
-  visit_experiment(writer, e);
+  walk(writer);
   return writer.take();
 }
 
