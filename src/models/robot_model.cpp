@@ -1,6 +1,6 @@
 #include "polyform/models/robot_model.hpp"
 
-#include "polyform/json/json_reader.hpp"
+#include "polyform/json/field_visitor.hpp"
 
 #ifndef POLYFORM_ASSET_DIR
 #error "POLYFORM_ASSET_DIR must be defined by the build"
@@ -9,77 +9,16 @@
 namespace polyform {
 namespace {
 
-void check(bool ok, const JsonObject& where, std::string_view key, const std::string& message) {
-  if (!ok) throw where.error(key, message);
-}
+const Range kPositive = Range::positive();
+const Range kNonNegative = Range::non_negative();
 
 void check(bool ok, const std::string& path, const std::string& message, const std::string& file) {
   if (!ok) throw ConfigError(path, message, file);
 }
 
-}  // namespace
-
-std::string robot_model_path(const std::string& name) {
-  return std::string(POLYFORM_ASSET_DIR) + "/robots/" + name + ".json";
-}
-
-RobotModel load_robot_model(const std::string& path) { return parse_robot_model(read_json_file(path), path); }
-
-RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file) {
-  RobotModel model;
-  RobotBody& m = model.body;
-  const auto pos = Range::positive();
-  const auto nonneg = Range::non_negative();
-  JsonObject root(j, "", file);
-  model.name = root.string("name", model.name);
-  model.description = root.string("description", model.description);
-
-  auto ch = root.object("chassis");
-  m.chassis.length = ch.number("length", m.chassis.length, pos, "m");
-  m.chassis.width = ch.number("width", m.chassis.width, pos, "m");
-  m.chassis.height = ch.number("height", m.chassis.height, pos, "m");
-  m.chassis.mass = ch.number("mass", m.chassis.mass, pos, "kg");
-  m.chassis.offset = ch.number("offset", m.chassis.offset, {}, "m");
-  m.chassis.ground_clearance = ch.number("ground_clearance", m.chassis.ground_clearance, pos, "m");
-  m.chassis.friction = ch.number("friction", m.chassis.friction, nonneg);
-  ch.finish();
-
-  auto wh = root.object("wheels");
-  m.wheels.radius = wh.number("radius", m.wheels.radius, pos, "m");
-  m.wheels.width = wh.number("width", m.wheels.width, pos, "m");
-  m.wheels.mass = wh.number("mass", m.wheels.mass, pos, "kg");
-  m.wheels.track_width = wh.number("track_width", m.wheels.track_width, pos, "m");
-  m.wheels.friction = wh.number("friction", m.wheels.friction, pos);
-  check(m.wheels.track_width > m.wheels.width, wh, "track_width", "must exceed the wheel width");
-  wh.finish();
-
-  auto ca = root.object("caster");
-  m.caster.position = ca.number("position", m.caster.position, pos, "m");
-  m.caster.radius = ca.number("radius", m.caster.radius, pos, "m");
-  ca.finish();
-
-  auto mo = root.object("motor");
-  m.motor.torque_limit = mo.number("torque_limit", m.motor.torque_limit, pos, "N m");
-  m.motor.brake_torque = mo.number("brake_torque", m.motor.brake_torque, nonneg, "N m");
-  mo.finish();
-
-  auto co = root.object("controller");
-  SpeedLoopGains& sl = model.controller.speed_loop;
-  DflParams& dfl = model.controller.dfl;
-  sl.k_v = co.number("k_v", sl.k_v, pos, "1/s");
-  sl.k_omega = co.number("k_omega", sl.k_omega, pos, "1/s");
-  dfl.xi_epsilon = co.number("xi_epsilon", dfl.xi_epsilon, pos, "m/s");
-  dfl.stop_acceleration = co.number("stop_acceleration", dfl.stop_acceleration, nonneg, "m/s^2");
-  dfl.stop_speed = co.number("stop_speed", dfl.stop_speed, pos, "m/s");
-  dfl.stop_time = co.number("stop_time", dfl.stop_time, pos, "s");
-  dfl.max_lead = co.number("max_lead", dfl.max_lead, pos, "m/s");
-  dfl.min_turn_radius = co.number("min_turn_radius", dfl.min_turn_radius, pos, "m");
-  model.controller.acceleration_margin =
-      co.number("acceleration_margin", model.controller.acceleration_margin, {0.0, 1.0, true, false});
-  co.finish();
-  root.finish();
-
-  // Geometry that Bullet would accept but that is not a robot.
+// Geometry that Bullet would accept but that is not a robot.
+void check_geometry(const RobotBody& m, const std::string& file) {
+  check(m.wheels.track_width > m.wheels.width, "/wheels/track_width", "must exceed the wheel width", file);
   const double front = m.chassis.offset + 0.5 * m.chassis.length;
   const double rear = m.chassis.offset - 0.5 * m.chassis.length;
   check(m.caster.position > m.chassis.offset && m.caster.position < front, "/caster/position",
@@ -92,37 +31,91 @@ RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file) {
         "the caster ball must reach the chassis underside (2 radius >= chassis.ground_clearance)", file);
   check(m.wheels.radius > m.chassis.ground_clearance, "/wheels/radius",
         "the axle (at wheel radius) must be above the chassis underside", file);
+}
+
+void visit_body(FieldVisitor& v, RobotBody& b) {
+  v.section({"chassis", "", "a box; its centre is also the chassis centre of mass"}, [&] {
+    RobotBody::Chassis& c = b.chassis;
+    v.number({"length", "m", "box along the heading"}, c.length, kPositive);
+    v.number({"width", "m", "box across the heading"}, c.width, kPositive);
+    v.number({"height", "m", "box height"}, c.height, kPositive);
+    v.number({"mass", "kg", "its centre of mass is the box centre"}, c.mass, kPositive);
+    v.number({"offset", "m",
+              "box centre ahead of the axle midpoint (`d`): behind the caster, and less than half the length "
+              "(the axle under the chassis)"},
+             c.offset, {});
+    v.number({"ground_clearance", "m", "underside above the ground (must be below the axle, i.e. < wheel radius)"},
+             c.ground_clearance, kPositive);
+    v.number({"friction", "", "Coulomb coefficient of the chassis body and its caster ball"}, c.friction, kNonNegative);
+  });
+  v.section({"wheels", "", "two driven wheels (spheres for contact, solid-cylinder inertia)"}, [&] {
+    RobotBody::Wheels& w = b.wheels;
+    v.number({"radius", "m", "`r`, the axle's height"}, w.radius, kPositive);
+    v.number({"width", "m", "(inertia and drawing)"}, w.width, kPositive);
+    v.number({"mass", "kg", "each"}, w.mass, kPositive);
+    v.number({"track_width", "m", "between wheel centres, `2 b` (more than the wheel width)"}, w.track_width,
+             kPositive);
+    v.number({"friction", "", "Coulomb coefficient; Bullet multiplies it by the ground's (`physics.ground_friction`)"},
+             w.friction, kPositive);
+  });
+  v.section({"caster", "", "one passive caster: a frictionless ball fixed to the chassis, touching the ground"}, [&] {
+    v.number(
+        {"position", "m", "caster contact ahead of the axle midpoint (`c`), under the chassis, ahead of its centre"},
+        b.caster.position, kPositive);
+    v.number({"radius", "m", "the ball's: it fits under the chassis top and reaches its underside"}, b.caster.radius,
+             kPositive);
+  });
+  v.section({"motor", "", "the wheel motors"}, [&] {
+    v.number({"torque_limit", "N m", "per wheel"}, b.motor.torque_limit, kPositive);
+    v.number({"brake_torque", "N m", "per wheel, the holding brake of a failed robot"}, b.motor.brake_torque,
+             kNonNegative);
+  });
+}
+
+void visit_controller(FieldVisitor& v, RobotModel::Controller& c) {
+  v.number({"k_v", "1/s", "speed loop of the low-level layer"}, c.speed_loop.k_v, kPositive);
+  v.number({"k_omega", "1/s", "yaw-rate loop"}, c.speed_loop.k_omega, kPositive);
+  v.number({"xi_epsilon", "m/s", "width of the DFL's singular zone"}, c.dfl.xi_epsilon, kPositive);
+  v.number({"stop_acceleration", "m/s^2", "stop zone: below this `|u|` ..."}, c.dfl.stop_acceleration, kNonNegative);
+  v.number({"stop_speed", "m/s", "... and below this `|xi|` a robot brakes to rest and stays"}, c.dfl.stop_speed,
+           kPositive);
+  v.number({"stop_time", "s", "time constant of braking to rest in the stop zone"}, c.dfl.stop_time, kPositive);
+  v.number({"max_lead", "m/s", "anti-windup: `|xi - v|` never exceeds this"}, c.dfl.max_lead, kPositive);
+  v.number({"min_turn_radius", "m", "`|omega| < |xi| / min_turn_radius`"}, c.dfl.min_turn_radius, kPositive);
+  v.number({"acceleration_margin", "", "the cap is this fraction of the smallest derived limit"}, c.acceleration_margin,
+           {0.0, 1.0, true, false});
+}
+
+}  // namespace
+
+void visit_robot_model(FieldVisitor& v, RobotModel& model) {
+  v.text({"name", "", "free text (the experiment names the file: `robots.model`)"}, model.name);
+  v.text({"description", "", "free text"}, model.description);
+  visit_body(v, model.body);
+  v.section({"controller", "", "the controller tuned to this vehicle"}, [&] { visit_controller(v, model.controller); });
+}
+
+std::string robot_model_path(const std::string& name) {
+  return std::string(POLYFORM_ASSET_DIR) + "/robots/" + name + ".json";
+}
+
+RobotModel load_robot_model(const std::string& path) { return parse_robot_model(read_json_file(path), path); }
+
+RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file) {
+  RobotModel model;
+  read_fields(j, file, "robot model", [&model](FieldVisitor& v) { visit_robot_model(v, model); });
+  check_geometry(model.body, file);
   return model;
 }
 
 nlohmann::json to_json(const RobotModel& model) {
-  const RobotBody& m = model.body;
-  nlohmann::json j;
-  j["name"] = model.name;
-  j["description"] = model.description;
-  j["chassis"] = {{"length", m.chassis.length},    {"width", m.chassis.width},
-                  {"height", m.chassis.height},    {"mass", m.chassis.mass},
-                  {"offset", m.chassis.offset},    {"ground_clearance", m.chassis.ground_clearance},
-                  {"friction", m.chassis.friction}};
-  j["wheels"] = {{"radius", m.wheels.radius},
-                 {"width", m.wheels.width},
-                 {"mass", m.wheels.mass},
-                 {"track_width", m.wheels.track_width},
-                 {"friction", m.wheels.friction}};
-  j["caster"] = {{"position", m.caster.position}, {"radius", m.caster.radius}};
-  j["motor"] = {{"torque_limit", m.motor.torque_limit}, {"brake_torque", m.motor.brake_torque}};
-  const SpeedLoopGains& sl = model.controller.speed_loop;
-  const DflParams& dfl = model.controller.dfl;
-  j["controller"] = {{"k_v", sl.k_v},
-                     {"k_omega", sl.k_omega},
-                     {"xi_epsilon", dfl.xi_epsilon},
-                     {"stop_acceleration", dfl.stop_acceleration},
-                     {"stop_speed", dfl.stop_speed},
-                     {"stop_time", dfl.stop_time},
-                     {"max_lead", dfl.max_lead},
-                     {"min_turn_radius", dfl.min_turn_radius},
-                     {"acceleration_margin", model.controller.acceleration_margin}};
-  return j;
+  RobotModel m = model;  // the walk takes fields by reference; the writer changes none
+  return write_fields([&m](FieldVisitor& v) { visit_robot_model(v, m); });
+}
+
+std::string robot_model_field_table() {
+  RobotModel defaults;
+  return field_table_markdown([&defaults](FieldVisitor& v) { visit_robot_model(v, defaults); });
 }
 
 DriveModel drive_model(const RobotModel& model) {

@@ -4,69 +4,25 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "polyform/experiment/field_docs.hpp"
 #include "polyform/experiment/load.hpp"
+#include "support/docs_table.hpp"
 
 namespace polyform {
 namespace {
 
 using nlohmann::json;
 
-const std::string kDocs = std::string(POLYFORM_SOURCE_DIR) + "/docs/experiment-format.md";
-constexpr std::string_view kBegin = "<!-- fields:begin -->\n";
-constexpr std::string_view kEnd = "<!-- fields:end -->";
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(FieldDocs, TheDocsTableIsTheFieldWalksOutput) {
-  std::string docs = read_text(kDocs);
-  const auto begin = docs.find(kBegin);
-  auto end = docs.find(kEnd);
-  ASSERT_NE(begin, std::string::npos) << kDocs << " has no " << kBegin;
-  ASSERT_NE(end, std::string::npos) << kDocs << " has no " << kEnd;
-  const std::size_t from = begin + kBegin.size();
-  const std::string table = field_table_markdown();
-  if (const char* update = std::getenv("POLYFORM_DOCS_UPDATE"); update != nullptr && std::string(update) == "1") {
-    docs.replace(from, end - from, table);
-    std::ofstream(kDocs) << docs;
-    end = from + table.size();
-  }
-  EXPECT_EQ(docs.substr(from, end - from), table)
-      << "docs/experiment-format.md and src/experiment/fields.cpp disagree; regenerate the table with "
-         "POLYFORM_DOCS_UPDATE=1 ctest --test-dir build -R FieldDocs";
+  testing::expect_docs_table("docs/experiment-format.md", field_table_markdown(), "src/experiment/fields.cpp");
 }
 
 TEST(FieldDocs, EveryRowHasAKeyAPointerATypeAndAMeaning) {
-  std::istringstream rows(field_table_markdown());
-  std::string line;
-  int n = 0;
-  while (std::getline(rows, line)) {
-    if (++n <= 2) continue;  // header
-    std::vector<std::string> cells;
-    std::string c;
-    for (std::size_t i = 1; i < line.size(); ++i) {
-      if (line[i] == '|' && line[i - 1] != '\\') {
-        cells.push_back(c);
-        c.clear();
-      } else {
-        c += line[i];
-      }
-    }
-    ASSERT_EQ(cells.size(), 7U) << line;
-    for (const std::size_t i : {0U, 1U, 2U, 6U}) EXPECT_GT(cells[i].size(), 2U) << line;
-  }
-  EXPECT_GT(n, 80);
+  EXPECT_GT(testing::expect_complete_rows(field_table_markdown()), 78);
 }
 
 // Two experiments that between them give every field a value other than its default (the

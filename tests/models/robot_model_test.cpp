@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "polyform/json/config_error.hpp"
+#include "support/docs_table.hpp"
 
 namespace polyform {
 namespace {
@@ -84,6 +85,37 @@ TEST(RobotModel, EveryControllerKeyReachesItsMember) {
   EXPECT_EQ(shipped.dfl.max_lead, dfl.max_lead);
   EXPECT_EQ(shipped.dfl.min_turn_radius, dfl.min_turn_radius);
   EXPECT_EQ(shipped.acceleration_margin, 0.75);
+}
+
+TEST(FieldDocs, ThePhysicsDocsRobotModelTableIsTheWalksOutput) {
+  testing::expect_docs_table("docs/physics.md", robot_model_field_table(), "src/models/robot_model.cpp");
+  EXPECT_GT(testing::expect_complete_rows(robot_model_field_table()), 30);
+}
+
+// Every field of the walk round-trips with a value other than its default: no key is left out
+// of the reader or the writer, and none lands in another's member.
+TEST(RobotModel, EveryFieldRoundTripsWithANonDefaultValue) {
+  const auto doc = nlohmann::json::parse(R"({
+    "name": "test_bot", "description": "every field set",
+    "chassis": {"length": 2.2, "width": 1.1, "height": 0.45, "mass": 280, "offset": 0.25,
+                "ground_clearance": 0.12, "friction": 0.1},
+    "wheels": {"radius": 0.3, "width": 0.15, "mass": 18, "track_width": 1.2, "friction": 0.8},
+    "caster": {"position": 1.0, "radius": 0.1},
+    "motor": {"torque_limit": 300, "brake_torque": 320},
+    "controller": {"k_v": 7.1, "k_omega": 7.2, "xi_epsilon": 1.3, "stop_acceleration": 0.04,
+                   "stop_speed": 0.015, "stop_time": 0.6, "max_lead": 1.4, "min_turn_radius": 1.5,
+                   "acceleration_margin": 0.7}
+  })");
+  const RobotModel m = parse_robot_model(doc, "x.json");
+  EXPECT_EQ(to_json(m), doc);
+  EXPECT_EQ(to_json(parse_robot_model(to_json(m), "again.json")), doc);
+  const auto defaults = to_json(RobotModel{}).flatten();
+  const auto flat = doc.flatten();
+  EXPECT_EQ(flat.size(), defaults.size());
+  for (const auto& [pointer, value] : defaults.items()) {
+    ASSERT_TRUE(flat.contains(pointer)) << pointer;
+    EXPECT_NE(flat[pointer], value) << pointer << " keeps its default";
+  }
 }
 
 TEST(RobotModel, UnknownKeyNamesItsPath) {

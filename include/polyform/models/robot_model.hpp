@@ -16,6 +16,8 @@
 
 namespace polyform {
 
+class FieldVisitor;
+
 struct RobotModel {
   std::string name = "diff_drive";
   std::string description;
@@ -43,6 +45,14 @@ struct RobotModel {
 [[nodiscard]] RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file);
 /// The model as a document that parse_robot_model reads back to the same values.
 [[nodiscard]] nlohmann::json to_json(const RobotModel& model);
+
+/// The one walk over every field of a robot model file, in file order (json/field_visitor.hpp):
+/// parse_robot_model, to_json and the table in docs/physics.md are its visitors. The checks
+/// between fields (the geometry) are parse_robot_model's.
+void visit_robot_model(FieldVisitor& visitor, RobotModel& model);
+/// The table of the robot model file's fields in docs/physics.md (tests/models/robot_model_test.cpp
+/// fails when the two differ).
+[[nodiscard]] std::string robot_model_field_table();
 
 /// The controller's view of the body and its gains.
 [[nodiscard]] DriveModel drive_model(const RobotModel& model);
