@@ -64,7 +64,7 @@ class Documenter final : public FieldVisitor {
   }
   void variant(const Field& f, const VariantField& v) override {
     std::string fallback(v.absent);
-    if (fallback.empty()) {
+    if (fallback.empty() && v.write) {
       const auto j = v.write();
       fallback = j ? code(j->dump()) : "none";
     }

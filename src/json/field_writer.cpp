@@ -23,6 +23,7 @@ class Writer final : public FieldVisitor {
     put(f, std::string(names[index]));
   }
   void variant(const Field& f, const VariantField& v) override {
+    if (!v.write) return;
     if (auto j = v.write()) put(f, std::move(*j));
   }
   void section(const Field& f, const std::function<void()>& body) override {

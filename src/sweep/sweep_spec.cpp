@@ -8,6 +8,7 @@
 
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/config_error.hpp"
+#include "polyform/json/field_visitor.hpp"
 #include "polyform/json/json_reader.hpp"
 #include "polyform/models/robot_model.hpp"
 #include "polyform/render/video_encoder.hpp"
@@ -134,26 +135,51 @@ const Setter* blame(const std::vector<Setter>& setters, const std::string& error
 
 class Loader {
  public:
-  Loader(const json& doc, std::string file) : doc_(doc), file_(std::move(file)) {}
+  Loader(const json& doc, std::string file) : doc_(doc), file_(std::move(file)) {
+    sweep_.file = file_;
+    sweep_.name = default_name(file_);
+    sweep_.overrides = json::object();
+  }
 
   Sweep load() {
-    JsonObject o(doc_, "", file_);
-    sweep_.file = file_;
-    sweep_.name = o.string("name", default_name(file_));
-    if (sweep_.name.empty() || sweep_.name.find_first_of("/\\") != std::string::npos || sweep_.name == "." ||
-        sweep_.name == "..") {
-      throw o.error("name", "expected a non-empty name without '/' (it names the default output folder)");
-    }
-    read_base(o);
-    read_overrides(o);
-    sweep_.render = o.boolean("render", false);
-    read_axes(o);
-    read_seeds(o);
-    o.finish();
+    // The name is the file's first field: a default one is checked where a given one is read.
+    if ((doc_.is_null() || doc_.is_object()) && !doc_.contains("name")) check_name();
+    read_fields(doc_, file_, "sweep", [this](FieldVisitor& v) { visit(v); });
     check_conflicts();
     expand();
     validate_runs();
     return std::move(sweep_);
+  }
+
+  // The one walk over the sweep file's fields, in file order: the reader and the table in
+  // docs/sweeps.md. A sweep file is never written, so its variants have no writer.
+  void visit(FieldVisitor& v) {
+    v.variant({"name", "",
+               "the sweep's name; only names the default output folder `renders/sweeps/<name>` (no slashes, not \".\" "
+               "or \"..\")"},
+              read_by("string", "the sweep file's name without `.json`", &Loader::read_name));
+    v.variant({"base", "",
+               "the base experiment, a file name (relative to the sweep file's folder) or an inline experiment "
+               "object (docs/experiment-format.md)",
+               true},
+              read_by("string or object", "", &Loader::read_base));
+    v.variant({"overrides", "",
+               "`{\"JSON pointer\": value}` set in every run, e.g. `{\"/sim/model\": \"point-mass\", "
+               "\"/sim/duration\": 60}`"},
+              read_by("object", "none", &Loader::read_overrides));
+    v.boolean({"render", "",
+               "`true`: each run keeps the base's `render` section (frames, video, figures); `false`: rendering off "
+               "in every run"},
+              sweep_.render);
+    v.variant({"axes", "",
+               "`{\"JSON pointer\": [values]}`: each experiment field to vary and its values, e.g. "
+               "`{\"/law/k_c1\": [0.2302, 1.151], \"/robots/count\": [6, 8], \"/sim/model\": [\"point-mass\", "
+               "\"bullet\"]}`"},
+              read_by("object", "none", &Loader::read_axes));
+    v.variant({"seeds", "",
+               "placement seeds (`/robots/placement/seed`): a list `[1, 5, 9]` or a range `{\"from\": 1, \"to\": "
+               "100}` (both ends included), integers in [0, 2147483647]"},
+              read_by("array or object", "none: the base's seed, no seed column", &Loader::read_seeds));
   }
 
  private:
@@ -161,13 +187,28 @@ class Loader {
     return ConfigError(path, message, file_);
   }
 
-  void read_base(JsonObject& o) {
-    const json* base = o.raw("base");
-    if (base == nullptr) {
-      throw error("/base", "missing: the base experiment, a file name (relative to the sweep file) or an object");
+  // A field whose value `read` takes as it is in the file (its path is the key's).
+  VariantField read_by(std::string_view type, std::string_view absent, void (Loader::*read)(const json&)) {
+    return {
+        type, absent, [this, read](const json& j, const std::string&, const std::string&) { (this->*read)(j); }, {}};
+  }
+
+  void read_name(const json& name) {
+    if (!name.is_string()) throw error("/name", "expected a string, got " + json_type_name(name));
+    sweep_.name = name.get<std::string>();
+    check_name();
+  }
+
+  void check_name() const {
+    const std::string& name = sweep_.name;
+    if (name.empty() || name.find_first_of("/\\") != std::string::npos || name == "." || name == "..") {
+      throw error("/name", "expected a non-empty name without '/' (it names the default output folder)");
     }
-    if (base->is_string()) {
-      fs::path path = base->get<std::string>();
+  }
+
+  void read_base(const json& base) {
+    if (base.is_string()) {
+      fs::path path = base.get<std::string>();
       if (path.is_relative() && !file_.empty()) path = fs::path(file_).parent_path() / path;
       sweep_.base_label = path.lexically_normal().string();
       try {
@@ -175,35 +216,30 @@ class Loader {
       } catch (const ConfigError& e) {
         throw error("/base", e.what());
       }
-    } else if (base->is_object()) {
-      sweep_.base = *base;
+    } else if (base.is_object()) {
+      sweep_.base = base;
       sweep_.base_label = "the inline base";
     } else {
-      throw error("/base", "expected an experiment file name or an experiment object, got " + json_type_name(*base));
+      throw error("/base", "expected an experiment file name or an experiment object, got " + json_type_name(base));
     }
   }
 
-  void read_overrides(JsonObject& o) {
-    const json* ov = o.raw("overrides");
-    sweep_.overrides = json::object();
-    if (ov == nullptr) return;
-    if (!ov->is_object())
-      throw error("/overrides", "expected an object of JSON pointer: value, got " + json_type_name(*ov));
-    sweep_.overrides = *ov;
-    for (const auto& [pointer, value] : ov->items()) {
+  void read_overrides(const json& ov) {
+    if (!ov.is_object())
+      throw error("/overrides", "expected an object of JSON pointer: value, got " + json_type_name(ov));
+    sweep_.overrides = ov;
+    for (const auto& [pointer, value] : ov.items()) {
       const std::string path = "/overrides/" + escape_pointer(pointer);
       check_pointer(pointer, path);
       setters_.push_back({pointer, &value, path});
     }
   }
 
-  void read_axes(JsonObject& o) {
-    const json* axes = o.raw("axes");
-    if (axes == nullptr) return;
-    if (!axes->is_object()) {
-      throw error("/axes", "expected an object of JSON pointer: [values], got " + json_type_name(*axes));
+  void read_axes(const json& axes) {
+    if (!axes.is_object()) {
+      throw error("/axes", "expected an object of JSON pointer: [values], got " + json_type_name(axes));
     }
-    for (const auto& [pointer, values] : axes->items()) {  // nlohmann::json objects iterate sorted
+    for (const auto& [pointer, values] : axes.items()) {  // nlohmann::json objects iterate sorted
       Axis a;
       a.pointer = pointer;
       a.column = pointer;
@@ -227,20 +263,18 @@ class Loader {
     }
   }
 
-  void read_seeds(JsonObject& o) {
-    const json* seeds = o.raw("seeds");
-    if (seeds == nullptr) return;
+  void read_seeds(const json& seeds) {
     Axis a;
     a.pointer = kSeedPointer;
     a.column = "seed";
     a.sweep_path = "/seeds";
     a.seed = true;
     constexpr long long kMaxSeed = std::numeric_limits<int>::max();
-    if (seeds->is_array()) {
-      if (seeds->empty()) throw error("/seeds", "expected a non-empty list of seeds or {\"from\": A, \"to\": B}");
+    if (seeds.is_array()) {
+      if (seeds.empty()) throw error("/seeds", "expected a non-empty list of seeds or {\"from\": A, \"to\": B}");
       std::set<long long> seen;
-      for (std::size_t i = 0; i < seeds->size(); ++i) {
-        const json& s = (*seeds)[i];
+      for (std::size_t i = 0; i < seeds.size(); ++i) {
+        const json& s = seeds[i];
         if (!s.is_number_integer() && !s.is_number_unsigned()) {
           throw error(a.value_path(i), "expected an integer seed, got " + json_type_name(s));
         }
@@ -251,8 +285,8 @@ class Loader {
         if (!seen.insert(v).second) throw error(a.value_path(i), "the seed " + s.dump() + " appears twice");
         a.values.emplace_back(v);
       }
-    } else if (seeds->is_object()) {
-      JsonObject r(*seeds, "/seeds", file_);
+    } else if (seeds.is_object()) {
+      JsonObject r(seeds, "/seeds", file_);
       for (const char* key : {"from", "to"}) {
         if (!r.has(key)) throw r.error(key, "missing: a seed range is {\"from\": A, \"to\": B}, both included");
       }
@@ -267,7 +301,7 @@ class Loader {
       a.range = true;
       for (long long v = from; v <= to; ++v) a.values.emplace_back(v);
     } else {
-      throw error("/seeds", "expected a list of seeds or {\"from\": A, \"to\": B}, got " + json_type_name(*seeds));
+      throw error("/seeds", "expected a list of seeds or {\"from\": A, \"to\": B}, got " + json_type_name(seeds));
     }
     sweep_.axes.push_back(std::move(a));
   }
@@ -453,6 +487,12 @@ json Sweep::document(const Run& run) const {
 Experiment Sweep::experiment(const Run& run) const { return load_experiment(document(run)); }
 
 Sweep load_sweep(const nlohmann::json& doc, const std::string& file) { return Loader(doc, file).load(); }
+
+std::string sweep_field_table() {
+  const json none = json::object();
+  Loader defaults(none, "");
+  return field_table_markdown([&defaults](FieldVisitor& v) { defaults.visit(v); });
+}
 
 Sweep load_sweep_file(const std::string& file) { return load_sweep(read_json_file(file), file); }
 

@@ -8,6 +8,7 @@
 
 #include "polyform/json/config_error.hpp"
 #include "polyform/sweep/fnv1a.hpp"
+#include "support/docs_table.hpp"
 #include "sweep/sweep_support.hpp"
 
 namespace polyform::sweep {
@@ -211,6 +212,11 @@ TEST(SweepSpec, BadSweepsNameTheSweepFilesPath) {
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(FieldDocs, TheSweepsDocsTableIsTheWalksOutput) {
+  testing::expect_docs_table("docs/sweeps.md", sweep_field_table(), "src/sweep/sweep_spec.cpp");
+  EXPECT_EQ(testing::expect_complete_rows(sweep_field_table()), 6);
 }
 
 TEST(SweepSpec, ValueText) {

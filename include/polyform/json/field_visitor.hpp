@@ -37,7 +37,8 @@ struct VariantField {
   std::string_view absent;  ///< for the docs: what no value means, if not the written default
   /// Reads a present value; throws ConfigError naming `path` (file `file`) if it is not accepted.
   std::function<void(const nlohmann::json& value, const std::string& path, const std::string& file)> read;
-  /// The value to write, or nullopt to leave the key out.
+  /// The value to write, or nullopt to leave the key out. Empty for a format that is only read
+  /// (the sweep file): nothing is written, and the docs show `absent`.
   std::function<std::optional<nlohmann::json>()> write;
 };
 

@@ -65,6 +65,11 @@ Sweep load_sweep_file(const std::string& file);
 /// The same for a document already read; `file` labels errors and anchors a relative base.
 Sweep load_sweep(const nlohmann::json& doc, const std::string& file);
 
+/// The table of the sweep file's fields in docs/sweeps.md, the documenting visitor
+/// (json/field_visitor.hpp) over the walk that also drives load_sweep's reading of the file
+/// (tests/sweep/sweep_spec_test.cpp fails when the two differ).
+std::string sweep_field_table();
+
 /// The runs of share `task` of `of` (0 <= task < of): the indices i with i % of == task, in order.
 std::vector<std::size_t> share(std::size_t runs, std::size_t task, std::size_t of);
 
