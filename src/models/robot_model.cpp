@@ -73,13 +73,15 @@ void visit_body(FieldVisitor& v, RobotBody& b) {
 }
 
 void visit_controller(FieldVisitor& v, RobotModel::Controller& c) {
-  v.number({"k_v", "1/s", "speed loop of the low-level layer"}, c.speed_loop.k_v, kPositive);
-  v.number({"k_omega", "1/s", "yaw-rate loop"}, c.speed_loop.k_omega, kPositive);
+  v.number({"k_v", "1/s", "speed loop of the low-level layer: forward-speed error to acceleration"}, c.speed_loop.k_v,
+           kPositive);
+  v.number({"k_omega", "1/s", "yaw-rate loop: yaw-rate error to yaw acceleration"}, c.speed_loop.k_omega, kPositive);
   v.number({"xi_epsilon", "m/s", "width of the DFL's singular zone"}, c.dfl.xi_epsilon, kPositive);
   v.number({"stop_acceleration", "m/s^2", "stop zone: below this `|u|` ..."}, c.dfl.stop_acceleration, kNonNegative);
   v.number({"stop_speed", "m/s", "... and below this `|xi|` a robot brakes to rest and stays"}, c.dfl.stop_speed,
            kPositive);
-  v.number({"stop_time", "s", "time constant of braking to rest in the stop zone"}, c.dfl.stop_time, kPositive);
+  v.number({"stop_time", "s", "time constant of braking to rest (`xi -> 0`) in the stop zone"}, c.dfl.stop_time,
+           kPositive);
   v.number({"max_lead", "m/s", "anti-windup: `|xi - v|` never exceeds this"}, c.dfl.max_lead, kPositive);
   v.number({"min_turn_radius", "m", "`|omega| < |xi| / min_turn_radius`"}, c.dfl.min_turn_radius, kPositive);
   v.number({"acceleration_margin", "", "the cap is this fraction of the smallest derived limit"}, c.acceleration_margin,

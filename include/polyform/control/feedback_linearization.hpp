@@ -8,19 +8,20 @@
 
 namespace polyform {
 
+/// The robot model file's `controller` section gives each field's meaning and range (its walk,
+/// src/models/robot_model.cpp, and docs/physics.md); the comments here give units and what the
+/// walk does not say.
 struct DflParams {
-  /// m/s, width of the singular zone |xi| < xi_epsilon: there 1/xi is replaced by a bounded
-  /// odd cubic and the compensator is pushed forward (see command()).
+  /// m/s. In the singular zone 1/xi is replaced by a bounded odd cubic and the compensator is
+  /// pushed forward (see command()).
   double xi_epsilon = 1.0;
-  /// m/s^2 and m/s: a command shorter than stop_acceleration while |xi| < stop_speed means
-  /// "stay": the robot holds (xi decays to 0, omega = 0) until |u| exceeds 2 * stop_acceleration.
-  /// (A small command at speed, as when an overdamped law creeps toward its goal, is not a stop.)
+  /// m/s^2. A robot holds until |u| exceeds 2 * stop_acceleration (hysteresis).
   double stop_acceleration = 0.05;
+  /// m/s. A small command at speed, as when an overdamped law creeps toward its goal, is not a stop.
   double stop_speed = 0.02;
-  double stop_time = 0.5;  ///< s, time constant of xi -> 0 while holding
-  double max_lead = 1.0;   ///< m/s, anti-windup: |xi - v_measured| never exceeds this
-  /// m: |omega| < |xi| / min_turn_radius (smooth minimum), so that at low speed the robot curves
-  /// instead of pivoting (matters only at low speed: at 8 m/s it allows 8 rad/s).
+  double stop_time = 0.5;  ///< s
+  double max_lead = 1.0;   ///< m/s
+  /// m. A smooth minimum; it matters only at low speed (at 8 m/s it allows 8 rad/s).
   double min_turn_radius = 1.0;
 };
 

@@ -6,9 +6,11 @@
 
 namespace polyform {
 
+/// The robot model file's `controller.k_v` and `k_omega` (their meaning: its walk,
+/// src/models/robot_model.cpp, and docs/physics.md).
 struct SpeedLoopGains {
-  double k_v = 8.0;      ///< 1/s, forward-speed error to acceleration
-  double k_omega = 8.0;  ///< 1/s, yaw-rate error to yaw acceleration
+  double k_v = 8.0;      ///< 1/s
+  double k_omega = 8.0;  ///< 1/s
 };
 
 struct WheelTorques {

@@ -1,41 +1,39 @@
 #pragma once
 // The body of a differential-drive robot: what the physics builds (physics/diff_drive_body.hpp),
 // what the frames and the replay page draw, and the physical half of a robot model file
-// (models/robot_model.hpp reads it). One type for all of them. Lengths in m, masses in kg,
-// torques in N m.
+// (models/robot_model.hpp reads it). One type for all of them. Each field's meaning and range
+// is in the robot model file's walk (visit_robot_model, src/models/robot_model.cpp) and in
+// docs/physics.md; the comments here give the units (the coefficients of friction have none).
 
 namespace polyform {
 
 struct RobotBody {
-  /// A box; its centre is also the chassis centre of mass.
   struct Chassis {
-    double length = 2.0;             ///< m, along the heading
+    double length = 2.0;             ///< m
     double width = 1.0;              ///< m
     double height = 0.4;             ///< m
     double mass = 300.0;             ///< kg
-    double offset = 0.3;             ///< m, box centre ahead of the axle midpoint (d)
-    double ground_clearance = 0.15;  ///< m, underside above the ground
-    double friction = 0.0;           ///< Coulomb coefficient of the chassis and its caster
+    double offset = 0.3;             ///< m
+    double ground_clearance = 0.15;  ///< m
+    double friction = 0.0;
   } chassis;
 
-  /// Two driven wheels (spheres for contact, solid-cylinder inertia).
   struct Wheels {
     double radius = 0.35;      ///< m
     double width = 0.2;        ///< m
     double mass = 20.0;        ///< kg, each
-    double track_width = 1.3;  ///< m, between wheel centres (2 b)
-    double friction = 0.9;     ///< Coulomb coefficient (multiplied by the ground's)
+    double track_width = 1.3;  ///< m
+    double friction = 0.9;
   } wheels;
 
-  /// One passive caster under the chassis, ahead of the axle, modelled as a frictionless ball.
   struct Caster {
-    double position = 1.1;  ///< m, contact point ahead of the axle midpoint (c)
+    double position = 1.1;  ///< m
     double radius = 0.15;   ///< m
   } caster;
 
   struct Motor {
     double torque_limit = 350.0;  ///< N m per wheel
-    double brake_torque = 350.0;  ///< N m per wheel, holding brake of a failed robot
+    double brake_torque = 350.0;  ///< N m per wheel
   } motor;
 };
 

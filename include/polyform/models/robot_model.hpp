@@ -1,8 +1,9 @@
 #pragma once
 // A differential-drive robot model file (assets/robots/<name>.json): what the body is made of,
-// what its motors can do (physics/robot_body.hpp), and the gains of its low-level controller
+// what its motors can do (geometry/robot_body.hpp), and the gains of its low-level controller
 // (control/). Read here, where both halves are known, so that the physics needs no control.
-// docs/physics.md is the user-facing reference. Lengths in m, masses in kg, torques in N m.
+// Each field's key, unit, range and meaning is in its walk, visit_robot_model
+// (src/models/robot_model.cpp), and in the table in docs/physics.md that is generated from it.
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -22,15 +23,15 @@ struct RobotModel {
   std::string name = "diff_drive";
   std::string description;
 
-  /// The body: chassis, wheels, caster and motors (the file's sections of those names).
+  /// The file's sections chassis, wheels, caster and motor.
   RobotBody body;
 
-  /// The controller tuned to this vehicle: the control layer's own parameters (the file's
-  /// `controller` section holds their fields side by side).
+  /// The file's `controller` section: the control layer's own parameters, whose fields the
+  /// section holds side by side.
   struct Controller {
     SpeedLoopGains speed_loop;
     DflParams dfl;
-    double acceleration_margin = 0.75;  ///< fraction of the derived limit used as the cap
+    double acceleration_margin = 0.75;
     /// Turning on the spot and following a unicycle agent (not in the file yet: the defaults).
     CommanderParams commander;
   } controller;

@@ -30,17 +30,20 @@ struct Axis {
   [[nodiscard]] std::string value_path(std::size_t i) const;
 };
 
-struct Sweep {               // NOLINT(bugprone-exception-escape): as RunRecord, nlohmann::json's noexcept move
-  std::string name;          ///< "name", default: the sweep file's stem
+/// A loaded sweep file. The file's keys (name, base, overrides, render; axes and seeds, which
+/// become `axes`) are described by its walk (sweep_spec.cpp) and in docs/sweeps.md; the comments
+/// here say what the walk does not.
+struct Sweep {  // NOLINT(bugprone-exception-escape): as RunRecord, nlohmann::json's noexcept move
+  std::string name;
   std::string file;          ///< the sweep file ("" for an in-memory document)
-  nlohmann::json base;       ///< the base experiment document, as read
-  std::string base_label;    ///< where the base came from (file name or "inline")
-  nlohmann::json overrides;  ///< pointer -> value, applied to every run
-  bool render = false;       ///< "render": runs keep their render section when true
-  std::vector<Axis> axes;    ///< non-seed axes sorted by pointer, then the seeds axis
-  nlohmann::json run_base;   ///< the base with the overrides and the render flag: every run's start
-  RunList runs;              ///< the product, first axis outermost, seeds innermost
-  std::size_t groups = 1;    ///< number of combinations of the non-seed axes
+  nlohmann::json base;       ///< the base experiment's document (a base file name's file, read)
+  std::string base_label;    ///< where the base came from (its file name or "the inline base")
+  nlohmann::json overrides;  ///< as in the file (an empty object when it has none)
+  bool render = false;
+  std::vector<Axis> axes;   ///< non-seed axes sorted by pointer, then the seeds axis
+  nlohmann::json run_base;  ///< the base with the overrides and the render flag: every run's start
+  RunList runs;             ///< the product, first axis outermost, seeds innermost
+  std::size_t groups = 1;   ///< number of combinations of the non-seed axes
   /// Identity of the resolved sweep (16 hex digits): FNV-1a of the JSON text
   /// {"axes": [{"column", "pointer"} ...], "runs": [{"experiment", "id", "values"} ...]} with each
   /// run's resolved experiment (to_json). sweep.json in the output folder stores it.
