@@ -476,17 +476,9 @@ void visit_experiment(FieldVisitor& v, Experiment& e) {
 }
 
 void read_fields(const nlohmann::json& doc, const std::string& file, Experiment& e) {
-  read_fields(doc, file, "experiment", [&e](FieldVisitor& v) { visit_experiment(v, e); });
+  read_fields(doc, file, "experiment", e, visit_experiment);
 }
-
-nlohmann::json to_json(const Experiment& experiment) {
-  Experiment e = experiment;  // the walk takes fields by reference; the writer changes none
-  return write_fields([&e](FieldVisitor& v) { visit_experiment(v, e); });
-}
-
-std::string field_table_markdown() {
-  Experiment e;
-  return field_table_markdown([&e](FieldVisitor& v) { visit_experiment(v, e); });
-}
+nlohmann::json to_json(const Experiment& e) { return write_fields(e, visit_experiment); }
+std::string field_table_markdown() { return field_table_markdown(visit_experiment); }
 
 }  // namespace polyform

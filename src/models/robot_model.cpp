@@ -105,20 +105,13 @@ RobotModel load_robot_model(const std::string& path) { return parse_robot_model(
 
 RobotModel parse_robot_model(const nlohmann::json& j, const std::string& file) {
   RobotModel model;
-  read_fields(j, file, "robot model", [&model](FieldVisitor& v) { visit_robot_model(v, model); });
+  read_fields(j, file, "robot model", model, visit_robot_model);
   check_geometry(model.body, file);
   return model;
 }
 
-nlohmann::json to_json(const RobotModel& model) {
-  RobotModel m = model;  // the walk takes fields by reference; the writer changes none
-  return write_fields([&m](FieldVisitor& v) { visit_robot_model(v, m); });
-}
-
-std::string robot_model_field_table() {
-  RobotModel defaults;
-  return field_table_markdown([&defaults](FieldVisitor& v) { visit_robot_model(v, defaults); });
-}
+nlohmann::json to_json(const RobotModel& model) { return write_fields(model, visit_robot_model); }
+std::string robot_model_field_table() { return field_table_markdown(visit_robot_model); }
 
 DriveModel drive_model(const RobotModel& model) {
   const RobotBody& m = model.body;

@@ -142,4 +142,22 @@ void read_fields(const nlohmann::json& doc, const std::string& file, std::string
 /// unit, range, meaning), the defaults being the values the walk's object holds.
 [[nodiscard]] std::string field_table_markdown(const FieldWalk& walk);
 
+// The same for a walk over an object of type T, `void walk(FieldVisitor&, T&)`.
+template <class T>
+void read_fields(const nlohmann::json& doc, const std::string& file, std::string_view format, T& object,
+                 void (*walk)(FieldVisitor&, T&)) {
+  read_fields(doc, file, format, [&object, walk](FieldVisitor& v) { walk(v, object); });
+}
+/// `object` is a copy: the walk takes fields by reference, and the writer changes none.
+template <class T>
+[[nodiscard]] nlohmann::json write_fields(T object, void (*walk)(FieldVisitor&, T&)) {
+  return write_fields([&object, walk](FieldVisitor& v) { walk(v, object); });
+}
+/// The defaults are those of a default-constructed T.
+template <class T>
+[[nodiscard]] std::string field_table_markdown(void (*walk)(FieldVisitor&, T&)) {
+  T defaults;
+  return field_table_markdown([&defaults, walk](FieldVisitor& v) { walk(v, defaults); });
+}
+
 }  // namespace polyform
