@@ -72,6 +72,26 @@ void visit_body(FieldVisitor& v, RobotBody& b) {
   });
 }
 
+void visit_commander(FieldVisitor& v, CommanderParams& k) {
+  v.number({"turn_speed", "m/s", "measured feed: a robot slower than this may turn on the spot"}, k.turn_speed,
+           kPositive);
+  v.number({"turn_command", "m/s^2", "a command shorter than this is a stop, not a direction to turn to"},
+           k.turn_command, kNonNegative);
+  v.number({"turn_start", "rad", "a slow robot whose command is this far off its axis turns on the spot"}, k.turn_start,
+           {0.0, 1.5707963267948966});
+  v.number({"turn_done", "rad", "... until its axis is within this of the command"}, k.turn_done,
+           {0.0, 1.5707963267948966});
+  v.number({"spot_speed", "m/s", "virtual feed: a unicycle agent slower than this turns on the spot"}, k.spot_speed,
+           kPositive);
+  v.number({"robot_speed", "m/s", "virtual feed: a robot slower than this turns with its agent"}, k.robot_speed,
+           kPositive);
+  v.number({"spot_angle", "rad", "virtual feed: the heading difference worth turning for"}, k.spot_angle, kNonNegative);
+  v.number({"place_tolerance", "m", "virtual feed: a robot farther than this from its agent drives there first"},
+           k.place_tolerance, kNonNegative);
+  v.number({"align_gain", "1/s", "turning on the spot: yaw rate per rad of heading error"}, k.align_gain, kPositive);
+  v.number({"align_max_rate", "rad/s", "turning on the spot: the largest yaw rate"}, k.align_max_rate, kPositive);
+}
+
 void visit_controller(FieldVisitor& v, RobotModel::Controller& c) {
   v.number({"k_v", "1/s", "speed loop of the low-level layer: forward-speed error to acceleration"}, c.speed_loop.k_v,
            kPositive);
@@ -86,6 +106,9 @@ void visit_controller(FieldVisitor& v, RobotModel::Controller& c) {
   v.number({"min_turn_radius", "m", "`|omega| < |xi| / min_turn_radius`"}, c.dfl.min_turn_radius, kPositive);
   v.number({"acceleration_margin", "", "the cap is this fraction of the smallest derived limit"}, c.acceleration_margin,
            {0.0, 1.0, true, false});
+  v.section(
+      {"commander", "", "turning on the spot, which a robot that cannot move sideways does first (docs/physics.md)"},
+      [&] { visit_commander(v, c.commander); });
 }
 
 }  // namespace

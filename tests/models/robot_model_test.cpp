@@ -104,7 +104,10 @@ TEST(RobotModel, EveryFieldRoundTripsWithANonDefaultValue) {
     "motor": {"torque_limit": 300, "brake_torque": 320},
     "controller": {"k_v": 7.1, "k_omega": 7.2, "xi_epsilon": 1.3, "stop_acceleration": 0.04,
                    "stop_speed": 0.015, "stop_time": 0.6, "max_lead": 1.4, "min_turn_radius": 1.5,
-                   "acceleration_margin": 0.7}
+                   "acceleration_margin": 0.7,
+                   "commander": {"turn_speed": 0.12, "turn_command": 0.11, "turn_start": 0.6, "turn_done": 0.12,
+                                 "spot_speed": 0.35, "robot_speed": 0.55, "spot_angle": 0.2, "place_tolerance": 0.06,
+                                 "align_gain": 2.5, "align_max_rate": 0.9}}
   })");
   const RobotModel m = parse_robot_model(doc, "x.json");
   EXPECT_EQ(to_json(m), doc);

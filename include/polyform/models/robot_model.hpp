@@ -32,7 +32,7 @@ struct RobotModel {
     SpeedLoopGains speed_loop;
     DflParams dfl;
     double acceleration_margin = 0.75;
-    /// Turning on the spot and following a unicycle agent (not in the file yet: the defaults).
+    /// Turning on the spot and following a unicycle agent.
     CommanderParams commander;
   } controller;
 };
