@@ -338,6 +338,10 @@ void visit_sensing(FieldVisitor& v, SensingSpec& s) {
     v.number({"rate_hz", "Hz", "range_bearing: readings per second (0: every control step)"}, rb.rate_hz,
              {0.0, 10000.0});
     v.number({"latency", "s", "range_bearing: from a reading to its use"}, rb.latency, {0.0, 10.0});
+    v.boolean({"predict", "",
+               "range_bearing: move each reading on by its age (latency and hold) times the neighbour's velocity "
+               "as known: latency compensated by prediction"},
+              rb.predict);
   });
   v.section({"velocities", "", "how a robot knows the velocities of those it perceives"}, [&] {
     v.choice({"model", "",

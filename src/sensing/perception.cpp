@@ -203,13 +203,16 @@ void Perception::view(int id, RobotView& out) {
   if (tick != readings_tick_) take_readings(tick);
   refresh_velocities();
   if (static_cast<std::size_t>(id) + 1 >= seen_offset_.size()) return;  // not there at the reading
+  // A reading is this old when it is used: the latency and the time it has been held.
+  const double age = spec_.range_bearing.predict ? static_cast<double>(newest_ - reading_step(tick)) * dt_ : 0.0;
   for (int e = seen_offset_[static_cast<std::size_t>(id)]; e < seen_offset_[static_cast<std::size_t>(id) + 1]; ++e) {
     const Seen& s = seen_[static_cast<std::size_t>(e)];
     const RobotState& truth = now->at(static_cast<std::size_t>(s.target));
     if (!truth.active) continue;  // failed since: a circle of the law's
-    out.agents.push_back({s.q, s.p});
+    const Eigen::Vector2d q = s.q + s.p * age;
+    out.agents.push_back({q, s.p});
     out.ids.push_back(s.target);
-    const double err = (s.q - truth.q).norm();
+    const double err = (q - truth.q).norm();
     stats_.position_error_max = std::max(stats_.position_error_max, err);
     stats_.velocity_error_max = std::max(stats_.velocity_error_max, (s.p - truth.p).norm());
     stats_.position_error_sum2 += err * err;

@@ -60,7 +60,7 @@ json every_field_random() {
     "sensing": {"seed": 5,
                 "neighbours": {"model": "range_bearing", "max_range": 30, "range_noise": 0.2,
                                "range_noise_fraction": 0.01, "bearing_noise": 0.02, "detection_probability": 0.9,
-                               "field_of_view": 3, "rate_hz": 20, "latency": 0.05},
+                               "field_of_view": 3, "rate_hz": 20, "latency": 0.05, "predict": true},
                 "velocities": {"model": "communicated", "rate_hz": 5, "latency": 0.2, "loss_probability": 0.2,
                                "range": 40, "difference_readings": 4}}
   })");

@@ -89,6 +89,26 @@ TEST(Perception, WhatIsSeenAtTIsTheTruthAtTMinusTheLatency) {
   }
 }
 
+TEST(Perception, PredictionMovesAReadingOnByItsAge) {
+  // 10 Hz readings used 0.1 s late, moved on by their age at the neighbour's velocity: a
+  // neighbour moving straight is where it is now.
+  SensingSpec spec;
+  spec.neighbours = SensingSpec::Neighbours::RangeBearing;
+  spec.range_bearing.rate_hz = 10.0;
+  spec.range_bearing.latency = 0.1;
+  spec.range_bearing.predict = true;
+  Perception p(spec, 25.0, kDt);
+  const Eigen::Vector2d v(1.5, -0.5);
+  RobotView view;
+  for (long s = 0; s < 90; ++s) {
+    p.record(s, two(s, Eigen::Vector2d(5.0, 2.0), v));
+    p.view(0, view);
+    if (s < 6) continue;
+    ASSERT_EQ(view.agents.size(), 2U);
+    EXPECT_NEAR((view.agents[1].q - two(s, Eigen::Vector2d(5.0, 2.0), v)[1].q).norm(), 0.0, 1e-12) << "step " << s;
+  }
+}
+
 TEST(Perception, AReadingIsHeldUntilTheSensorsNextTick) {
   SensingSpec spec;
   spec.neighbours = SensingSpec::Neighbours::RangeBearing;

@@ -159,6 +159,8 @@ struct SensingSpec {
     double field_of_view = 6.283185307179586;  ///< rad, centred on the heading
     double rate_hz = 0.0;                      ///< readings per second; 0: every control step
     double latency = 0.0;                      ///< s, from a reading to its use
+    /// Each reading moved on by its age times the neighbour's known velocity (prediction).
+    bool predict = false;
 
     bool operator==(const RangeBearing&) const = default;
   } range_bearing;
