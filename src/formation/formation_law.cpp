@@ -17,10 +17,17 @@ constexpr double kRingCentreRadius = 1e-9;  // m
 // the grid is searched about every 100 steps, and there are (1.2)^2 = 1.44 times as many
 // candidates as neighbours at uniform density to filter each step.
 constexpr double kSkinPerRange = 0.2;
-// pair_flags_: within range at this step; within the barrier's reach only; and the barrier acts.
+// pair_flags_: within range at this step; within the barrier's reach only.
 constexpr char kNeighbour = 1;
 constexpr char kReach = 4;
-constexpr char kBarrierOn = 2;
+
+// The barrier's force on a pair at ||q_ij|| = norm: f of the gap less the distance needed to stop
+// the closing speed -(p_j - p_i) . q_ij / ||q_ij||, the same seen from either agent (barrier.hpp).
+double barrier_force(const Barrier& barrier, const Eigen::Vector2d& q_ij, double norm, const Eigen::Vector2d& p_i,
+                     const Eigen::Vector2d& p_j, double braking) {
+  const double closing = braking > 0.0 && norm > 0.0 ? -(p_j - p_i).dot(q_ij) / norm : 0.0;
+  return barrier.force(Barrier::braking_gap(norm, closing, braking));
+}
 
 // Where the candidates are searched: the sensing range, or the barrier's reach beyond it.
 double search_range(const LawParams& p, double r_m) {
@@ -135,29 +142,26 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
   terms.u_beta.assign(n, Eigen::Vector2d::Zero());
   terms.u_gamma.assign(n, Eigen::Vector2d::Zero());
   copy_positions(agents);
-  const double eps = params_.epsilon;
-  const bool complete = params_.adjacency == LawParams::Adjacency::Complete;
-  Eigen::Vector2d p_sum = Eigen::Vector2d::Zero();
-  if (complete) {
-    for (const auto& a : agents) p_sum += a.p;
-  }
-  const bool ring = params_.gamma == LawParams::Gamma::Ring;
-  const double R_ref = ring ? ring_reference(static_cast<int>(team_ > 0 ? team_ : n)).R_ref : 0.0;
-  const Barrier barrier(params_.barrier_range, params_.k_barrier);
-  const bool around = params_.gamma_route == LawParams::GammaRoute::AroundObstacles && !obstacles.empty();
-  // The obstacles are regrouped only when they change (a failure adds one), not every step.
-  if (around && !routes_.built_for(obstacles))
-    routes_.reset(obstacles, params_.obstacle_margin, params_.route_clearance);
-  // Stopped robots alone leave nothing to go around: the printed term, without a route query per agent.
-  const bool route = around && !routes_.discs().empty();
-
   // Verlet candidates (a superset of the neighbours, refreshed by the grid only when needed);
-  // each candidate pair's terms are computed once, at the turn of its lower agent, and used by
-  // both: phi_alpha, n_ij, the barrier and a_ij are symmetric in (i, j) and their vectors
-  // change sign exactly, so agent i's sums below, taken over its neighbours in ascending order,
-  // are the same numbers as computing every entry of find_neighbours' lists afresh.
+  // each candidate pair's terms are computed once and used by both agents: phi_alpha, n_ij, the
+  // barrier and a_ij are symmetric in (i, j) and their vectors change sign exactly, so agent i's
+  // sums, taken over its neighbours in ascending order, are the same numbers as computing every
+  // entry of find_neighbours' lists afresh.
   verlet_.refresh(positions_, search_range_);
   if (verlet_.searches() != paired_search_) pair_candidates();
+  pair_distances(agents);
+  pair_bumps();
+  pair_terms(agents);
+  list_neighbours();
+  // u_alpha_i: the barrier's forces subtracted first, then (12) added, in this order (to the bit).
+  add_barrier(terms.u_alpha);
+  add_u_alpha(agents, terms.u_alpha);
+  set_u_beta(agents, obstacles, terms.u_beta);
+  set_u_gamma(agents, centre, obstacles, terms.u_gamma);
+}
+
+// q_ij = q_j - q_i, ||q_ij||, z = ||q_ij||_sigma (5) and the flags of each candidate pair, i < j
+void FormationLaw::pair_distances(std::span<const Agent> agents) {
   const NeighbourLists& candidates = verlet_.candidates();
   const double range2 = potentials_.distances().r_m * potentials_.distances().r_m;
   const double reach2 = search_range_ * search_range_;  // range2 unless the barrier looks further
@@ -167,17 +171,9 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
   pair_z_.resize(pair_count_);
   pair_bump_.resize(pair_count_);
   pair_gradient_.resize(pair_count_);
-  pair_barrier_.resize(pair_count_);
   pair_flags_.resize(pair_count_);
   pair_a_.resize(pair_count_);
-  lists_.offset.resize(n + 1);
-  lists_.index.resize(candidates.index.size());
-  lists_.offset[0] = 0;
-  int listed = 0;
-
-  // Every pair's distance first, then all the bumps' cosines in a row (libm's cos is half the
-  // law's time; a loop of nothing else keeps it busy), then the rest of each pair's terms.
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < agents.size(); ++i) {
     for (int e = first_above_[i]; e < candidates.offset[i + 1]; ++e) {
       const int k = candidate_pair_[e];
       const Eigen::Vector2d q_ij = agents[candidates.index[e]].q - agents[i].q;
@@ -187,85 +183,144 @@ void FormationLaw::compute_terms(std::span<const Agent> agents, const CentreStat
       pair_norm2_[k] = norm2;
       const double norm = std::sqrt(norm2);  // q_ij.norm()
       pair_norm_[k] = norm;
-      pair_z_[k] = sigma_norm(norm, eps);
+      pair_z_[k] = sigma_norm(norm, params_.epsilon);
     }
   }
+}
+
+// rho_h(z / r_alpha) of each neighbour pair   (7)
+void FormationLaw::pair_bumps() {
+  // All the cosines in a row: libm's cos is half the law's time, and a loop of nothing else keeps it busy.
   for (std::size_t k = 0; k < pair_count_; ++k) {
     if ((pair_flags_[k] & kNeighbour) != 0) pair_bump_[k] = potentials_.bump_alpha(pair_z_[k]);
   }
+}
 
-  for (std::size_t i = 0; i < n; ++i) {
-    const Agent& ai = agents[i];
-    const int end = candidates.offset[i + 1];
-    // The pairs with the agents above i (those below were done at their turn).
-    for (int e = first_above_[i]; e < end; ++e) {
-      const int k = candidate_pair_[e];
+// Each pair's phi_alpha(z) n_ij (13) and a_ij (1), and its barrier's f q_ij / ||q_ij|| where f > 0
+void FormationLaw::pair_terms(std::span<const Agent> agents) {
+  const NeighbourLists& candidates = verlet_.candidates();
+  const Barrier barrier(params_.barrier_range, params_.k_barrier);
+  const bool complete = params_.adjacency == LawParams::Adjacency::Complete;
+  barriers_.clear();
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    for (int e = first_above_[i]; e < candidates.offset[i + 1]; ++e) {
+      const auto k = static_cast<std::size_t>(candidate_pair_[e]);
       if (pair_flags_[k] == 0) continue;  // neither a neighbour nor within the barrier's reach
-      const bool neighbour = (pair_flags_[k] & kNeighbour) != 0;
-      const Eigen::Vector2d& q_ij = pair_q_[k];
-      const double norm2 = pair_norm2_[k];
-      const double norm = pair_norm_[k];
-      const double z = pair_z_[k];
-      // pair_gradient(q_ij, z), with ||q_ij||^2 and the bump known.
-      if (neighbour) pair_gradient_[k] = potentials_.phi_alpha(z, pair_bump_[k]) * n_ij(q_ij, norm2, norm);
-      if (barrier.on()) {
-        // Closing speed -(p_j - p_i) . q_ij / ||q_ij||: the same seen from either agent.
-        const double closing = params_.barrier_braking > 0.0 && norm > 0.0
-                                   ? -(agents[candidates.index[e]].p - ai.p).dot(q_ij) / norm
-                                   : 0.0;
-        if (const double f = barrier.force(Barrier::braking_gap(norm, closing, params_.barrier_braking)); f > 0.0) {
-          pair_barrier_[k] = f * (norm2 > 0.0 ? Eigen::Vector2d(q_ij / norm) : q_ij);  // q_ij.normalized()
-          pair_flags_[k] |= kBarrierOn;
-        }
+      if ((pair_flags_[k] & kNeighbour) != 0) {
+        const double z = pair_z_[k];
+        // pair_gradient(q_ij, z), with ||q_ij||^2 and the bump known.
+        pair_gradient_[k] = potentials_.phi_alpha(z, pair_bump_[k]) * n_ij(pair_q_[k], pair_norm2_[k], pair_norm_[k]);
+        pair_a_[k] = complete ? 0.0 : potentials_.a_ij(z, pair_bump_[k]);
       }
-      if (neighbour) pair_a_[k] = complete ? 0.0 : potentials_.a_ij(z, pair_bump_[k]);
-    }
-
-    // u_alpha = k_f1 sum phi_alpha(||q_j - q_i||_s) n_ij + k_f2 sum a_ij (p_j - p_i)   (12)
-    Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
-    Eigen::Vector2d consensus = Eigen::Vector2d::Zero();
-    for (int e = candidates.offset[i]; e < end; ++e) {
-      const int k = candidate_pair_[e];
-      const char flags = pair_flags_[k];
-      if (flags == 0) continue;
+      if (!barrier.on()) continue;
       const int j = candidates.index[e];
-      // Below i the pair's terms are those seen from j: -phi n_ji = phi n_ij, exactly.
-      const bool below = e < first_above_[i];
-      if ((flags & kBarrierOn) != 0) terms.u_alpha[i] -= below ? Eigen::Vector2d(-pair_barrier_[k]) : pair_barrier_[k];
-      if ((flags & kNeighbour) == 0) continue;  // within the barrier's reach only
-      lists_.index[listed++] = j;
-      gradient += below ? Eigen::Vector2d(-pair_gradient_[k]) : pair_gradient_[k];
-      if (!complete) consensus += pair_a_[k] * (agents[j].p - ai.p);
-    }
-    lists_.offset[i + 1] = listed;
-    if (complete) consensus = p_sum - static_cast<double>(n) * ai.p;
-    terms.u_alpha[i] += params_.k_f1 * gradient + params_.k_f2 * consensus;
-
-    terms.u_beta[i] = obstacle_term(ai, obstacles, params_, potentials_, barrier);  // (26)
-
-    const Eigen::Vector2d from_centre = ai.q - centre.q_c;
-    const Eigen::Vector2d damping = -params_.k_c2 * (ai.p - centre.p_c);
-    // The pull's target: q_c, or the ring's closest point q_c + R_ref e_i. Around the obstacles
-    // it keeps its magnitude k_c1 ||target - q_i|| and takes the route's first leg.
-    const double rho = from_centre.norm();
-    Eigen::Vector2d target = centre.q_c;
-    std::optional<Eigen::Vector2d> leg;
-    if (route && (!ring || rho >= kRingCentreRadius)) {
-      if (ring) target += R_ref / rho * from_centre;
-      leg = routes_.first_leg(ai.q, target);
-    }
-    if (leg) {
-      terms.u_gamma[i] = params_.k_c1 * (target - ai.q).norm() * *leg + damping;
-    } else if (!ring) {
-      // u_gamma = -k_c1 (q_i - q_c) - k_c2 (p_i - p_c)   (14)
-      terms.u_gamma[i] = -params_.k_c1 * from_centre + damping;
-    } else {
-      // u_gamma = -k_c1 (rho_i - R_ref) e_i - k_c2 (p_i - p_c)   (14), ring option
-      terms.u_gamma[i] = damping;
-      if (rho >= kRingCentreRadius) terms.u_gamma[i] -= params_.k_c1 * (rho - R_ref) / rho * from_centre;
+      const double norm = pair_norm_[k];
+      if (const double f = barrier_force(barrier, pair_q_[k], norm, agents[i].p, agents[j].p, params_.barrier_braking);
+          f > 0.0) {
+        const Eigen::Vector2d& q_ij = pair_q_[k];
+        barriers_.push_back({static_cast<int>(i), j, f * (pair_norm2_[k] > 0.0 ? Eigen::Vector2d(q_ij / norm) : q_ij)});
+      }
     }
   }
+}
+
+// The neighbours j of each i, ||q_j - q_i|| < r, in the candidates' order (lists_)
+void FormationLaw::list_neighbours() {
+  const NeighbourLists& candidates = verlet_.candidates();
+  const std::size_t n = candidates.offset.size() - 1;
+  lists_.offset.resize(n + 1);
+  lists_.index.resize(candidates.index.size());
+  neighbour_pair_.resize(candidates.index.size());
+  lists_.offset[0] = 0;
+  int listed = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int e = candidates.offset[i]; e < candidates.offset[i + 1]; ++e) {
+      const int k = candidate_pair_[e];
+      if ((pair_flags_[k] & kNeighbour) == 0) continue;
+      lists_.index[listed] = candidates.index[e];
+      neighbour_pair_[listed++] = {k, e < first_above_[i]};
+    }
+    lists_.offset[i + 1] = listed;
+  }
   lists_.index.resize(static_cast<std::size_t>(listed));
+}
+
+// u_alpha_i -= sum_j f(s_ij) q_ij / ||q_ij||, the collision barrier (barrier.hpp). Pair by pair in
+// their numbering's order, which is each agent's candidates' order.
+void FormationLaw::add_barrier(std::vector<Eigen::Vector2d>& u_alpha) const {
+  for (const PairBarrier& b : barriers_) {
+    u_alpha[static_cast<std::size_t>(b.i)] -= b.force;
+    u_alpha[static_cast<std::size_t>(b.j)] -= Eigen::Vector2d(-b.force);  // seen from j: -f q_ji / ||q_ji||
+  }
+}
+
+// u_alpha = k_f1 sum phi_alpha(||q_j - q_i||_s) n_ij + k_f2 sum a_ij (p_j - p_i)   (12)
+void FormationLaw::add_u_alpha(std::span<const Agent> agents, std::vector<Eigen::Vector2d>& u_alpha) const {
+  const bool complete = params_.adjacency == LawParams::Adjacency::Complete;
+  Eigen::Vector2d p_sum = Eigen::Vector2d::Zero();
+  if (complete) {
+    for (const auto& a : agents) p_sum += a.p;
+  }
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const Agent& ai = agents[i];
+    Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
+    Eigen::Vector2d consensus = Eigen::Vector2d::Zero();
+    for (int l = lists_.offset[i]; l < lists_.offset[i + 1]; ++l) {
+      const auto [k, below] = neighbour_pair_[l];
+      // Below i the pair's terms are those seen from j: -phi n_ji = phi n_ij, exactly.
+      gradient += below ? Eigen::Vector2d(-pair_gradient_[k]) : pair_gradient_[k];
+      if (!complete) consensus += pair_a_[k] * (agents[lists_.index[l]].p - ai.p);
+    }
+    if (complete) consensus = p_sum - static_cast<double>(agents.size()) * ai.p;
+    u_alpha[i] += params_.k_f1 * gradient + params_.k_f2 * consensus;
+  }
+}
+
+// u_beta: the obstacles' beta-agents   (26)
+void FormationLaw::set_u_beta(std::span<const Agent> agents, std::span<const Circle> obstacles,
+                              std::vector<Eigen::Vector2d>& u_beta) const {
+  const Barrier barrier(params_.barrier_range, params_.k_barrier);
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    u_beta[i] = obstacle_term(agents[i], obstacles, params_, potentials_, barrier);
+  }
+}
+
+// u_gamma: the pull to q_c, or the ring, or along the route   (14)
+void FormationLaw::set_u_gamma(std::span<const Agent> agents, const CentreState& centre,
+                               std::span<const Circle> obstacles, std::vector<Eigen::Vector2d>& u_gamma) {
+  const bool ring = params_.gamma == LawParams::Gamma::Ring;
+  const double R_ref = ring ? ring_reference(static_cast<int>(team_ > 0 ? team_ : agents.size())).R_ref : 0.0;
+  const bool around = params_.gamma_route == LawParams::GammaRoute::AroundObstacles && !obstacles.empty();
+  // The obstacles are regrouped only when they change (a failure adds one), not every step.
+  if (around && !routes_.built_for(obstacles))
+    routes_.reset(obstacles, params_.obstacle_margin, params_.route_clearance);
+  // Stopped robots alone leave nothing to go around: the printed term, without a route query per agent.
+  const bool route = around && !routes_.discs().empty();
+  for (std::size_t i = 0; i < agents.size(); ++i) u_gamma[i] = gamma_term(agents[i], centre, R_ref, route);
+}
+
+// u_gamma of one agent   (14)
+Eigen::Vector2d FormationLaw::gamma_term(const Agent& a, const CentreState& centre, double R_ref, bool route) const {
+  const bool ring = params_.gamma == LawParams::Gamma::Ring;
+  const Eigen::Vector2d from_centre = a.q - centre.q_c;
+  const Eigen::Vector2d damping = -params_.k_c2 * (a.p - centre.p_c);
+  // The pull's target: q_c, or the ring's closest point q_c + R_ref e_i. Around the obstacles
+  // it keeps its magnitude k_c1 ||target - q_i|| and takes the route's first leg.
+  const double rho = from_centre.norm();
+  Eigen::Vector2d target = centre.q_c;
+  std::optional<Eigen::Vector2d> leg;
+  if (route && (!ring || rho >= kRingCentreRadius)) {
+    if (ring) target += R_ref / rho * from_centre;
+    leg = routes_.first_leg(a.q, target);
+  }
+  // u_gamma = k_c1 ||target - q_i|| leg - k_c2 (p_i - p_c): (14) along the route
+  if (leg) return params_.k_c1 * (target - a.q).norm() * *leg + damping;
+  // u_gamma = -k_c1 (q_i - q_c) - k_c2 (p_i - p_c)   (14)
+  if (!ring) return -params_.k_c1 * from_centre + damping;
+  // u_gamma = -k_c1 (rho_i - R_ref) e_i - k_c2 (p_i - p_c)   (14), ring option
+  Eigen::Vector2d u = damping;
+  if (rho >= kRingCentreRadius) u -= params_.k_c1 * (rho - R_ref) / rho * from_centre;
+  return u;
 }
 
 Energy FormationLaw::energy(std::span<const Agent> agents, const CentreState& centre,

@@ -77,6 +77,18 @@ class FormationLaw final : public Law {
   [[nodiscard]] Eigen::Vector2d n_ij(const Eigen::Vector2d& q_ij) const;
   /// n_ij with ||q_ij||^2 and ||q_ij|| already known (the per-pair loop).
   [[nodiscard]] Eigen::Vector2d n_ij(const Eigen::Vector2d& q_ij, double norm2, double norm) const;
+  // compute_terms' passes over the candidate pairs and the neighbour lists, in their order.
+  void pair_distances(std::span<const Agent> agents);
+  void pair_bumps();
+  void pair_terms(std::span<const Agent> agents);
+  void list_neighbours();
+  void add_barrier(std::vector<Eigen::Vector2d>& u_alpha) const;
+  void add_u_alpha(std::span<const Agent> agents, std::vector<Eigen::Vector2d>& u_alpha) const;
+  void set_u_beta(std::span<const Agent> agents, std::span<const Circle> obstacles,
+                  std::vector<Eigen::Vector2d>& u_beta) const;
+  void set_u_gamma(std::span<const Agent> agents, const CentreState& centre, std::span<const Circle> obstacles,
+                   std::vector<Eigen::Vector2d>& u_gamma);
+  [[nodiscard]] Eigen::Vector2d gamma_term(const Agent& a, const CentreState& centre, double R_ref, bool route) const;
 
   LawParams params_;
   Potentials potentials_;
@@ -92,13 +104,25 @@ class FormationLaw final : public Law {
   std::vector<double> pair_z_;                  // ||q_ij||_sigma
   std::vector<double> pair_bump_;               // rho_h(z / r_alpha)
   std::vector<Eigen::Vector2d> pair_gradient_;  // phi_alpha(z) n_ij
-  std::vector<Eigen::Vector2d> pair_barrier_;   // the barrier's f q_ij / ||q_ij||, where f > 0
-  std::vector<char> pair_flags_;                // kNeighbour (within range now) or kReach, kBarrierOn
+  std::vector<char> pair_flags_;                // kNeighbour (within range now) or kReach
   std::vector<double> pair_a_;                  // a_ij(z)
+  // The pairs (i < j) whose barrier acts at this step, in pair order, and its f q_ij / ||q_ij||.
+  struct PairBarrier {
+    int i;
+    int j;
+    Eigen::Vector2d force;
+  };
+  std::vector<PairBarrier> barriers_;
   // Per candidate-list entry: its pair's number; per agent i: its first candidate above i.
   std::vector<int> candidate_pair_;
   std::vector<int> first_above_;
   std::vector<int> cursor_;
+  // Per entry (i, j) of lists_: its pair's number, and whether j < i (the pair's terms are j's).
+  struct NeighbourPair {
+    int k;
+    bool below;
+  };
+  std::vector<NeighbourPair> neighbour_pair_;
   std::size_t pair_count_ = 0;
   long paired_search_ = 0;  // verlet_.searches() when the pairs were numbered
   std::unordered_map<int, RingReference> rings_;
