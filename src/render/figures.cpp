@@ -79,134 +79,186 @@ void save(Canvas& canvas, const std::filesystem::path& file, const FigureOptions
   write_png(file, canvas.finish(), PngOptions{options.png_compression});
 }
 
-}  // namespace
+/// The data's extent in metres: the paths, the obstacles, the goal and the final polygon.
+struct Bounds {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
 
-void write_trajectory_figure(const std::filesystem::path& file, const TrajectoryFigure& fig,
-                             const FigureOptions& options) {
-  Canvas c(options.width, options.height, options.font);
-  const int font_px = std::max(12, options.height / 60);
-  const Frame f{std::max(90.0, options.width * 0.085), std::max(60.0, options.height * 0.07), 0.0, 0.0};
-  const Frame frame{f.left, f.top, options.width - f.left - std::max(30.0, options.width * 0.03),
-                    options.height - f.top - std::max(75.0, options.height * 0.085)};
-
-  // Data bounds.
-  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
-  auto grow = [&](double x, double y, double r) {
+  void grow(double x, double y, double r) {
     if (std::isfinite(x) && std::isfinite(y)) {
       x0 = std::min(x0, x - r);
       x1 = std::max(x1, x + r);
       y0 = std::min(y0, y - r);
       y1 = std::max(y1, y + r);
     }
-  };
+  }
+};
+
+Bounds data_bounds(const TrajectoryFigure& fig) {
+  Bounds b;
   for (const RobotTrack& r : fig.robots) {
     for (const TrackSample& s : r.samples) {
-      grow(s.x, s.y, 0.0);
+      b.grow(s.x, s.y, 0.0);
     }
   }
   for (const Cylinder& o : fig.obstacles) {
-    grow(o.centre.x(), o.centre.y(), o.radius);
+    b.grow(o.centre.x(), o.centre.y(), o.radius);
   }
   if (fig.goal) {
-    grow(fig.goal->x(), fig.goal->y(), 0.0);
+    b.grow(fig.goal->x(), fig.goal->y(), 0.0);
   }
   for (const Eigen::Vector2d& p : fig.final_polygon) {
-    grow(p.x(), p.y(), 0.0);
+    b.grow(p.x(), p.y(), 0.0);
   }
-  if (!std::isfinite(x0)) {
-    x0 = y0 = -10.0;
-    x1 = y1 = 10.0;
+  if (!std::isfinite(b.x0)) {
+    b.x0 = b.y0 = -10.0;
+    b.x1 = b.y1 = 10.0;
   }
+  return b;
+}
+
+/// The plot area of the trajectory figure and its metric axes, one scale for both.
+struct MapPlot {
+  Frame frame;
+  Scale sx, sy;
+  double s;  ///< px per m
+  [[nodiscard]] Eigen::Vector2d px(double x, double y) const { return {sx(x), sy(y)}; }
+};
+
+MapPlot map_plot(const FigureOptions& options, const Bounds& b) {
+  const Frame f{std::max(90.0, options.width * 0.085), std::max(60.0, options.height * 0.07), 0.0, 0.0};
+  const Frame frame{f.left, f.top, options.width - f.left - std::max(30.0, options.width * 0.03),
+                    options.height - f.top - std::max(75.0, options.height * 0.085)};
   // Equal aspect: one scale for both axes, the data centred, 4% margin.
-  const double span = std::max({x1 - x0, y1 - y0, 1.0});
+  const double span = std::max({b.x1 - b.x0, b.y1 - b.y0, 1.0});
   const double pad = 0.04 * span;
-  const double s = std::min(frame.width / (x1 - x0 + 2.0 * pad), frame.height / (y1 - y0 + 2.0 * pad));
-  const double cx = 0.5 * (x0 + x1);
-  const double cy = 0.5 * (y0 + y1);
-  const Scale sx{cx - frame.width / (2.0 * s), cx + frame.width / (2.0 * s), frame.left, frame.right()};
-  const Scale sy{cy - frame.height / (2.0 * s), cy + frame.height / (2.0 * s), frame.bottom(), frame.top};
-  const double target_x = std::max(4.0, frame.width / 110.0);
-  const Ticks xt = nice_ticks(sx.d0, sx.d1, static_cast<int>(target_x), false);
-  // The same step on both axes, as equal aspect asks (asking nice_ticks for a count could
-  // round to another step).
+  const double s = std::min(frame.width / (b.x1 - b.x0 + 2.0 * pad), frame.height / (b.y1 - b.y0 + 2.0 * pad));
+  const double cx = 0.5 * (b.x0 + b.x1);
+  const double cy = 0.5 * (b.y0 + b.y1);
+  return {frame,
+          {cx - frame.width / (2.0 * s), cx + frame.width / (2.0 * s), frame.left, frame.right()},
+          {cy - frame.height / (2.0 * s), cy + frame.height / (2.0 * s), frame.bottom(), frame.top},
+          s};
+}
+
+/// Both axes' ticks, at the same step as equal aspect asks (asking nice_ticks for a count
+/// could round to another step); the grid drawn.
+void draw_map_ticks(Canvas& c, const MapPlot& m, int font_px) {
+  const double target_x = std::max(4.0, m.frame.width / 110.0);
+  const Ticks xt = nice_ticks(m.sx.d0, m.sx.d1, static_cast<int>(target_x), false);
   Ticks yt;
-  yt.lo = sy.d0;
-  yt.hi = sy.d1;
+  yt.lo = m.sy.d0;
+  yt.hi = m.sy.d1;
   yt.step = xt.step;
-  for (double v = std::ceil(sy.d0 / xt.step) * xt.step; v <= sy.d1 + 1e-9 * xt.step; v += xt.step) {
+  for (double v = std::ceil(m.sy.d0 / xt.step) * xt.step; v <= m.sy.d1 + 1e-9 * xt.step; v += xt.step) {
     yt.values.push_back(std::abs(v) < 1e-9 * xt.step ? 0.0 : v);
   }
-  auto px = [&](double x, double y) { return Eigen::Vector2d(sx(x), sy(y)); };
+  draw_ticks(c, m.frame, xt, m.sx, yt, m.sy, true, font_px);
+}
 
-  draw_ticks(c, frame, xt, sx, yt, sy, true, font_px);
-  for (const Cylinder& o : fig.obstacles) {
-    c.disc(px(o.centre.x(), o.centre.y()), o.radius * s, Rgba{196, 170, 140, 200});
-    c.ring(px(o.centre.x(), o.centre.y()), o.radius * s, Rgba{120, 95, 70, 255}, 2.0);
+void draw_obstacles(Canvas& c, const MapPlot& m, const std::vector<Cylinder>& obstacles) {
+  for (const Cylinder& o : obstacles) {
+    c.disc(m.px(o.centre.x(), o.centre.y()), o.radius * m.s, Rgba{196, 170, 140, 200});
+    c.ring(m.px(o.centre.x(), o.centre.y()), o.radius * m.s, Rgba{120, 95, 70, 255}, 2.0);
   }
+}
+
+/// Mark and line sizes, px.
+struct MarkSizes {
+  double full;    ///< the legend's and the goal's marks
+  double marker;  ///< a robot's start and end marks
+  double path;    ///< a robot's path's width
+};
+
+MarkSizes mark_sizes(const FigureOptions& options, const Frame& frame, std::size_t robots) {
   // A crowd's marks shrink with the room each robot has on the plot (the plot area shared out),
   // so that ten thousand starts and ends do not merge into one blot; the legend and the goal
   // keep the full size.
   const double full_marker = std::max(5.0, options.width / 200.0);
-  const double room =
-      std::sqrt(frame.width * frame.height / static_cast<double>(std::max<std::size_t>(1, fig.robots.size())));
-  const double marker = std::min(full_marker, std::max(1.5, 0.2 * room));
-  const double path_w = std::min(std::max(2.0, options.width / 500.0), std::max(0.8, 0.08 * room));
-  for (const RobotTrack& r : fig.robots) {
+  const double room = std::sqrt(frame.width * frame.height / static_cast<double>(std::max<std::size_t>(1, robots)));
+  return {full_marker, std::min(full_marker, std::max(1.5, 0.2 * room)),
+          std::min(std::max(2.0, options.width / 500.0), std::max(0.8, 0.08 * room))};
+}
+
+void draw_paths(Canvas& c, const MapPlot& m, const std::vector<RobotTrack>& robots, double width) {
+  for (const RobotTrack& r : robots) {
     std::vector<Eigen::Vector2d> pts;
     for (const TrackSample& sm : r.samples) {
-      pts.push_back(px(sm.x, sm.y));
+      pts.push_back(m.px(sm.x, sm.y));
     }
     for (const auto& run : runs(pts)) {
-      c.polyline(run, robot_colour(r.id), path_w);
+      c.polyline(run, robot_colour(r.id), width);
     }
   }
-  if (fig.final_polygon.size() >= 2) {
-    std::vector<Eigen::Vector2d> poly;
-    for (const Eigen::Vector2d& p : fig.final_polygon) {
-      poly.push_back(px(p.x(), p.y()));
-    }
-    c.polyline(poly, kBlack, 2.0, true, true);
+}
+
+void draw_final_polygon(Canvas& c, const MapPlot& m, const std::vector<Eigen::Vector2d>& polygon) {
+  if (polygon.size() < 2) return;
+  std::vector<Eigen::Vector2d> poly;
+  for (const Eigen::Vector2d& p : polygon) {
+    poly.push_back(m.px(p.x(), p.y()));
   }
-  for (const RobotTrack& r : fig.robots) {
-    const TrackSample* first = nullptr;
-    const TrackSample* last = nullptr;
-    const TrackSample* failed = nullptr;
-    for (const TrackSample& sm : r.samples) {
-      if (!std::isfinite(sm.x) || !std::isfinite(sm.y)) {
-        continue;
-      }
-      if (first == nullptr) {
-        first = &sm;
-      }
-      if (!sm.active && failed == nullptr) {
-        failed = &sm;
-      }
-      last = &sm;
+  c.polyline(poly, kBlack, 2.0, true, true);
+}
+
+/// A track's first and last defined samples, and its first inactive one (null if none).
+struct TrackEnds {
+  const TrackSample* first = nullptr;
+  const TrackSample* last = nullptr;
+  const TrackSample* failed = nullptr;
+};
+
+TrackEnds track_ends(const RobotTrack& r) {
+  TrackEnds ends;
+  for (const TrackSample& sm : r.samples) {
+    if (!std::isfinite(sm.x) || !std::isfinite(sm.y)) {
+      continue;
     }
-    if (first == nullptr) {
+    if (ends.first == nullptr) {
+      ends.first = &sm;
+    }
+    if (!sm.active && ends.failed == nullptr) {
+      ends.failed = &sm;
+    }
+    ends.last = &sm;
+  }
+  return ends;
+}
+
+/// Each robot's start (hollow), end (filled; grey if failed) and failure (a cross).
+void draw_track_ends(Canvas& c, const MapPlot& m, const std::vector<RobotTrack>& robots, double marker) {
+  for (const RobotTrack& r : robots) {
+    const TrackEnds e = track_ends(r);
+    if (e.first == nullptr) {
       continue;
     }
     const Rgba colour = robot_colour(r.id);
-    c.disc(px(first->x, first->y), marker, Rgba{255, 255, 255, 255});
-    c.ring(px(first->x, first->y), marker, colour, std::min(2.0, 0.5 * marker));
-    c.disc(px(last->x, last->y), marker, last->active ? colour : Rgba{128, 128, 128, 255});
-    if (failed != nullptr) {
-      cross(c, px(failed->x, failed->y), marker * 1.3, kBlack, 2.5);
+    c.disc(m.px(e.first->x, e.first->y), marker, Rgba{255, 255, 255, 255});
+    c.ring(m.px(e.first->x, e.first->y), marker, colour, std::min(2.0, 0.5 * marker));
+    c.disc(m.px(e.last->x, e.last->y), marker, e.last->active ? colour : Rgba{128, 128, 128, 255});
+    if (e.failed != nullptr) {
+      cross(c, m.px(e.failed->x, e.failed->y), marker * 1.3, kBlack, 2.5);
     }
   }
-  if (fig.goal) {
-    const Eigen::Vector2d g = px(fig.goal->x(), fig.goal->y());
-    c.ring(g, full_marker * 1.6, Rgba{200, 30, 30, 255}, 2.5);
-    cross(c, g, full_marker * 0.9, Rgba{200, 30, 30, 255}, 2.5);
-  }
-  draw_box(c, frame);
+}
 
-  // Title, axis labels and a legend line under the title.
-  c.text(options.width / 2.0, frame.top * 0.45, fig.title, font_px + 6, kBlack, Align::Centre, Align::Centre);
+void draw_goal(Canvas& c, const MapPlot& m, const Eigen::Vector2d& goal, double full_marker) {
+  const Eigen::Vector2d g = m.px(goal.x(), goal.y());
+  c.ring(g, full_marker * 1.6, Rgba{200, 30, 30, 255}, 2.5);
+  cross(c, g, full_marker * 0.9, Rgba{200, 30, 30, 255}, 2.5);
+}
+
+void draw_map_labels(Canvas& c, const FigureOptions& options, const Frame& frame, const std::string& title,
+                     int font_px) {
+  c.text(options.width / 2.0, frame.top * 0.45, title, font_px + 6, kBlack, Align::Centre, Align::Centre);
   c.text(frame.left + frame.width / 2.0, frame.bottom() + font_px * 2.8, "x (m)", font_px + 2, kBlack, Align::Centre,
          Align::Centre);
   c.text(frame.left - font_px * 4.2, frame.top + frame.height / 2.0, "y (m)", font_px + 2, kBlack, Align::Centre,
          Align::Centre, Rotation::Ccw90);
+}
+
+/// The legend line under the title: start, end, failure, the final polygon (if drawn), goal.
+void draw_map_legend(Canvas& c, const Frame& frame, int font_px, double full_marker, bool polygon) {
   double lx = frame.left + 14.0;
   const double ly = frame.top + 18.0;
   c.rect(frame.left + 4.0, frame.top + 4.0, 560.0 * font_px / 16.0, 28.0 * font_px / 16.0, Rgba{255, 255, 255, 220});
@@ -220,13 +272,32 @@ void write_trajectory_figure(const std::filesystem::path& file, const Trajectory
   legend("end");
   cross(c, {lx, ly}, full_marker, kBlack, 2.5);
   legend("failure");
-  if (fig.final_polygon.size() >= 2) {
+  if (polygon) {
     c.polyline({{lx - full_marker, ly}, {lx + full_marker + 8.0, ly}}, kBlack, 2.0, false, true);
     lx += 10.0;
     legend("final polygon");
   }
   c.ring({lx, ly}, full_marker * 1.2, Rgba{200, 30, 30, 255}, 2.5);
   legend("goal");
+}
+
+}  // namespace
+
+void write_trajectory_figure(const std::filesystem::path& file, const TrajectoryFigure& fig,
+                             const FigureOptions& options) {
+  Canvas c(options.width, options.height, options.font);
+  const int font_px = std::max(12, options.height / 60);
+  const MapPlot m = map_plot(options, data_bounds(fig));
+  const MarkSizes sizes = mark_sizes(options, m.frame, fig.robots.size());
+  draw_map_ticks(c, m, font_px);
+  draw_obstacles(c, m, fig.obstacles);
+  draw_paths(c, m, fig.robots, sizes.path);
+  draw_final_polygon(c, m, fig.final_polygon);
+  draw_track_ends(c, m, fig.robots, sizes.marker);
+  if (fig.goal) draw_goal(c, m, *fig.goal, sizes.full);
+  draw_box(c, m.frame);
+  draw_map_labels(c, options, m.frame, fig.title, font_px);
+  draw_map_legend(c, m.frame, font_px, sizes.full, fig.final_polygon.size() >= 2);
   save(c, file, options);
 }
 
