@@ -99,6 +99,172 @@ std::vector<float> per_robot(const fs::path& path, const std::vector<const char*
   return out;
 }
 
+// The time series' columns the page plots (null where a column is absent).
+const std::vector<std::string> kSeriesColumns = {"polygon_error",
+                                                 "min_robot_distance",
+                                                 "min_obstacle_clearance",
+                                                 "energy",
+                                                 "centre_x",
+                                                 "centre_y",
+                                                 "goal_x",
+                                                 "goal_y",
+                                                 "tracking_error_max",
+                                                 "active"};
+
+/// timeseries.csv: t, and kSeriesColumns (NaN where absent), one row per sample.
+struct Series {
+  std::vector<double> t;
+  std::vector<std::vector<double>> values;  // per column of kSeriesColumns
+};
+
+Series read_series(const fs::path& file) {
+  CsvRows csv(file);
+  std::vector<int> cols;
+  cols.reserve(kSeriesColumns.size());
+  for (const auto& n : kSeriesColumns) cols.push_back(csv.column(n));
+  const int ct = csv.require("t");
+  Series s;
+  s.values.resize(kSeriesColumns.size());
+  csv.each([&](const std::vector<std::string_view>& f) {
+    s.t.push_back(number(f[static_cast<std::size_t>(ct)]));
+    for (std::size_t c = 0; c < kSeriesColumns.size(); ++c) {
+      s.values[c].push_back(cols[c] >= 0 ? number(f[static_cast<std::size_t>(cols[c])]) : std::nan(""));
+    }
+  });
+  if (s.t.empty()) throw ViewError(file.string() + " has no samples");
+  return s;
+}
+
+/// The plots' series: every stride-th sample and the last, at most limits.series of them.
+nlohmann::json series_json(const Series& series, const RunDataLimits& limits) {
+  const std::size_t samples = series.t.size();
+  const std::size_t stride = std::max<std::size_t>(1, (samples + limits.series - 1) / limits.series);
+  const auto kept = [&](std::size_t i) { return i % stride == 0 || i + 1 == samples; };
+  nlohmann::json s;
+  s["t"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < samples; ++i) {
+    if (kept(i)) s["t"].push_back(series.t[i]);
+  }
+  for (std::size_t c = 0; c < kSeriesColumns.size(); ++c) {
+    nlohmann::json& column = s[kSeriesColumns[c]];
+    column = nlohmann::json::array();
+    for (std::size_t i = 0; i < samples; ++i) {
+      if (kept(i)) column.push_back(finite_or_null(series.values[c][i]));
+    }
+  }
+  return s;
+}
+
+nlohmann::json body_json(const Experiment& e) {
+  const RobotBody b = drawn_body(e);
+  return {{"length", b.chassis.length},      {"width", b.chassis.width},      {"offset", b.chassis.offset},
+          {"wheel_radius", b.wheels.radius}, {"wheel_width", b.wheels.width}, {"track_width", b.wheels.track_width}};
+}
+
+nlohmann::json obstacles_json(const Experiment& e) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& o : e.obstacles) out.push_back({o.centre.x(), o.centre.y(), o.radius});
+  return out;
+}
+
+/// The page's name of an event's kind.
+const char* page_kind(Event::Kind kind) { return kind == Event::Kind::Join ? "join" : "failure"; }
+
+/// events.csv: when each event took effect (a join waits for its place, so it may be later than set).
+nlohmann::json events_taken_effect(const fs::path& file) {
+  CsvRows csv(file);
+  const auto c_t = static_cast<std::size_t>(csv.require("t"));
+  const auto c_robot = static_cast<std::size_t>(csv.require("robot"));
+  const auto c_kind = static_cast<std::size_t>(csv.require("kind"));
+  const auto c_scheduled = static_cast<std::size_t>(csv.require("scheduled"));
+  nlohmann::json out = nlohmann::json::array();
+  csv.each([&](const std::vector<std::string_view>& f) {
+    if (f[c_kind] != "join" && f[c_kind] != "fail") {
+      throw ViewError(file.string() + ": kind \"" + std::string(f[c_kind]) + "\" is neither \"fail\" nor \"join\"");
+    }
+    out.push_back({{"t", number(f[c_t])},
+                   {"robot", number(f[c_robot])},
+                   {"kind", f[c_kind] == "join" ? "join" : "failure"},
+                   {"scheduled", number(f[c_scheduled])}});
+  });
+  return out;
+}
+
+/// A run written before events.csv existed: the times the events were set for.
+nlohmann::json events_as_set(const Experiment& e) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& ev : e.events) {
+    out.push_back({{"t", ev.time}, {"robot", ev.robot}, {"kind", page_kind(ev.kind)}, {"scheduled", ev.time}});
+  }
+  return out;
+}
+
+/// The robots' poses and activity (and their agents', where agents.csv is), at every stride-th
+/// sample and the last, so that robots x frames stays within limits.poses.
+nlohmann::json frames_json(const fs::path& dir, const std::vector<double>& t, std::size_t robots,
+                           const RunDataLimits& limits) {
+  const std::size_t stride =
+      std::max<std::size_t>(1, (t.size() * std::max<std::size_t>(robots, 1) + limits.poses - 1) / limits.poses);
+  std::vector<double> frame_t;
+  const std::vector<long> frame = frame_of_sample(t.size(), stride, frame_t, t);
+  std::vector<std::uint8_t> active;
+  const std::vector<float> poses =
+      per_robot(dir / "trajectory.csv", {"x", "y", "theta"}, t, frame, frame_t.size(), robots, &active);
+  nlohmann::json out = {
+      {"stride", stride}, {"t", frame_t}, {"pose", float_bytes(poses)}, {"active", byte_string(active)}};
+  out["agents"] = nullptr;
+  if (fs::is_regular_file(dir / "agents.csv")) {
+    out["agents"] = float_bytes(per_robot(dir / "agents.csv", {"x", "y"}, t, frame, frame_t.size(), robots, nullptr));
+  }
+  return out;
+}
+
+/// contacts.csv's first limits.contacts contacts, each [t, robot, 0 (a robot) or 1 (an
+/// obstacle), other], and how many it holds in all.
+std::pair<nlohmann::json, std::size_t> read_contacts(const fs::path& file, const RunDataLimits& limits) {
+  nlohmann::json contacts = nlohmann::json::array();
+  std::size_t count = 0;
+  if (!fs::is_regular_file(file)) return {contacts, count};
+  CsvRows csv(file);
+  const auto c_t = static_cast<std::size_t>(csv.require("t"));
+  const auto c_robot = static_cast<std::size_t>(csv.require("robot"));
+  const auto c_with = static_cast<std::size_t>(csv.require("with"));
+  const auto c_other = static_cast<std::size_t>(csv.require("other"));
+  csv.each([&](const std::vector<std::string_view>& f) {
+    if (++count > limits.contacts) return;
+    contacts.push_back({number(f[c_t]), number(f[c_robot]), f[c_with] == "robot" ? 0 : 1, number(f[c_other])});
+  });
+  return {contacts, count};
+}
+
+/// metrics.json as it is, or null if absent or not JSON.
+nlohmann::json metrics_json(const fs::path& file) {
+  if (!fs::is_regular_file(file)) return nullptr;
+  std::ifstream in(file);
+  nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  return m.is_discarded() ? nlohmann::json(nullptr) : m;
+}
+
+void require_run_dir(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw ViewError(dir.string() + ": no such folder");
+  if (!is_run_dir(dir)) {
+    throw ViewError(dir.string() +
+                    " is not a run's output folder (it needs config.resolved.json, trajectory.csv and timeseries.csv)");
+  }
+}
+
+/// What the page says of the experiment: its name, model, robots, times, body and obstacles.
+void add_experiment(nlohmann::json& d, const Experiment& e) {
+  d["name"] = e.name;
+  d["model"] = e.sim.model == ModelKind::Bullet ? "bullet" : "point-mass";
+  d["robots"] = static_cast<std::size_t>(e.total_robots());
+  d["duration"] = e.sim.duration;
+  d["sample_period"] = e.sim.sample_period;
+  d["trail_seconds"] = e.render.trail_seconds;
+  d["body"] = body_json(e);
+  d["obstacles"] = obstacles_json(e);
+}
+
 }  // namespace
 
 bool is_run_dir(const fs::path& dir) {
@@ -107,138 +273,21 @@ bool is_run_dir(const fs::path& dir) {
 }
 
 nlohmann::json run_data(const fs::path& dir, const RunDataLimits& limits) {
-  if (!fs::is_directory(dir)) throw ViewError(dir.string() + ": no such folder");
-  if (!is_run_dir(dir)) {
-    throw ViewError(dir.string() +
-                    " is not a run's output folder (it needs config.resolved.json, trajectory.csv and timeseries.csv)");
-  }
+  require_run_dir(dir);
   const fs::path config = dir / "config.resolved.json";
   const Experiment e = load_experiment(read_json_file(config.string()), config.string());
-  const std::size_t robots = static_cast<std::size_t>(e.total_robots());
-
-  // The time series: one row per sample.
-  CsvRows series(dir / "timeseries.csv");
-  const std::vector<std::string> names = {"polygon_error",
-                                          "min_robot_distance",
-                                          "min_obstacle_clearance",
-                                          "energy",
-                                          "centre_x",
-                                          "centre_y",
-                                          "goal_x",
-                                          "goal_y",
-                                          "tracking_error_max",
-                                          "active"};
-  std::vector<int> cols;
-  cols.reserve(names.size());
-  for (const auto& n : names) cols.push_back(series.column(n));
-  const int ct = series.require("t");
-  std::vector<double> t;
-  std::vector<std::vector<double>> values(names.size());
-  series.each([&](const std::vector<std::string_view>& f) {
-    t.push_back(number(f[static_cast<std::size_t>(ct)]));
-    for (std::size_t c = 0; c < names.size(); ++c) {
-      values[c].push_back(cols[c] >= 0 ? number(f[static_cast<std::size_t>(cols[c])]) : std::nan(""));
-    }
-  });
-  if (t.empty()) throw ViewError((dir / "timeseries.csv").string() + " has no samples");
-
+  const Series series = read_series(dir / "timeseries.csv");
   nlohmann::json d;
   d["kind"] = "run";
-  d["name"] = e.name;
-  d["model"] = e.sim.model == ModelKind::Bullet ? "bullet" : "point-mass";
-  d["robots"] = robots;
-  d["duration"] = e.sim.duration;
-  d["sample_period"] = e.sim.sample_period;
-  d["trail_seconds"] = e.render.trail_seconds;
+  add_experiment(d, e);
   d["polygon_max_robots"] = render::kMaxPolygonRobots;
-  const RobotBody b = drawn_body(e);
-  d["body"] = {{"length", b.chassis.length},    {"width", b.chassis.width},
-               {"offset", b.chassis.offset},    {"wheel_radius", b.wheels.radius},
-               {"wheel_width", b.wheels.width}, {"track_width", b.wheels.track_width}};
-  d["obstacles"] = nlohmann::json::array();
-  for (const auto& o : e.obstacles) d["obstacles"].push_back({o.centre.x(), o.centre.y(), o.radius});
-  d["events"] = nlohmann::json::array();
-  if (fs::is_regular_file(dir / "events.csv")) {
-    // When each took effect: a join waits for its place, so it may be later than set.
-    CsvRows csv(dir / "events.csv");
-    const auto c_t = static_cast<std::size_t>(csv.require("t"));
-    const auto c_robot = static_cast<std::size_t>(csv.require("robot"));
-    const auto c_kind = static_cast<std::size_t>(csv.require("kind"));
-    const auto c_scheduled = static_cast<std::size_t>(csv.require("scheduled"));
-    csv.each([&](const std::vector<std::string_view>& f) {
-      if (f[c_kind] != "join" && f[c_kind] != "fail") {
-        throw ViewError((dir / "events.csv").string() + ": kind \"" + std::string(f[c_kind]) +
-                        "\" is neither \"fail\" nor \"join\"");
-      }
-      d["events"].push_back({{"t", number(f[c_t])},
-                             {"robot", number(f[c_robot])},
-                             {"kind", f[c_kind] == "join" ? "join" : "failure"},
-                             {"scheduled", number(f[c_scheduled])}});
-    });
-  } else {
-    // A run written before events.csv existed: the times the events were set for.
-    for (const auto& ev : e.events) {
-      d["events"].push_back({{"t", ev.time},
-                             {"robot", ev.robot},
-                             {"kind", ev.kind == Event::Kind::Join ? "join" : "failure"},
-                             {"scheduled", ev.time}});
-    }
-  }
-
-  const std::size_t series_stride = std::max<std::size_t>(1, (t.size() + limits.series - 1) / limits.series);
-  nlohmann::json s;
-  s["t"] = nlohmann::json::array();
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (i % series_stride == 0 || i + 1 == t.size()) s["t"].push_back(t[i]);
-  }
-  for (std::size_t c = 0; c < names.size(); ++c) {
-    nlohmann::json& column = s[names[c]];
-    column = nlohmann::json::array();
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      if (i % series_stride == 0 || i + 1 == t.size()) column.push_back(finite_or_null(values[c][i]));
-    }
-  }
-  d["series"] = std::move(s);
-
-  // Poses: every stride-th sample so that robots x frames stays within the budget.
-  const std::size_t stride =
-      std::max<std::size_t>(1, (t.size() * std::max<std::size_t>(robots, 1) + limits.poses - 1) / limits.poses);
-  std::vector<double> frame_t;
-  const std::vector<long> frame = frame_of_sample(t.size(), stride, frame_t, t);
-  std::vector<std::uint8_t> active;
-  const std::vector<float> poses =
-      per_robot(dir / "trajectory.csv", {"x", "y", "theta"}, t, frame, frame_t.size(), robots, &active);
-  d["frames"] = {{"stride", stride}, {"t", frame_t}, {"pose", float_bytes(poses)}, {"active", byte_string(active)}};
-  if (fs::is_regular_file(dir / "agents.csv")) {
-    d["frames"]["agents"] =
-        float_bytes(per_robot(dir / "agents.csv", {"x", "y"}, t, frame, frame_t.size(), robots, nullptr));
-  } else {
-    d["frames"]["agents"] = nullptr;
-  }
-
-  nlohmann::json contacts = nlohmann::json::array();
-  std::size_t contact_count = 0;
-  if (fs::is_regular_file(dir / "contacts.csv")) {
-    CsvRows csv(dir / "contacts.csv");
-    const int c_t = csv.require("t");
-    const int c_robot = csv.require("robot");
-    const int c_with = csv.require("with");
-    const int c_other = csv.require("other");
-    csv.each([&](const std::vector<std::string_view>& f) {
-      if (++contact_count > limits.contacts) return;
-      contacts.push_back({number(f[static_cast<std::size_t>(c_t)]), number(f[static_cast<std::size_t>(c_robot)]),
-                          f[static_cast<std::size_t>(c_with)] == "robot" ? 0 : 1,
-                          number(f[static_cast<std::size_t>(c_other)])});
-    });
-  }
+  d["events"] = fs::is_regular_file(dir / "events.csv") ? events_taken_effect(dir / "events.csv") : events_as_set(e);
+  d["series"] = series_json(series, limits);
+  d["frames"] = frames_json(dir, series.t, static_cast<std::size_t>(e.total_robots()), limits);
+  auto [contacts, contact_count] = read_contacts(dir / "contacts.csv", limits);
   d["contacts"] = std::move(contacts);
   d["contact_count"] = contact_count;
-  d["metrics"] = nullptr;
-  if (fs::is_regular_file(dir / "metrics.json")) {
-    std::ifstream in(dir / "metrics.json");
-    d["metrics"] = nlohmann::json::parse(in, nullptr, false);
-    if (d["metrics"].is_discarded()) d["metrics"] = nullptr;
-  }
+  d["metrics"] = metrics_json(dir / "metrics.json");
   return d;
 }
 
