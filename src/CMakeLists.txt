@@ -57,7 +57,7 @@ add_custom_command(
     "${bundle_dir}/sweep.css"
   COMMENT "Embedding the pages of polyform view"
   VERBATIM)
-polyform_module(view PUBLIC polyform_run)
+polyform_module(view PUBLIC polyform_run PRIVATE polyform_render)  # the frames' palette and sizes
 target_sources(polyform_view PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/view_bundle.cpp")
 
 add_executable(polyform cli/main.cpp cli/sweep_command.cpp cli/view_command.cpp)

@@ -91,7 +91,6 @@ struct Batch {
 };
 
 constexpr int kBatchStride = 10;               // floats per batched vertex
-constexpr double kTrailStepPixels = 2.0;       // shortest trail segment drawn, px
 constexpr double kTrailTolerancePixels = 0.5;  // how far a trail drawn may stray from its points, px
 
 /// A byte offset into the bound vertex buffer, in the pointer form the GL API asks for.

@@ -11,6 +11,8 @@
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/json_reader.hpp"
 #include "polyform/models/robot_model.hpp"
+#include "polyform/render/colours.hpp"
+#include "polyform/render/markers.hpp"
 #include "polyform/render/trail_recorder.hpp"
 #include "polyform/view/base64.hpp"
 #include "polyform/view/csv_rows.hpp"
@@ -155,10 +157,31 @@ nlohmann::json series_json(const Series& series, const RunDataLimits& limits) {
   return s;
 }
 
-nlohmann::json body_json(const Experiment& e) {
-  const RobotBody b = drawn_body(e);
+nlohmann::json body_json(const RobotBody& b) {
   return {{"length", b.chassis.length},      {"width", b.chassis.width},      {"offset", b.chassis.offset},
           {"wheel_radius", b.wheels.radius}, {"wheel_width", b.wheels.width}, {"track_width", b.wheels.track_width}};
+}
+
+/// The robots' colours in the frames (render/colours.hpp): RGB bytes, three per robot, and a
+/// failed robot's [r, g, b].
+nlohmann::json palette_json(std::size_t robots) {
+  std::vector<std::uint8_t> rgb;
+  rgb.reserve(3 * robots);
+  for (std::size_t i = 0; i < robots; ++i) {
+    const render::Rgba c = render::robot_colour(static_cast<int>(i));
+    rgb.insert(rgb.end(), {c.r, c.g, c.b});
+  }
+  const render::Rgba failed = render::failed_colour();
+  return {{"robots", byte_string(rgb)}, {"failed", {failed.r, failed.g, failed.b}}};
+}
+
+/// The frames' rules of size that the page draws by (render/markers.hpp), px, and the body's
+/// largest extent (m) they apply to.
+nlohmann::json drawing_json(const RobotBody& body) {
+  return {{"min_robot_pixels", render::kMinRobotPixels},
+          {"detailed_robot_pixels", render::kDetailedRobotPixels},
+          {"trail_step_pixels", render::kTrailStepPixels},
+          {"robot_extent", render::robot_extent(body)}};
 }
 
 nlohmann::json obstacles_json(const Experiment& e) {
@@ -253,7 +276,8 @@ void require_run_dir(const fs::path& dir) {
   }
 }
 
-/// What the page says of the experiment: its name, model, robots, times, body and obstacles.
+/// What the page shows of the experiment: its name, model, robots, times, body (with the
+/// frames' palette and sizes) and obstacles.
 void add_experiment(nlohmann::json& d, const Experiment& e) {
   d["name"] = e.name;
   d["model"] = e.sim.model == ModelKind::Bullet ? "bullet" : "point-mass";
@@ -261,7 +285,10 @@ void add_experiment(nlohmann::json& d, const Experiment& e) {
   d["duration"] = e.sim.duration;
   d["sample_period"] = e.sim.sample_period;
   d["trail_seconds"] = e.render.trail_seconds;
-  d["body"] = body_json(e);
+  const RobotBody body = drawn_body(e);
+  d["body"] = body_json(body);
+  d["drawing"] = drawing_json(body);
+  d["palette"] = palette_json(static_cast<std::size_t>(e.total_robots()));
   d["obstacles"] = obstacles_json(e);
 }
 

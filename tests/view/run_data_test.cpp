@@ -8,6 +8,8 @@
 #include <cstring>
 #include <fstream>
 
+#include "polyform/render/colours.hpp"
+#include "polyform/render/markers.hpp"
 #include "polyform/view/base64.hpp"
 #include "polyform/view/csv_rows.hpp"
 #include "polyform/view/view_error.hpp"
@@ -19,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<float> floats(const std::string& b64) {
+std::string decoded(const std::string& b64) {
   // decode by re-encoding candidates is slow; decode directly
   static const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string bytes;
@@ -34,6 +36,11 @@ std::vector<float> floats(const std::string& b64) {
       bytes += static_cast<char>((buffer >> static_cast<unsigned>(bits)) & 0xFFU);
     }
   }
+  return bytes;
+}
+
+std::vector<float> floats(const std::string& b64) {
+  const std::string bytes = decoded(b64);
   std::vector<float> out(bytes.size() / sizeof(float));
   std::memcpy(out.data(), bytes.data(), out.size() * sizeof(float));
   return out;
@@ -96,6 +103,25 @@ TEST_F(RunDataTest, PosesAreTrajectoryCsvsAtEachKeptSample) {
   EXPECT_EQ(row, 31U * 6U);
   EXPECT_TRUE(d["frames"]["agents"].is_null());  // point masses have no ideal agents
   EXPECT_EQ(d["series"]["t"].size(), 31U);
+}
+
+// The page draws with the frames' palette and rules of size, which the data carries.
+TEST_F(RunDataTest, CarriesTheFramesPaletteAndSizes) {
+  const nlohmann::json d = run_data(dir_ / "run");
+  const std::string rgb = decoded(d["palette"]["robots"]);
+  ASSERT_EQ(rgb.size(), 6U * 3U);
+  for (int i = 0; i < 6; ++i) {
+    const render::Rgba c = render::robot_colour(i);
+    EXPECT_EQ(static_cast<std::uint8_t>(rgb[3 * i]), c.r) << "robot " << i;
+    EXPECT_EQ(static_cast<std::uint8_t>(rgb[3 * i + 1]), c.g) << "robot " << i;
+    EXPECT_EQ(static_cast<std::uint8_t>(rgb[3 * i + 2]), c.b) << "robot " << i;
+  }
+  const render::Rgba failed = render::failed_colour();
+  EXPECT_EQ(d["palette"]["failed"], nlohmann::json({failed.r, failed.g, failed.b}));
+  EXPECT_EQ(d["drawing"]["min_robot_pixels"], render::kMinRobotPixels);
+  EXPECT_EQ(d["drawing"]["detailed_robot_pixels"], render::kDetailedRobotPixels);
+  EXPECT_EQ(d["drawing"]["trail_step_pixels"], render::kTrailStepPixels);
+  EXPECT_EQ(d["drawing"]["robot_extent"], render::robot_extent(nominal_point_mass_body()));
 }
 
 TEST_F(RunDataTest, ASmallBudgetKeepsEveryStrideThSampleAndTheLast) {

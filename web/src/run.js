@@ -6,12 +6,8 @@ import 'uplot/dist/uPlot.min.css';
 import { select } from 'd3-selection';
 import { zoom, zoomIdentity } from 'd3-zoom';
 import './view.css';
-import { readData, decodeBytes, decodeFloats, robotRgb, FAILED_RGB, css, el, fmt } from './common.js';
+import { readData, decodeBytes, decodeFloats, css, el, fmt } from './common.js';
 
-// The frames' rules (src/render/markers.hpp, trail_recorder.hpp, renderer.cpp).
-const MIN_ROBOT_PIXELS = 7;
-const DETAILED_ROBOT_PIXELS = 18;
-const TRAIL_STEP_PIXELS = 2;
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50, 100];
 
 const data = readData();
@@ -25,13 +21,19 @@ const series = data.series;
 const t0 = frameT[0];
 const t1 = frameT[F - 1];
 const body = data.body;
-const extent = Math.max(body.length, body.track_width + body.wheel_width, 2 * body.wheel_radius);
+// The frames' palette and rules of size, as the run data carries them (src/view/run_data.cpp).
+const palette = decodeBytes(data.palette.robots);
+const robotRgb = (i) => [palette[3 * i], palette[3 * i + 1], palette[3 * i + 2]];
+const {
+  min_robot_pixels: MIN_ROBOT_PIXELS, detailed_robot_pixels: DETAILED_ROBOT_PIXELS,
+  trail_step_pixels: TRAIL_STEP_PIXELS, robot_extent: extent,
+} = data.drawing;
 
 // Each robot's colour as CSS, made once (setting a style parses it).
 const robotCss = Array.from({ length: N }, (_, i) => css(robotRgb(i)));
 const trailCss = Array.from({ length: N }, (_, i) => css(robotRgb(i), 0.55));
 const trailDimCss = Array.from({ length: N }, (_, i) => css(robotRgb(i), 0.15));
-const failedCss = css(FAILED_RGB);
+const failedCss = css(data.palette.failed);
 
 // ---- state -------------------------------------------------------------------------------
 const state = { t: t0, playing: false, speed: 1, selected: -1, drawn: 0, drawMs: 0 };

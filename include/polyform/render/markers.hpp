@@ -10,6 +10,8 @@ inline constexpr double kMinRobotPixels = 7.0;
 /// Below this on-screen length a robot is drawn without its wheels and its shadow (they would
 /// be a pixel or two, and they are most of the triangles), px.
 inline constexpr double kDetailedRobotPixels = 18.0;
+/// The shortest trail segment drawn: closer points on screen are merged, px.
+inline constexpr double kTrailStepPixels = 2.0;
 
 /// The robot's largest horizontal extent: chassis length or wheel-to-wheel width, m.
 [[nodiscard]] double robot_extent(const RobotBody& body);
