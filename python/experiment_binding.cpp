@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bindings.hpp"
+#include "polyform/experiment/fields.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/config_error.hpp"
 #include "polyform/json/json_reader.hpp"
@@ -70,20 +71,16 @@ int checked_threads(int threads) {
 Experiment with_model(const Experiment& experiment, const std::optional<std::string>& model) {
   Experiment e = experiment;
   if (!model) return e;
-  if (*model == "bullet") {
-    e.sim.model = ModelKind::Bullet;
-    check_plan(e);  // as a file with sim.model "bullet" would be
-  } else if (*model == "point-mass") {
-    e.sim.model = ModelKind::PointMass;
-  } else {
-    throw py::value_error("model: expected \"bullet\" or \"point-mass\", got \"" + *model + "\"");
-  }
+  const std::optional<ModelKind> kind = model_choices().value(*model);
+  if (!kind) throw py::value_error("model: expected " + model_choices().listed("\"") + ", got \"" + *model + "\"");
+  e.sim.model = *kind;
+  if (e.sim.model == ModelKind::Bullet) check_plan(e);  // as a file with sim.model "bullet" would be
   return e;
 }
 
 namespace {
 
-const char* model_name(ModelKind m) { return m == ModelKind::PointMass ? "point-mass" : "bullet"; }
+std::string model_name(ModelKind m) { return std::string(model_choices().name(m)); }
 
 PyExperiment load(const py::object& source) {
   if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__")) {

@@ -14,6 +14,7 @@
 #include "arguments.hpp"
 #include "gains_command.hpp"
 #include "new_command.hpp"
+#include "polyform/experiment/fields.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/config_error.hpp"
 #include "polyform/json/json_reader.hpp"
@@ -151,8 +152,8 @@ Args parse_args(const std::vector<std::string>& argv) {
       a.out = value();
     } else if (run && s == "--model") {
       a.model = value();
-      if (*a.model != "point-mass" && *a.model != "bullet")
-        throw UsageError("--model expects point-mass or bullet, got \"" + *a.model + "\"");
+      if (!polyform::model_choices().value(*a.model))
+        throw UsageError("--model expects " + polyform::model_choices().listed() + ", got \"" + *a.model + "\"");
     } else if (run && s == "--duration") {
       a.duration = parse_double(s, value());
     } else if (run && s == "--seed") {

@@ -8,6 +8,7 @@
 
 #include "arguments.hpp"
 #include "gains_command.hpp"
+#include "polyform/experiment/fields.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/config_error.hpp"
 #include "polyform/run/output_file.hpp"
@@ -110,13 +111,9 @@ NewArgs parse(const std::vector<std::string>& argv) {
       a.spread = *h;
     } else if (s == "--feed") {
       const std::string& v = value();
-      if (v == "measured") {
-        a.feed = TrackingSpec::Feed::Measured;
-      } else if (v == "virtual") {
-        a.feed = TrackingSpec::Feed::Virtual;
-      } else {
-        throw UsageError("--feed expects measured or virtual, got \"" + v + "\"");
-      }
+      const auto feed = feed_choices().value(v);
+      if (!feed) throw UsageError("--feed expects " + feed_choices().listed() + ", got \"" + v + "\"");
+      a.feed = *feed;
     } else if (s == "--seed") {
       const std::string& v = value();
       const auto k = whole_integer(v);

@@ -380,6 +380,8 @@ void visit_render(FieldVisitor& v, RenderSpec& r) {
 }  // namespace
 
 const Choices<ModelKind>& model_choices() { return kModel; }
+const Choices<TrackingSpec::Feed>& feed_choices() { return kFeed; }
+const Choices<Event::Kind>& event_choices() { return kEvent; }
 
 void visit_experiment(FieldVisitor& v, Experiment& e) {
   v.text({"name", "", "names the default output folder `renders/<name>/` (no slashes, not \".\" or \"..\")"}, e.name);

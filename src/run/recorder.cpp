@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "polyform/experiment/fields.hpp"
 #include "polyform/run/csv.hpp"
 
 namespace polyform {
@@ -42,7 +43,9 @@ void Recorder::record_events(const Simulation& sim) {
     const FiredEvent& e = fired[events_written_];
     line_.clear();
     append_number(line_, e.t);
-    line_ += ',' + std::to_string(e.robot) + (e.kind == Event::Kind::Join ? ",join," : ",fail,");
+    line_ += ',' + std::to_string(e.robot) + ',';
+    line_ += event_choices().name(e.kind);
+    line_ += ',';
     append_number(line_, e.scheduled);
     line_ += '\n';
     events_.write(line_);

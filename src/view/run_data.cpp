@@ -5,9 +5,11 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "polyform/experiment/fields.hpp"
 #include "polyform/experiment/load.hpp"
 #include "polyform/json/json_reader.hpp"
 #include "polyform/models/robot_model.hpp"
@@ -190,7 +192,7 @@ nlohmann::json obstacles_json(const Experiment& e) {
   return out;
 }
 
-/// The page's name of an event's kind.
+/// The page's name of an event's kind (web/src/run.js).
 const char* page_kind(Event::Kind kind) { return kind == Event::Kind::Join ? "join" : "failure"; }
 
 /// events.csv: when each event took effect (a join waits for its place, so it may be later than set).
@@ -202,12 +204,14 @@ nlohmann::json events_taken_effect(const fs::path& file) {
   const auto c_scheduled = static_cast<std::size_t>(csv.require("scheduled"));
   nlohmann::json out = nlohmann::json::array();
   csv.each([&](const std::vector<std::string_view>& f) {
-    if (f[c_kind] != "join" && f[c_kind] != "fail") {
-      throw ViewError(file.string() + ": kind \"" + std::string(f[c_kind]) + "\" is neither \"fail\" nor \"join\"");
+    const std::optional<Event::Kind> kind = event_choices().value(f[c_kind]);
+    if (!kind) {
+      throw ViewError(file.string() + ": kind \"" + std::string(f[c_kind]) + "\" is neither " +
+                      event_choices().listed("\"", " nor "));
     }
     out.push_back({{"t", number(f[c_t])},
                    {"robot", number(f[c_robot])},
-                   {"kind", f[c_kind] == "join" ? "join" : "failure"},
+                   {"kind", page_kind(*kind)},
                    {"scheduled", number(f[c_scheduled])}});
   });
   return out;
@@ -280,7 +284,7 @@ void require_run_dir(const fs::path& dir) {
 /// frames' palette and sizes) and obstacles.
 void add_experiment(nlohmann::json& d, const Experiment& e) {
   d["name"] = e.name;
-  d["model"] = e.sim.model == ModelKind::Bullet ? "bullet" : "point-mass";
+  d["model"] = std::string(model_choices().name(e.sim.model));
   d["robots"] = static_cast<std::size_t>(e.total_robots());
   d["duration"] = e.sim.duration;
   d["sample_period"] = e.sim.sample_period;

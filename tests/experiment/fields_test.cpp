@@ -170,5 +170,22 @@ TEST(FieldWalk, TheLawIsChosenByARegisteredName) {
   }
 }
 
+// The command line, the Python module, the viewer and the recorder take the enums' names from
+// the tables: every name reads back as its value, and messages list them in the table's order.
+TEST(Choices, NamesReadBackAndListForMessages) {
+  for (const ModelKind m : {ModelKind::PointMass, ModelKind::Bullet}) {
+    EXPECT_EQ(model_choices().value(model_choices().name(m)), m);
+  }
+  EXPECT_EQ(model_choices().name(ModelKind::Bullet), "bullet");
+  EXPECT_EQ(feed_choices().value("measured"), TrackingSpec::Feed::Measured);
+  EXPECT_EQ(event_choices().name(Event::Kind::Fail), "fail");
+  EXPECT_FALSE(model_choices().value("Bullet"));
+  EXPECT_EQ(model_choices().listed(), "point-mass or bullet");
+  EXPECT_EQ(feed_choices().listed("\""), "\"virtual\" or \"measured\"");
+  EXPECT_EQ(event_choices().listed("\"", " nor "), "\"fail\" nor \"join\"");
+  const Choices<int> three{{{1, "a"}, {2, "b"}, {3, "c"}}};
+  EXPECT_EQ(three.listed(), "a, b or c");
+}
+
 }  // namespace
 }  // namespace polyform

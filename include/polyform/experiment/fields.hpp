@@ -14,7 +14,10 @@ namespace polyform {
 /// (robots.initial_poses) are not visited; checks between fields are load_experiment's.
 void visit_experiment(FieldVisitor& visitor, Experiment& e);
 
-// The choice tables, shared with messages elsewhere.
+// The choice tables, shared with the command line, the Python module, the viewer and the
+// recorder, so that each enum's names are written once.
 const Choices<ModelKind>& model_choices();
+const Choices<TrackingSpec::Feed>& feed_choices();
+const Choices<Event::Kind>& event_choices();
 
 }  // namespace polyform

@@ -58,6 +58,23 @@ struct Choices {
     for (const auto& item : items) out.push_back(item.second);
     return out;
   }
+  /// The value named `s`, or nullopt if none is.
+  [[nodiscard]] std::optional<E> value(std::string_view s) const {
+    for (const auto& [v, name] : items) {
+      if (name == s) return v;
+    }
+    return std::nullopt;
+  }
+  /// The names for a message, in the table's order, each between `quote`s: "a or b", "a, b or c"
+  /// (`last` instead of " or " before the last one).
+  [[nodiscard]] std::string listed(std::string_view quote = "", std::string_view last = " or ") const {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (i > 0) out += i + 1 == items.size() ? last : std::string_view(", ");
+      out.append(quote).append(items[i].second).append(quote);
+    }
+    return out;
+  }
 };
 
 /// Does one thing (read, write, document) with each field of the walk.
