@@ -168,8 +168,8 @@ def section(rows_of):
                 "centre distance over the cell's runs.", "",
                 f"![fraction regular, N = {active}](images/sensing/{name}.png)", ""]
         out += map_table(cells)
-    out += ["", "Measured with `scripts/sensing_study.py --jobs 2` (about "
-            "15 minutes here; resumable, `--report-only` rebuilds this part from the results in --out).", ""]
+    out += ["", "Measured with `scripts/sensing_study.py --jobs 2` (resumable; `--report-only` rebuilds this "
+            "part from the results in --out). A map whose sweep has not completed is left out.", ""]
     return out
 
 
