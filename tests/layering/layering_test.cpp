@@ -5,10 +5,11 @@
 // module) reaches none of Bullet's headers, even through others.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -64,17 +65,34 @@ struct Include {
   bool angle = false;
 };
 
+// The target of an `#include "..."` or `#include <...>` line, or nothing. (Parsed by hand:
+// GCC 12's <regex> trips -Wmaybe-uninitialized under the sanitizers' -O2.)
+std::optional<Include> parse_include(const std::string& line) {
+  std::size_t i = line.find_first_not_of(" \t");
+  if (i == std::string::npos || line[i] != '#') return std::nullopt;
+  i = line.find_first_not_of(" \t", i + 1);
+  if (i == std::string::npos || line.compare(i, 7, "include") != 0) return std::nullopt;
+  i = line.find_first_not_of(" \t", i + 7);
+  if (i == std::string::npos || (line[i] != '"' && line[i] != '<')) return std::nullopt;
+  const char close = line[i] == '"' ? '"' : '>';
+  const std::size_t end = line.find(close, i + 1);
+  if (end == std::string::npos) return std::nullopt;
+  return Include{line.substr(i + 1, end - i - 1), close == '>'};
+}
+
 std::vector<Include> includes_of(const fs::path& file) {
-  static const std::regex quoted(R"(^\s*#\s*include\s+"([^"]+)\")");
-  static const std::regex angled(R"(^\s*#\s*include\s+<([^>]+)>)");
   std::vector<Include> out;
   std::ifstream in(file);
-  std::smatch m;
   for (std::string line; std::getline(in, line);) {
-    if (std::regex_search(line, m, quoted)) out.push_back({m[1], false});
-    if (std::regex_search(line, m, angled)) out.push_back({m[1], true});
+    if (auto inc = parse_include(line)) out.push_back(*inc);
   }
   return out;
+}
+
+// A standard library header: lower-case letters and underscores only (<vector>, <string_view>).
+bool is_standard(const std::string& name) {
+  return !name.empty() &&
+         std::all_of(name.begin(), name.end(), [](char c) { return (c >= 'a' && c <= 'z') || c == '_'; });
 }
 
 // "polyform/<module>/..." -> module, or "" for another include.
@@ -170,12 +188,11 @@ TEST(Layering, EachModuleIncludesOnlyTheModulesBelowIt) {
 
 TEST(Layering, TheLawTheControllerAndTheDescriptionsArePureMath) {
   // Only the standard library and Eigen: no physics engine, no JSON, no OpenGL, no files' formats.
-  static const std::regex standard(R"(^[a-z_]+$)");
   for (const auto& module : kPure) {
     for (const fs::path& file : files_of(module)) {
       for (const Include& inc : includes_of(file)) {
         if (!inc.angle) continue;
-        EXPECT_TRUE(std::regex_match(inc.target, standard) || inc.target.starts_with("Eigen/"))
+        EXPECT_TRUE(is_standard(inc.target) || inc.target.starts_with("Eigen/"))
             << file << " includes <" << inc.target << ">";
       }
     }
