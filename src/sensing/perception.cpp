@@ -73,30 +73,41 @@ long Perception::reading_tick(long step) const {
 
 long Perception::reading_step(long tick) const { return step_of(tick, spec_.range_bearing.rate_hz, dt_); }
 
+std::optional<Perception::Sight> Perception::sight(const RobotState& me, const RobotState& other) const {
+  if (!other.active) return std::nullopt;
+  const Eigen::Vector2d rel = other.q - me.q;
+  const double range = rel.norm();
+  if (!(range < reach_)) return std::nullopt;
+  const double bearing = std::remainder(std::atan2(rel.y(), rel.x()) - me.theta, 2.0 * std::numbers::pi);
+  if (std::abs(bearing) > 0.5 * spec_.range_bearing.field_of_view) return std::nullopt;
+  return Sight{range, bearing};
+}
+
+std::optional<Eigen::Vector2d> Perception::measure(const RobotState& me, const Sight& sight, int observer, int target,
+                                                   long tick) const {
+  const SensingSpec::RangeBearing& rb = spec_.range_bearing;
+  const auto o = static_cast<std::uint64_t>(observer);
+  const auto t = static_cast<std::uint64_t>(target);
+  const auto k = static_cast<std::uint64_t>(tick);
+  if (rb.detection_probability < 1.0 && draw_uniform(seed_, DrawKind::Detection, o, t, k) >= rb.detection_probability)
+    return std::nullopt;
+  const double sigma_r = std::hypot(rb.range_noise, rb.range_noise_fraction * sight.range);
+  const double r = sight.range + (sigma_r > 0.0 ? sigma_r * draw_normal(seed_, DrawKind::Range, o, t, k) : 0.0);
+  const double b = sight.bearing +
+                   (rb.bearing_noise > 0.0 ? rb.bearing_noise * draw_normal(seed_, DrawKind::Bearing, o, t, k) : 0.0);
+  return me.q + r * Eigen::Vector2d(std::cos(me.theta + b), std::sin(me.theta + b));
+}
+
 std::optional<Eigen::Vector2d> Perception::reading(int observer, int target, long tick) const {
   if (tick < 0 || observer == target) return std::nullopt;
   const std::vector<RobotState>* truth = truth_at(reading_step(tick));
   if (truth == nullptr) return std::nullopt;
   const auto i = static_cast<std::size_t>(observer);
   const auto j = static_cast<std::size_t>(target);
-  if (i >= truth->size() || j >= truth->size() || !(*truth)[j].active) return std::nullopt;
-  const RobotState& me = (*truth)[i];
-  const Eigen::Vector2d rel = (*truth)[j].q - me.q;
-  const double range = rel.norm();
-  if (!(range < reach_)) return std::nullopt;
-  const SensingSpec::RangeBearing& rb = spec_.range_bearing;
-  const double bearing = std::remainder(std::atan2(rel.y(), rel.x()) - me.theta, 2.0 * std::numbers::pi);
-  if (std::abs(bearing) > 0.5 * rb.field_of_view) return std::nullopt;
-  const auto o = static_cast<std::uint64_t>(observer);
-  const auto t = static_cast<std::uint64_t>(target);
-  const auto k = static_cast<std::uint64_t>(tick);
-  if (rb.detection_probability < 1.0 && draw_uniform(seed_, DrawKind::Detection, o, t, k) >= rb.detection_probability)
-    return std::nullopt;
-  const double sigma_r = std::hypot(rb.range_noise, rb.range_noise_fraction * range);
-  const double r = range + (sigma_r > 0.0 ? sigma_r * draw_normal(seed_, DrawKind::Range, o, t, k) : 0.0);
-  const double b =
-      bearing + (rb.bearing_noise > 0.0 ? rb.bearing_noise * draw_normal(seed_, DrawKind::Bearing, o, t, k) : 0.0);
-  return me.q + r * Eigen::Vector2d(std::cos(me.theta + b), std::sin(me.theta + b));
+  if (i >= truth->size() || j >= truth->size()) return std::nullopt;
+  const auto in_view = sight((*truth)[i], (*truth)[j]);
+  if (!in_view) return std::nullopt;
+  return measure((*truth)[i], *in_view, observer, target, tick);
 }
 
 void Perception::take_readings(long tick) {
@@ -110,19 +121,16 @@ void Perception::take_readings(long tick) {
   find_neighbours(positions_, reach_, candidates_);
   seen_offset_.assign(positions_.size() + 1, 0);
   seen_.clear();
-  const double half_view = 0.5 * spec_.range_bearing.field_of_view;
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     seen_offset_[i] = static_cast<int>(seen_.size());
     const RobotState& me = (*truth)[i];
     if (!me.active) continue;
     for (const int j : candidates_.of(static_cast<int>(i))) {
       const RobotState& other = (*truth)[static_cast<std::size_t>(j)];
-      if (!other.active) continue;
-      const Eigen::Vector2d rel = other.q - me.q;
-      const double bearing = std::remainder(std::atan2(rel.y(), rel.x()) - me.theta, 2.0 * std::numbers::pi);
-      if (std::abs(bearing) > half_view) continue;
+      const auto in_view = sight(me, other);
+      if (!in_view) continue;
       ++stats_.readings;  // each reading counted once, at the tick it is taken
-      const auto q = reading(static_cast<int>(i), j, tick);
+      const auto q = measure(me, *in_view, static_cast<int>(i), j, tick);
       if (!q) {
         ++stats_.missed;
         continue;

@@ -60,6 +60,15 @@ class Perception {
   [[nodiscard]] double reach() const { return reach_; }
 
  private:
+  struct Sight {
+    double range = 0.0;    // m
+    double bearing = 0.0;  // rad, from the observer's heading
+  };
+  // `other` as `me` sees it if it is active, in range and in view.
+  [[nodiscard]] std::optional<Sight> sight(const RobotState& me, const RobotState& other) const;
+  // The reading of what is in sight: detected or not, with its noise (the draws of the tick).
+  [[nodiscard]] std::optional<Eigen::Vector2d> measure(const RobotState& me, const Sight& sight, int observer,
+                                                       int target, long tick) const;
   [[nodiscard]] const std::vector<RobotState>* truth_at(long step) const;
   [[nodiscard]] Eigen::Vector2d velocity_of(int observer, int target, long tick, const Eigen::Vector2d& q,
                                             const RobotState& seen) const;
